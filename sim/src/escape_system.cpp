@@ -74,8 +74,10 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
 
   // 3. Crewman kinematics: on the rail he is carried by the aircraft (MODEL.md §6.1).
   Vec3 rho_E = Vec3::Zero(), u_E = A.R_EA * u_A_;
-  if (ph.crew == CrewMode::free) {
-    const BodyView M = view_body(y.segment<13>(kCrew));
+  const bool free = ph.crew == CrewMode::free;
+  BodyView M;  // the crewman as a free body; set (once) only when he is free
+  if (free) {
+    M = view_body(y.segment<13>(kCrew));
     o.p_M_E = M.p_E + launch_E;
     o.v_M_E = M.v_E;
     o.R_EM = M.R_EB;
@@ -112,7 +114,7 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
   o.rho_R = air_density_slug_ft3(o.p_R_E.y());
   o.rho_M = air_density_slug_ft3(o.p_M_E.y());
   const Vec3 drag_R_B = body_drag_B(o.rho_R, rocket_areas_, o.R_ER.transpose() * (o.v_R_E - ac_.wind_E));
-  const double exposure = ph.crew == CrewMode::free ? 1.0 : exposed_fraction(p_, o.s_ft);
+  const double exposure = free ? 1.0 : exposed_fraction(p_, o.s_ft);
   const Vec3 drag_M_B = exposure * body_drag_B(o.rho_M, crew_areas_, o.R_EM.transpose() * (o.v_M_E - ac_.wind_E));
 
   // 6. Rocket: free 6-DOF; thrust along r1 through the CG; line force at the tie point.
@@ -123,8 +125,7 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
 
   // 7. Crewman: on the rail (effective force, friction, stick/slip) or free 6-DOF.
   const Vec3 F_M_E = o.mass_M_slug * kGravity_E + F_line_M_E + o.R_EM * drag_M_B;
-  if (ph.crew == CrewMode::free) {
-    const BodyView M = view_body(y.segment<13>(kCrew));
+  if (free) {
     Wrench WM;
     WM.F_E = F_M_E;
     WM.M_B = harness_M_.cross(o.R_EM.transpose() * F_line_M_E) + Vec3(0.0, -p_.HMA, 0.0).cross(drag_M_B);

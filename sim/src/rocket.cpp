@@ -45,8 +45,4 @@ double rocket_mass_slug(const Parameters& p, const std::optional<Burn>& burn, do
   return (p.WTR - p.DWTR * burnt) / kG0_ft_s2;
 }
 
-Vec3 body_drag_B(double rho, const Vec3& areas, const Vec3& v_air_B) {
-  return -0.5 * rho * v_air_B.norm() * areas.cwiseProduct(v_air_B);
-}
-
 }  // namespace tres::sim

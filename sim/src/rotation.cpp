@@ -56,16 +56,4 @@ Mat3 skew(const Vec3& w) {
   return S;
 }
 
-Eigen::Vector4d quaternion_rate(const Eigen::Vector4d& q, const Vec3& w) {
-  // q = (q0, qv); qdot = 1/2 (-qv.w, q0 w + qv x w)
-  const Vec3 qv = q.tail<3>();
-  Eigen::Vector4d dq;
-  dq(0) = -0.5 * qv.dot(w);
-  dq.tail<3>() = 0.5 * (q(0) * w + qv.cross(w));
-  return dq;
-}
-
-Quat to_quat(const Eigen::Vector4d& q) { return Quat(q(0), q(1), q(2), q(3)).normalized(); }
-Eigen::Vector4d to_vec4(const Quat& q) { return {q.w(), q.x(), q.y(), q.z()}; }
-
 }  // namespace tres::sim

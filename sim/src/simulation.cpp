@@ -51,6 +51,8 @@ struct Watch {
 class Runner {
  public:
   Runner(const Parameters& p, const AircraftMotion& ac, const RunOptions& opt) : sys_(p, ac), opt_(opt), p_(p) {}
+  Runner(const Runner&) = delete;  // last_ and start_ point into the object itself
+  Runner& operator=(const Runner&) = delete;
 
   RunResult run() {
     init();
@@ -64,7 +66,12 @@ class Runner {
   RunOptions opt_;
   const Parameters& p_;
   Phase ph_;
-  Snapshot last_, start_;  // the last evaluation; the one at the current step's start
+  // The last evaluation and the one at the current step's start. Two buffers and two
+  // pointers: at an accepted step the end becomes the next start by swapping the pointers,
+  // not the (large) snapshots.
+  Snapshot snapshots_[2];
+  Snapshot* last_ = &snapshots_[0];
+  Snapshot* start_ = &snapshots_[1];
   Dopri5<kStateSize> rk_;
   RunResult res_;
   double t_ = 0.0, h_ = 1e-4, err_prev_ = 1e-4;
@@ -73,19 +80,18 @@ class Runner {
   long next_output_ = 1;              // index of the next regular output row
   bool apogee_armed_ = false, end_at_box_exit_ = false, done_ = false;
   long n_events_ = 0;
-  bool free_ = false;
 
   // ---- derivative and event functions --------------------------------------------------------
   // The right-hand side. It keeps the snapshot of its last evaluation: the integrator's last
   // stage is at the step's end (FSAL), so the event functions there cost nothing extra.
   void f(double t, const State& y, State& dy) {
-    sys_.evaluate(t, y, ph_, last_);
-    dy = last_.dy;
+    sys_.evaluate(t, y, ph_, *last_);
+    dy = last_->dy;
   }
   // k1 at the current (t, y), and the snapshot it came from, after a change of equations.
   void restart() {
     f(t_, y_, k1_);
-    start_ = last_;
+    *start_ = *last_;
     rk_.count_evaluation();
   }
 
@@ -315,7 +321,11 @@ class Runner {
     if (err > 1.0) {
       ++res_.steps_rejected;
       h_ = Dopri5<kStateSize>::next_h(h, std::max(err, 1.0));
-      if (h_ < 1e-14) throw InternalError(fmt::format("step size underflow at t = {} s", t_));
+      if (h_ < 1e-14) {
+        // A non-finite state makes every error estimate infinite: name what went bad first.
+        check_finite(rk_.y1(), t_);  // the last good instant
+        throw InternalError(fmt::format("step size underflow at t = {} s", t_));
+      }
       return;
     }
     if (++res_.steps_accepted > opt_.max_steps)
@@ -325,7 +335,7 @@ class Runner {
     check_finite(y1, t1);
 
     // Events inside the step: the earliest crossing wins. The end snapshot is the last stage's.
-    const EventValues g0 = values(start_), g1 = values(last_);
+    const EventValues g0 = values(*start_), g1 = values(*last_);
     double t_event = std::numeric_limits<double>::infinity();
     Ev first = Ev::count;
     for (const Watch& w : watched()) {
@@ -368,7 +378,7 @@ class Runner {
       restart();
     } else {
       k1_ = rk_.k7();
-      std::swap(start_, last_);  // the step's end is the next step's start
+      std::swap(start_, last_);  // the step's end is the next step's start (pointers)
     }
     emit_output_at(t1);
   }

@@ -4,15 +4,6 @@
 
 namespace tres::sim {
 
-LineGeometry line_geometry(const Vec3& p_R_E, const Vec3& v_R_E, const Vec3& p_M_E, const Vec3& v_M_E) {
-  LineGeometry g{p_R_E, p_M_E, v_R_E, v_M_E, 0.0, Vec3::UnitY(), 0.0};
-  const Vec3 r = p_M_E - p_R_E;
-  g.d_ft = r.norm();
-  if (g.d_ft > 0.0) g.u_E = r / g.d_ft;
-  g.ddot_ft_s = (v_M_E - v_R_E).dot(g.u_E);
-  return g;
-}
-
 double line_tension_lbf(const Parameters& p, LineMode mode, bool taut, const LineGeometry& g) {
   switch (mode) {
     case LineMode::payout: return p.TBYO + p.TBYD * g.d_ft;

@@ -40,9 +40,6 @@ class Dopri5 {
                      a75 = -2187.0 / 6784.0, a76 = 11.0 / 84.0;
     constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
                      e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
-    constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
-                     d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
-                     d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
 
     t0_ = t;
     h_ = h;
@@ -60,18 +57,16 @@ class Dopri5 {
     const Vec scale = (tol.atol + tol.rtol * y.cwiseAbs().cwiseMax(y1_.cwiseAbs()).array()).matrix();
     const double norm = std::sqrt((err.cwiseQuotient(scale)).squaredNorm() / N);
 
-    // Dense output coefficients (contd5).
-    const Vec dy = y1_ - y;
-    const Vec bspl = h * k1 - dy;
-    r2_ = dy;
-    r3_ = bspl;
-    r4_ = dy - h * k7_ - bspl;
-    r5_ = h * (d1 * k1 + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
+    // The dense-output coefficients are formed on the first dense() call of this step: most
+    // steps have no event or output inside and never need them (docs/performance.md).
+    k1_ = k1;
+    dense_ready_ = false;
     return std::isfinite(norm) ? norm : std::numeric_limits<double>::infinity();
   }
 
   /// The state at t within the last step (4th-order continuous extension).
   [[nodiscard]] Vec dense(double t) const {
+    if (!dense_ready_) prepare_dense();
     const double s = (t - t0_) / h_;
     const double s1 = 1.0 - s;
     return y0_ + s * (r2_ + s1 * (r3_ + s * (r4_ + s1 * r5_)));
@@ -102,8 +97,25 @@ class Dopri5 {
   void count_evaluation(long n = 1) noexcept { evaluations_ += n; }
 
  private:
+  // Dense output coefficients of the last step (contd5 of Hairer's DOPRI5).
+  void prepare_dense() const {
+    constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                     d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                     d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+    const double h = h_;
+    const Vec dy = y1_ - y0_;
+    const Vec bspl = h * k1_ - dy;
+    r2_ = dy;
+    r3_ = bspl;
+    r4_ = dy - h * k7_ - bspl;
+    r5_ = h * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
+    dense_ready_ = true;
+  }
+
   double t0_ = 0.0, h_ = 0.0;
-  Vec y0_, y1_, k2_, k3_, k4_, k5_, k6_, k7_, r2_, r3_, r4_, r5_;
+  Vec y0_, y1_, k1_, k2_, k3_, k4_, k5_, k6_, k7_;
+  mutable Vec r2_, r3_, r4_, r5_;  // dense output, formed on demand
+  mutable bool dense_ready_ = false;
   long evaluations_ = 0;
 };
 

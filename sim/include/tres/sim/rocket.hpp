@@ -28,6 +28,9 @@ struct Burn {
 [[nodiscard]] double rocket_mass_slug(const Parameters& p, const std::optional<Burn>& burn, double t_s);
 
 /// Drag by MODEL.md §4: F_i = -1/2 rho ACD_i |v_b| v_b,i in body axes (v_b air-relative).
-[[nodiscard]] Vec3 body_drag_B(double rho_slug_ft3, const Vec3& drag_areas_ft2, const Vec3& v_air_B);
+/// Inline: twice in every derivative evaluation.
+[[nodiscard]] inline Vec3 body_drag_B(double rho_slug_ft3, const Vec3& drag_areas_ft2, const Vec3& v_air_B) {
+  return -0.5 * rho_slug_ft3 * v_air_B.norm() * drag_areas_ft2.cwiseProduct(v_air_B);
+}
 
 }  // namespace tres::sim

@@ -33,12 +33,23 @@ struct AttitudeAngles {
 /// Angle wrapped into (-pi, pi].
 [[nodiscard]] double wrap_pi(double a);
 
+// The three below run several times in every derivative evaluation, so they are defined here
+// where the compiler can inline them (docs/performance.md, "Simulation").
+
 /// Time derivative of a body's attitude quaternion q_EB for body rates w_B (body axes):
-/// qdot = 1/2 q (0, w_B).
-[[nodiscard]] Eigen::Vector4d quaternion_rate(const Eigen::Vector4d& q_wxyz, const Vec3& w_B);
+/// qdot = 1/2 q (0, w_B), i.e. (-1/2 qv . w, 1/2 (q0 w + qv x w)) with q = (q0, qv).
+[[nodiscard]] inline Eigen::Vector4d quaternion_rate(const Eigen::Vector4d& q_wxyz, const Vec3& w_B) {
+  const Vec3 qv = q_wxyz.tail<3>();
+  Eigen::Vector4d dq;
+  dq(0) = -0.5 * qv.dot(w_B);
+  dq.tail<3>() = 0.5 * (q_wxyz(0) * w_B + qv.cross(w_B));
+  return dq;
+}
 
 /// Quaternion (scalar first: w, x, y, z) stored in a 4-vector, and back. Normalises.
-[[nodiscard]] Quat to_quat(const Eigen::Vector4d& q_wxyz);
-[[nodiscard]] Eigen::Vector4d to_vec4(const Quat& q);
+[[nodiscard]] inline Quat to_quat(const Eigen::Vector4d& q_wxyz) {
+  return Quat(q_wxyz(0), q_wxyz(1), q_wxyz(2), q_wxyz(3)).normalized();
+}
+[[nodiscard]] inline Eigen::Vector4d to_vec4(const Quat& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
 }  // namespace tres::sim

@@ -18,7 +18,15 @@ struct LineGeometry {
   Vec3 u_E;         ///< unit vector from the rocket tie point to the harness
   double ddot_ft_s; ///< rate of separation (v_M - v_R) . u
 };
-[[nodiscard]] LineGeometry line_geometry(const Vec3& p_R_E, const Vec3& v_R_E, const Vec3& p_M_E, const Vec3& v_M_E);
+/// Inline: once in every derivative evaluation.
+[[nodiscard]] inline LineGeometry line_geometry(const Vec3& p_R_E, const Vec3& v_R_E, const Vec3& p_M_E, const Vec3& v_M_E) {
+  LineGeometry g{p_R_E, p_M_E, v_R_E, v_M_E, 0.0, Vec3::UnitY(), 0.0};
+  const Vec3 r = p_M_E - p_R_E;
+  g.d_ft = r.norm();
+  if (g.d_ft > 0.0) g.u_E = r / g.d_ft;
+  g.ddot_ft_s = (v_M_E - v_R_E).dot(g.u_E);
+  return g;
+}
 
 /// Tension, lbf. Payout: TBYO + TBYD d. Deployed and `taut`: max(0, TKL (d - TL) + TVL ddot),
 /// evaluated for either sign of d - TL so that the integrator sees a smooth continuation up
