@@ -1,6 +1,8 @@
 #pragma once
-// Runs the tres executable as a user would and captures its exit code and output.
+// Runs the tres executable as a user would and captures its exit code and output; temporary
+// folders and whole-file reads. Shared by the command-line, sweep, report and compare tests.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -26,7 +28,7 @@ inline std::string slurp(const std::filesystem::path& p) {
 struct TempDir {
   std::filesystem::path path;
   explicit TempDir(const std::string& name)
-      : path(std::filesystem::temp_directory_path() / ("tres_cli_" + name + "_" + std::to_string(::getpid()))) {
+      : path(std::filesystem::temp_directory_path() / ("tres_test_" + name + "_" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
   }
@@ -35,7 +37,10 @@ struct TempDir {
     std::filesystem::remove_all(path, ec);
   }
   [[nodiscard]] std::filesystem::path operator/(const std::string& s) const { return path / s; }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path / name, std::ios::binary) << text; }
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name, std::ios::binary) << text;
+    return path / name;
+  }
 };
 
 /// `args` is appended to the executable's path as shell words (quote them yourself).
