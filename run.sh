@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds in Release and regenerates the whole report (all 31 runs,
-# Figs. 2-40, index.html, report.json) into out/report/. Extra arguments go to `tres report`
-# (e.g. --jobs 2, --only 1,8,8b, --animations, --force).
+# Figs. 2-40, index.html, report.json, and the appendix of envelope sweeps: 1016 more runs,
+# a few seconds) into out/report/. Extra arguments go to `tres report` (e.g. --jobs 2,
+# --only 1,8,8b, --animations, --force).
 set -euo pipefail
 cd "$(dirname "$0")"
 bash scripts/setup.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)"
 export MESA_SHADER_CACHE_DIR=${MESA_SHADER_CACHE_DIR:-$PWD/build/.mesa_shader_cache}
-build/bin/tres report -o out/report "$@"
+build/bin/tres report -o out/report --sweeps "$@"
 echo "open out/report/index.html"

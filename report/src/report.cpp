@@ -1,5 +1,6 @@
-// The report pipeline (report.hpp): plan -> runs over --jobs threads -> sheets -> animations
-// -> index.html and report.json, each stage redoing only what the manifest says is stale.
+// The report pipeline (report.hpp): plan -> runs over --jobs threads -> sheets -> the appendix's
+// sweeps and their figures (--sweeps) -> animations -> index.html and report.json, each stage
+// redoing only what the manifest says is stale.
 #include "tres/report/report.hpp"
 
 #include <signal.h>
@@ -69,7 +70,7 @@ class Manifest {
     }
     if (!j_.is_object() || j_.value("format", 0) != kFormat) j_ = nlohmann::json::object();
     j_["format"] = kFormat;
-    for (const char* k : {"runs", "figures", "animations"}) {
+    for (const char* k : {"runs", "figures", "animations", "sweeps", "sweep_figures"}) {
       if (!j_.contains(k) || !j_[k].is_object()) j_[k] = nlohmann::json::object();
     }
   }
@@ -102,6 +103,22 @@ class Progress {
     animations_total_ = animations;
     print_locked();
   }
+  /// The appendix: runs of the sweeps to run, and sweep figures to draw.
+  void set_sweep_totals(std::int64_t runs, int figures) {
+    const std::lock_guard lock(mutex_);
+    sweep_runs_total_ = runs;
+    sweep_figures_total_ = figures;
+    sweeps_t0_ = Clock::now();
+    print_locked();
+  }
+  /// Runs of the appendix's sweeps done so far (resumed ones included).
+  void sweep_runs_done(std::int64_t done) {
+    const std::lock_guard lock(mutex_);
+    if (done > 0) sweep_run_cost_s_ = seconds_since(sweeps_t0_) * jobs_ / static_cast<double>(done);
+    sweep_runs_done_ = done;
+    print_locked();
+  }
+  void sweep_figure_done(double wall_s) { done(sweep_figures_done_, figure_cost_s_, wall_s); }
   void run_done(double wall_s) { done(runs_done_, run_cost_s_, wall_s); }
   void figure_done(double wall_s) { done(figures_done_, figure_cost_s_, wall_s); }
   void animation_done(double wall_s) { done(animations_done_, animation_cost_s_, wall_s); }
@@ -120,11 +137,19 @@ class Progress {
   void print_locked() {
     if (!enabled_) return;
     const double left = (runs_total_ - runs_done_) * run_cost_s_ / jobs_ + (figures_total_ - figures_done_) * figure_cost_s_ +
+                        static_cast<double>(sweep_runs_total_ - sweep_runs_done_) * sweep_run_cost_s_ / jobs_ +
+                        (sweep_figures_total_ - sweep_figures_done_) * figure_cost_s_ +
                         (animations_total_ - animations_done_) * animation_cost_s_;
     std::string line = fmt::format("tres report: runs {}/{}, figures {}/{}", runs_done_, runs_total_, figures_done_, figures_total_);
+    if (sweep_runs_total_ + sweep_figures_total_ > 0) {
+      line += fmt::format(", sweep runs {}/{}, sweep figures {}/{}", sweep_runs_done_, sweep_runs_total_, sweep_figures_done_,
+                          sweep_figures_total_);
+    }
     if (animations_total_ > 0) line += fmt::format(", animations {}/{}", animations_done_, animations_total_);
     line += fmt::format("; {:.1f} s", seconds_since(t0_));
-    if (runs_done_ + figures_done_ > 0) line += fmt::format(", about {:.0f} s left", std::max(0.0, left));
+    if (runs_done_ + figures_done_ + sweep_runs_done_ + sweep_figures_done_ > 0) {
+      line += fmt::format(", about {:.0f} s left", std::max(0.0, left));
+    }
     std::fputs(("\r" + line + "\033[K").c_str(), stderr);
     std::fflush(stderr);
     printed_ = true;
@@ -136,7 +161,11 @@ class Progress {
   std::mutex mutex_;
   int runs_total_ = 0, figures_total_ = 0, animations_total_ = 0;
   int runs_done_ = 0, figures_done_ = 0, animations_done_ = 0;
+  std::int64_t sweep_runs_total_ = 0, sweep_runs_done_ = 0;
+  int sweep_figures_total_ = 0, sweep_figures_done_ = 0;
+  Clock::time_point sweeps_t0_;
   double run_cost_s_ = 0.4, figure_cost_s_ = 0.2, animation_cost_s_ = 20.0;  // first guesses, then measured
+  double sweep_run_cost_s_ = 0.01;  // one run without a history, one thread
   bool printed_ = false;
 };
 
@@ -188,6 +217,31 @@ void remove_dead_temporaries(const fs::path& dir) {
 
 constexpr std::string_view kCaptionNote =
     "Representative reconstruction of the report's flight condition, not the test data; not tuned to the report's outcomes.";
+constexpr std::string_view kSweepNote =
+    "Base scenario: a representative reconstruction of the report's flight condition, not the test data; not tuned to the "
+    "report's outcomes.";
+
+/// A sweep of the appendix and its input hashes.
+struct SweepItem {
+  std::string name;                        ///< the file's stem
+  std::string file;                        ///< the file's name
+  std::unique_ptr<AppendixSweep> sweep;
+  std::string hash;                        ///< its results' inputs (manifest "sweeps")
+  std::string figure_hash;                 ///< its figure's (manifest "sweep_figures")
+};
+
+/// True when `dir` holds a sweep other than the one with `fingerprint` (tres sweep would
+/// refuse to resume it): a changed sweep file, base scenario or tres version.
+bool holds_other_sweep(const fs::path& dir, const std::string& fingerprint) {
+  const auto text = read_text(dir / "sweep.json");
+  if (!text) return fs::exists(dir);
+  try {
+    const auto j = nlohmann::json::parse(*text);
+    return !j.is_object() || j.value("fingerprint", "") != fingerprint;
+  } catch (const nlohmann::json::exception&) {
+    return true;
+  }
+}
 
 }  // namespace
 
@@ -196,8 +250,13 @@ std::string ReportSummary::line() const {
                               runs, runs_done, successes, agreements, runs);
   if (figures_available) s += fmt::format("; {} figures ({} drawn)", figures, figures_drawn);
   else s += "; no figures (built without the renderer)";
+  if (sweeps > 0) {
+    s += fmt::format("; appendix: {} sweeps, {} runs ({} simulated)", sweeps, sweep_runs, sweep_runs_done);
+    if (figures_available) s += fmt::format(", {} sweep figures ({} drawn)", sweeps, sweep_figures_drawn);
+  }
   if (animations > 0) s += fmt::format("; {} animations ({} made)", animations, animations_done);
   s += fmt::format("; {:.1f} s (simulation {:.1f} s, sheets {:.1f} s", total_s, simulation_s, sheets_s);
+  if (sweeps > 0) s += fmt::format(", sweeps {:.1f} s", sweeps_s);
   if (animations > 0) s += fmt::format(", animations {:.1f} s", animations_s);
   s += fmt::format(", HTML {:.2f} s)", html_s);
   return s;
@@ -219,9 +278,27 @@ ReportSummary make_report(const ReportOptions& options) {
   const int jobs = options.jobs > 0 ? options.jobs : hw;
   if (options.jobs > 1024) throw InputError("--jobs", "", fmt::format("{} is out of range; expected 1 to 1024", options.jobs));
 
+  // The appendix's sweep files, read and checked before anything runs.
+  std::vector<SweepItem> sweeps;
+  if (options.sweeps) {
+    if (!options.load_sweep) throw std::logic_error("make_report: ReportOptions::sweeps needs load_sweep");
+    for (const auto& file : load_appendix_list(options.sweeps_dir.empty() ? default_sweeps_dir() : options.sweeps_dir)) {
+      SweepItem item{file.stem().string(), file.filename().string(), options.load_sweep(file), "", ""};
+      if (!item.sweep) throw std::logic_error("make_report: load_sweep returned nothing for " + file.string());
+      item.hash = hash_hex(fmt::format("sweep\n{}\n{}\n{}\n", item.sweep->info().fingerprint, version(), format_version()));
+      sweeps.push_back(std::move(item));
+    }
+  }
+  summary.sweeps = static_cast<int>(sweeps.size());
+  for (const auto& s : sweeps) summary.sweep_runs += s.sweep->info().runs;
+
   const fs::path out = options.out;
   fs::create_directories(out / "runs");
-  for (const char* sub : {"", "runs", "thumbs", "animations"}) remove_dead_temporaries(out / sub);
+  for (const char* sub : {"", "runs", "thumbs", "animations", "sweeps"}) remove_dead_temporaries(out / sub);
+  for (const auto& s : sweeps) {
+    remove_dead_temporaries(out / "sweeps" / s.name);
+    remove_dead_temporaries(out / "sweeps" / s.name / "parts");
+  }
   Manifest manifest(out / "manifest.json");
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   Progress progress(options.progress.value_or(tty), jobs);
@@ -340,7 +417,55 @@ ReportSummary make_report(const ReportOptions& options) {
   summary.figures_drawn = static_cast<int>(figure_todo.size());
   summary.sheets_s = seconds_since(t_sheets);
 
-  // 4. Animations (one at a time: the animator renders with its own context and ffmpeg).
+  // 4. The appendix: each sweep run into sweeps/<name>/ over `jobs` threads (tres sweep resumes
+  // a folder that a killed report left; one that holds another sweep is replaced), then its
+  // figure. A sweep's inputs: its fingerprint (the sweep file's text, the base scenario as
+  // resolved, the tres version) and the file-format version; its figure's: the sweep's hash,
+  // the stack fingerprint, the note and the tres version. Results do not depend on `jobs`.
+  const auto t_sweeps = Clock::now();
+  std::vector<SweepItem*> sweep_todo, sweep_figure_todo;
+  std::int64_t sweep_todo_runs = 0;
+  for (auto& s : sweeps) {
+    const fs::path dir = out / "sweeps" / s.name;
+    if (options.force || !manifest.matches("sweeps", s.name, s.hash) || !fs::exists(dir / "results.csv") ||
+        !fs::exists(dir / "sweep.json")) {
+      sweep_todo.push_back(&s);
+      sweep_todo_runs += s.sweep->info().runs;
+    }
+    if (!drawer) continue;
+    const std::string file = detail::sweep_figure_file(s.name);
+    s.figure_hash = hash_hex(fmt::format("sweep figure\n{}\n{}\n{}\n{}\n", s.hash, fingerprint, kSweepNote, version()));
+    if (options.force || !manifest.matches("sweep_figures", file, s.figure_hash) || !fs::exists(out / file) ||
+        !fs::exists(out / "thumbs" / file)) {
+      sweep_figure_todo.push_back(&s);
+    }
+  }
+  progress.set_sweep_totals(sweep_todo_runs, static_cast<int>(sweep_figure_todo.size()));
+  std::int64_t sweep_runs_before = 0;
+  for (SweepItem* s : sweep_todo) {
+    const fs::path dir = out / "sweeps" / s->name;
+    if (options.force || holds_other_sweep(dir, s->sweep->info().fingerprint)) fs::remove_all(dir);
+    fs::create_directories(dir);
+    summary.sweep_runs_done += s->sweep->run(dir, jobs, [&](std::int64_t done, std::int64_t) {
+      progress.sweep_runs_done(sweep_runs_before + done);
+    });
+    sweep_runs_before += s->sweep->info().runs;
+    if (!fs::exists(dir / "results.csv")) throw std::runtime_error(fmt::format("{}: no results.csv after its sweep", dir.string()));
+    manifest.set("sweeps", s->name, s->hash);
+  }
+  summary.sweeps_done = static_cast<int>(sweep_todo.size());
+  if (!sweep_figure_todo.empty()) fs::create_directories(out / "thumbs");
+  for (SweepItem* s : sweep_figure_todo) {
+    const auto t0 = Clock::now();
+    const std::string file = detail::sweep_figure_file(s->name);
+    drawer->draw_sweep(out / "sweeps" / s->name, out, file, std::string(kSweepNote));
+    manifest.set("sweep_figures", file, s->figure_hash);
+    progress.sweep_figure_done(seconds_since(t0));
+  }
+  summary.sweep_figures_drawn = static_cast<int>(sweep_figure_todo.size());
+  summary.sweeps_s = seconds_since(t_sweeps);
+
+  // 5. Animations (one at a time: the animator renders with its own context and ffmpeg).
   const auto t_anim = Clock::now();
   if (options.animations) {
     std::vector<const RunItem*> anim_todo;
@@ -368,7 +493,7 @@ ReportSummary make_report(const ReportOptions& options) {
   }
   summary.animations_s = seconds_since(t_anim);
 
-  // 5. The page and its numbers, from what is on disk.
+  // 6. The page and its numbers, from what is on disk.
   const auto t_html = Clock::now();
   detail::PageInput page;
   page.plan = &plan;
@@ -391,6 +516,14 @@ ReportSummary make_report(const ReportOptions& options) {
     for (const auto& f : figures) {
       page.figures.push_back({f, fs::exists(out / f.file_name()), fs::exists(out / "thumbs" / f.file_name())});
     }
+  }
+  page.appendix = options.sweeps;
+  for (const auto& s : sweeps) {
+    detail::SweepPage sp{s.name, s.file, s.sweep->info(), {}, false, false};
+    sp.finding = detail::sweep_finding(detail::read_sweep_table(out / sp.dir()), sp.info);
+    sp.figure = drawer && fs::exists(out / sp.figure_file());
+    sp.thumb = drawer && fs::exists(out / "thumbs" / sp.figure_file());
+    page.sweeps.push_back(std::move(sp));
   }
   write_if_changed(out / "report.json", detail::report_json(page));
   write_if_changed(out / "index.html", detail::index_html(page));

@@ -1,5 +1,6 @@
 // The report's drawing side (compiled only when tres is built with the renderer): sheets from
-// run directories through tres::render, a thumbnail of each, and the animations.
+// run directories through tres::render, the appendix's sweep figures, a thumbnail of each, and
+// the animations.
 #include <algorithm>
 #include <cmath>
 #include <system_error>
@@ -13,6 +14,7 @@
 #include "tres/render/animation.hpp"
 #include "tres/render/renderer.hpp"
 #include "tres/render/sheets.hpp"
+#include "tres/render/sweep_plot.hpp"
 #include "tres/report/report.hpp"
 
 namespace tres::report {
@@ -21,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kDpi = 200.0;
 constexpr int kThumbFactor = 8;  // 1700 x 2200 -> 212 x 275
+constexpr int kSweepThumbFactor = 4;  // 1700 px wide -> 425: the maps stay legible beside their text
 
 /// A box-filtered copy `factor` times smaller (pixel means over factor x factor blocks).
 image::Image shrink(const image::Image& in, int factor) {
@@ -70,6 +73,21 @@ class RenderFigureDrawer final : public FigureDrawer {
     image::write_png(out / "thumbs" / figure.file_name(), shrink(fig.image, kThumbFactor),
                      {{"Title", fmt::format("Fig. {} (thumbnail)", figure.figure)}, {"reconstruction_note", note}},
                      {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kThumbFactor});
+  }
+
+  void draw_sweep(const fs::path& sweep_dir, const fs::path& out, const std::string& file_name, const std::string& note) override {
+    render::SweepPlotOptions options;
+    options.dpi = kDpi;
+    const render::SweepData data = render::read_sweep_results(sweep_dir);
+    render::Figure fig = render::sweep_figure(maker_, data, options);
+    // A success map says under its panels that the base scenarios are reconstructions; the
+    // Monte Carlo page does not, so the note goes into its bottom margin, as on the sheets.
+    if (data.sampling != "grid") add_note(fig.image, note);
+    fig.metadata["reconstruction_note"] = note;
+    image::write_png(out / file_name, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = kDpi});
+    image::write_png(out / "thumbs" / file_name, shrink(fig.image, kSweepThumbFactor),
+                     {{"Title", fmt::format("{} (thumbnail)", fig.metadata["Title"])}, {"reconstruction_note", note}},
+                     {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kSweepThumbFactor});
   }
 
  private:

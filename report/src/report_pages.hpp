@@ -1,8 +1,11 @@
 #pragma once
 // index.html and report.json from the plan and the run directories' summary.json files.
+#include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -25,11 +28,59 @@ struct FigurePage {
   bool thumb = false;       ///< thumbs/fig-NN.png is there
 };
 
+/// A finished sweep folder as the appendix reads it (DIR/sweep.json and DIR/results.csv,
+/// docs/sweeps.md), values in the variables' display units.
+struct SweepTable {
+  struct Variable {
+    std::string name, unit;  ///< "WA1", "deg/s"
+  };
+  struct Row {
+    std::vector<double> values;  ///< one per variable
+    bool extracted = false, clear = false, success = false;
+    std::optional<double> clearance_ft;
+    double peak_gees = 0.0, dri = 0.0;
+  };
+  std::vector<Variable> variables;
+  std::vector<Row> rows;       ///< in run order
+};
+/// Throws tres::InputError naming the file (and line) when a file is missing or malformed.
+[[nodiscard]] SweepTable read_sweep_table(const std::filesystem::path& dir);
+
+/// What a sweep shows, measured from its rows and set against the report's claims (success
+/// while roll and pitch rates stay below about 100 deg/s; about 15 deg of launcher tilt
+/// suffices up to 340 kt), or P(success) with its 95 % interval for a sampled sweep.
+struct SweepFinding {
+  std::int64_t runs = 0, successes = 0;
+  std::string text;                  ///< plain UTF-8 sentences (escape for HTML)
+  nlohmann::ordered_json numbers;    ///< the measured numbers the text states, for report.json
+};
+[[nodiscard]] SweepFinding sweep_finding(const SweepTable& table, const SweepInfo& info);
+
+/// 95 % Wilson score interval of k successes in n runs (z = 1.959963984540054).
+[[nodiscard]] std::pair<double, double> wilson_interval(std::int64_t k, std::int64_t n);
+
+/// "fig-sweep-<name>.png": the figure of the appendix's sweep <name> (and its thumbnail's name).
+[[nodiscard]] inline std::string sweep_figure_file(const std::string& name) { return "fig-sweep-" + name + ".png"; }
+
+/// One sweep of the appendix.
+struct SweepPage {
+  std::string name;          ///< the sweep file's stem: sweeps/<name>/, fig-sweep-<name>.png
+  std::string file;          ///< the sweep file's name in the sweeps folder
+  SweepInfo info;
+  SweepFinding finding;
+  bool figure = false;       ///< fig-sweep-<name>.png is there
+  bool thumb = false;        ///< thumbs/fig-sweep-<name>.png is there
+  [[nodiscard]] std::string figure_file() const { return sweep_figure_file(name); }
+  [[nodiscard]] std::string dir() const { return "sweeps/" + name; }
+};
+
 struct PageInput {
   const Plan* plan = nullptr;
   std::vector<RunPage> runs;
   std::vector<FigurePage> figures;
   std::string fingerprint;  ///< empty when built without the renderer
+  bool appendix = false;    ///< --sweeps: the page and report.json have the appendix
+  std::vector<SweepPage> sweeps;
 };
 
 /// Our outcome of a run from its summary: "success", "failure" or "" (not judged).

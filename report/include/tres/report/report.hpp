@@ -8,11 +8,14 @@
 //   fig-NN.png                  Figs. 02-09 (flight conditions) and 10-40 (result sheets)
 //   thumbs/fig-NN.png           small copies for the index page
 //   animations/<run>/           animation.mp4 and poster.png (with --animations)
+//   sweeps/<name>/              the appendix's sweep folders (with --sweeps; docs/sweeps.md)
+//   fig-sweep-<name>.png        their figures (thumbs/fig-sweep-<name>.png: small copies)
 //   index.html, report.json     the page and its numbers
 //   manifest.json               the input hash of every finished item (incremental reruns)
 // Every file appears under its final name only when complete (temporary sibling + rename),
 // and an item is entered in the manifest only after its files are in place, so a killed
 // report is completed by the next one. Nothing written depends on --jobs or on the clock.
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -71,6 +74,41 @@ struct PlannedFigure {
 /// each run's result sheet, in figure order.
 [[nodiscard]] std::vector<PlannedFigure> plan_figures(const Plan& plan, const std::vector<std::string>& selected);
 
+/// The appendix's envelope sweeps (docs/report.md, "Appendix"): report/sweeps of the source
+/// tree, or $TRES_SWEEPS_DIR. Its appendix.txt lists the sweep files the appendix shows.
+[[nodiscard]] std::filesystem::path default_sweeps_dir();
+/// Reads `dir`/appendix.txt: one sweep file per line, relative to `dir`, in the appendix's
+/// order ('#' starts a comment). Throws tres::InputError "FILE:LINE: NAME: ..." for a missing
+/// file, a name used twice, or a name that is not a plain file name.
+[[nodiscard]] std::vector<std::filesystem::path> load_appendix_list(const std::filesystem::path& dir);
+
+/// What the report needs to know of a sweep file (read and checked by the caller).
+struct SweepInfo {
+  std::string title;
+  std::string sampling;            ///< "grid", "latin_hypercube", "monte_carlo"
+  std::int64_t runs = 0;
+  /// Everything the results depend on: the sweep file's text, the base scenario as resolved
+  /// and the tres version (tres::sweep::sweep_fingerprint; sweep.json's "fingerprint").
+  std::string fingerprint;
+  std::string reference_outcome;   ///< the base scenario's meta.reference_outcome, or ""
+};
+
+/// A sweep file read and checked by the caller's sweep library. tres::sweep depends on this
+/// library (run_and_judge), so the report cannot call it; the command line, above both,
+/// provides ReportOptions::load_sweep.
+class AppendixSweep {
+ public:
+  virtual ~AppendixSweep() = default;
+  [[nodiscard]] virtual const SweepInfo& info() const = 0;
+  /// Runs the whole sweep into `dir` (sweep.json, results.csv), resuming what a previous
+  /// run of the same sweep left there, over `jobs` threads. `progress(done, total)` is called
+  /// now and then from the calling thread. Returns the number of runs simulated now.
+  virtual std::int64_t run(const std::filesystem::path& dir, int jobs,
+                           const std::function<void(std::int64_t done, std::int64_t total)>& progress) const = 0;
+};
+/// Reads and checks one sweep file; throws tres::InputError "FILE:LINE: FIELD: ..." for a mistake.
+using SweepLoader = std::function<std::unique_ptr<AppendixSweep>(const std::filesystem::path& file)>;
+
 struct ReportOptions {
   std::filesystem::path out = "out/report";
   std::filesystem::path conditions_dir;   ///< empty: default_conditions_dir()
@@ -82,6 +120,12 @@ struct ReportOptions {
   /// Threads drawing sheets, each with its own GL context (0: the measured default, one;
   /// docs/performance.md). Output bytes do not depend on it.
   int figure_threads = 0;
+  /// The appendix of envelope sweeps (--sweeps): every sweep of sweeps_dir/appendix.txt run
+  /// into OUT/sweeps/<name>/, its figure, and a sentence on what it shows against the report's
+  /// claims. Needs load_sweep.
+  bool sweeps = false;
+  std::filesystem::path sweeps_dir;       ///< empty: default_sweeps_dir()
+  SweepLoader load_sweep;
 };
 
 struct ReportSummary {
@@ -90,7 +134,10 @@ struct ReportSummary {
   int figures = 0, figures_drawn = 0;
   int animations = 0, animations_done = 0;
   bool figures_available = true;          ///< false when tres was built without the renderer
-  double simulation_s = 0.0, sheets_s = 0.0, animations_s = 0.0, html_s = 0.0, total_s = 0.0;
+  int sweeps = 0, sweeps_done = 0;        ///< the appendix's sweeps; run (or resumed) this time
+  std::int64_t sweep_runs = 0, sweep_runs_done = 0;  ///< their runs; simulated this time
+  int sweep_figures_drawn = 0;
+  double simulation_s = 0.0, sheets_s = 0.0, sweeps_s = 0.0, animations_s = 0.0, html_s = 0.0, total_s = 0.0;
   std::vector<std::string> notes;         ///< e.g. why no animation video
   [[nodiscard]] std::string line() const; ///< the one-line summary printed at the end
 };
@@ -115,6 +162,10 @@ class FigureDrawer {
   /// `note` is printed under the caption and stored in the PNG's metadata.
   virtual void draw(const PlannedFigure& figure, const std::vector<std::filesystem::path>& run_dirs,
                     const std::filesystem::path& out, const std::string& note) = 0;
+  /// Draws the figure of the finished sweep folder `sweep_dir` (tres::render::sweep_figure)
+  /// into `out`/`file_name` and `out`/thumbs/`file_name`, `note` in the PNG's metadata.
+  virtual void draw_sweep(const std::filesystem::path& sweep_dir, const std::filesystem::path& out,
+                          const std::string& file_name, const std::string& note) = 0;
 };
 /// A drawer owning its GL context (make one per drawing thread, in that thread); null when
 /// tres was built without the renderer.
