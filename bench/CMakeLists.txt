@@ -2,6 +2,10 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)
+  # The frame and sheet benchmarks draw: not in a build without the renderer.
+  if(NOT TARGET tres::render AND name MATCHES "^bench_(animation_frame|render_sheet)$")
+    continue()
+  endif()
   add_executable(${name} ${src})
   set(libs tres::sim tres::judge)
   if(TARGET tres::render)

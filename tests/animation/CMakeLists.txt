@@ -1,1 +1,4 @@
-tres_test_dir(animation LIBS tres::render tres::image tres::assets)
+# Needs the renderer; a build without it (TRES_BUILD_RENDER=OFF) has no animation tests.
+if(TARGET tres::render)
+  tres_test_dir(animation LIBS tres::render tres::image tres::assets)
+endif()
