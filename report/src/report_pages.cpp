@@ -210,10 +210,12 @@ std::string index_html(const PageInput& in) {
     successes += ours == "success" ? 1 : 0;
     agreements += !ours.empty() && ours == r.plan->reference_outcome ? 1 : 0;
   }
-  add(fmt::format("<p>{} runs: {} successes (extracted and clear); {} of {} agree with the report&#39;s stated "
+  const auto count = [](std::size_t n, const char* one, const char* many) { return fmt::format("{} {}", n, n == 1 ? one : many); };
+  add(fmt::format("<p>{}: {} (extracted and clear); {} of {} agree with the report&#39;s stated "
                   "outcome. The report&#39;s outcomes are shown beside ours for comparison; the conditions were "
                   "not tuned to match them.</p>\n",
-                  in.runs.size(), successes, agreements, judged));
+                  count(in.runs.size(), "run", "runs"), count(static_cast<std::size_t>(successes), "success", "successes"),
+                  agreements, judged));
   if (in.appendix) {
     std::int64_t sweep_runs = 0;
     for (const auto& sw : in.sweeps) sweep_runs += sw.finding.runs;
