@@ -83,11 +83,17 @@ TEST(Regression, Condition1ReferenceRows) {
   // far below what a reader of the figures sees, far above libm's last-bit differences.
   std::size_t compared = 0;
   for (std::size_t i = 1; i < ref.size(); ++i) {
+    // Rows on the output grid are found by their time; the last row is the end event (apogee),
+    // whose time moves with the last bits of the run: it is matched by position and its time
+    // compared like any other value.
+    const bool last = i + 1 == ref.size();
     const auto it = by_time.find(ref[i][0]);
-    ASSERT_NE(it, by_time.end()) << "no row at T = " << ref[i][0];
-    const auto& row = now[it->second];
+    if (!last) {
+      ASSERT_NE(it, by_time.end()) << "no row at T = " << ref[i][0];
+    }
+    const auto& row = last ? now.back() : now[it->second];
     ASSERT_EQ(row.size(), ref[i].size());
-    for (std::size_t c = 1; c < row.size(); ++c) {
+    for (std::size_t c = last ? 0 : 1; c < row.size(); ++c) {
       if (ref[i][c].empty() || row[c].empty()) { EXPECT_EQ(ref[i][c], row[c]) << ref[0][c] << " at T = " << ref[i][0]; continue; }
       const double a = std::stod(ref[i][c]), b = std::stod(row[c]);
       EXPECT_NEAR(a, b, 1e-6 + 1e-8 * std::abs(a)) << ref[0][c] << " at T = " << ref[i][0];

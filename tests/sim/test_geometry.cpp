@@ -124,6 +124,26 @@ TEST(Atmosphere, US1976SeaLevelAndLayers) {
   EXPECT_NEAR(air_density_slug_ft3(z11 - 1e-6) / air_density_slug_ft3(z11 + 1e-6), 1.0, 1e-9);
 }
 
+TEST(Atmosphere, TabulatedTroposphereEqualsPowToRounding) {
+  // The table-and-series density (sim/src/atmosphere.cpp) against std::pow at 200,001
+  // altitudes from -10,000 ft (below the table: pow itself) to past the tropopause, through
+  // every node and midpoint. pow's own result is off by up to about 5 ulp (its argument
+  // 1 + kH is rounded and the exponent 4.26 multiplies that error), so the two may differ by
+  // about 10 ulp: tolerance 2.5e-15 relative, measured 1.2e-15.
+  double worst = 0.0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double z = -10000.0 + 0.25 * i;
+    const double tab = air_density_slug_ft3(z), ref = air_density_pow_slug_ft3(z);
+    worst = std::max(worst, std::abs(tab / ref - 1.0));
+  }
+  for (int i = 0; i <= 100000; ++i) {  // and coarser up to 60,000 ft
+    const double z = 0.6 * i;
+    worst = std::max(worst, std::abs(air_density_slug_ft3(z) / air_density_pow_slug_ft3(z) - 1.0));
+  }
+  EXPECT_LE(worst, 2.5e-15);
+  RecordProperty("worst_relative", std::to_string(worst));
+}
+
 TEST(Rocket, ThrustProfileAndRelease) {
   const Parameters p;
   const Burn b = burn_schedule(p, 0.1);
