@@ -63,7 +63,7 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
     exit_code = kExitOk;
   });
 
-  sweep->callback([args, sweep, merge, &exit_code] {
+  sweep->callback([args, merge, &exit_code] {
     if (merge->parsed()) return;
     if (args->file.empty()) throw InputError("sweep", "SWEEP", "missing: the sweep file (or `tres sweep merge DIR... --out DIR`)");
     if (args->out.empty()) throw InputError("sweep", "--out", "missing: the results folder");
