@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds (warnings are errors), and runs the whole test suite with
-# ctest. Prints the time of each stage.
+# ctest; then the same tests under the sanitizers and the fuzz targets, in a second (clang)
+# build folder. Prints the time of each stage.
 set -euo pipefail
 cd "$(dirname "$0")"
 jobs=$(nproc)
@@ -30,3 +31,10 @@ stage test ctest --test-dir "$build" -j "$jobs" --output-on-failure --timeout 90
 # The figures against the committed baselines of this stack (exact), or perceptually where
 # no baseline has this stack's fingerprint. Update on purpose: scripts/update-figure-baselines.sh
 stage figures bash scripts/check-figures.sh "$build"
+# One more build folder, with clang: AddressSanitizer + UndefinedBehaviorSanitizer for the unit
+# and command-line tests, and the libFuzzer targets, each run for a bounded time. Why one clang
+# folder, and what each stage costs: docs/reliability.md.
+check=${TRES_CHECK_DIR:-$build-check}
+stage check-build bash scripts/check-build.sh "$check"
+stage sanitize bash scripts/sanitize.sh "$check"
+stage fuzz bash scripts/fuzz.sh "$check" "${TRES_FUZZ_SECONDS:-30}"

@@ -14,9 +14,9 @@
 //             scenario.resolved.yaml and history.units.json, each part after a line
 //             "--8<--" (kSeparator); read with render::read_run.
 //
-// Inputs naming a device or kernel file (/dev/, /proc/, /sys/) are skipped: reading
-// table_csv: /dev/zero or base: /dev/stdin never ends, which is the user's own choice of file
-// and not a parser bug (docs/reliability.md).
+// No input is skipped: a table_csv: or base: that is a device or a pipe (/dev/zero,
+// /dev/stdin) is refused as not a regular file, and YAML aliases are expanded within a budget
+// by every reader (docs/reliability.md).
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -27,6 +27,8 @@
 #include <system_error>
 #include <unistd.h>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "tres/common/error.hpp"
 #include "tres/render/run_data.hpp"
@@ -75,60 +77,29 @@ inline const std::filesystem::path& work_dir() {
   return dir;
 }
 
-enum class Target { scenario, sweep, history };
-
-/// KNOWN, NOT YET FIXED (docs/reliability.md "Open"): the sweep and run-directory readers turn
-/// YAML nodes into JSON or text recursively and follow aliases without a budget, so
-/// 'plot: &p {x: *p}' (sweep/src/sweep.cpp to_json) or a scenario.resolved.yaml with
-/// 'a: &a [*a]' under meta (render/src/run_data.cpp scalar_text) recurses until the stack
-/// overflows, and nested aliases expand exponentially. The scenario reader has its budget
-/// (sim/src/scenario.cpp to_json). Until the other two are fixed, their inputs with an alias
-/// ('*' after '&') are skipped here, and so are their committed regression inputs in
-/// tests/fuzz_regressions. Set the target's flag to false with its fix.
-inline constexpr bool skips_yaml_aliases(Target t) { return t != Target::scenario; }
-
-inline bool has_yaml_alias(std::string_view text) {
-  const std::size_t anchor = text.find('&');
-  return anchor != std::string_view::npos && text.find('*', anchor) != std::string_view::npos;
-}
-
-inline bool names_a_device(std::string_view text) {
-  for (const std::string_view bad : {"/dev", "/proc", "/sys"})
-    if (text.find(bad) != std::string_view::npos) return true;
-  return false;
-}
-
-/// Inputs the harness does not feed to the parser (see above and the file comment).
-inline bool skipped(Target t, std::string_view text) {
-  return (t != Target::history && names_a_device(text)) || (skips_yaml_aliases(t) && has_yaml_alias(text));
-}
-
 inline void scenario(std::string_view data) {
-  if (skipped(Target::scenario, data)) return;
   try {
     const sim::Scenario s = sim::parse_scenario(std::string(data), "fuzz.yaml", work_dir());
     (void)sim::resolved_yaml(s);
     (void)sim::scenario_hash(s);
     (void)s.motion();
+    // What tres run writes into summary.json: JSON's dump refuses invalid UTF-8 (type_error 316).
+    (void)nlohmann::json{{"title", s.title}, {"meta", s.meta}}.dump();
   } catch (const InputError&) {
   }
 }
 
 inline void sweep(std::string_view data) {
-  if (skipped(Target::sweep, data)) return;
   try {
     const sweep::Sweep sw = sweep::parse_sweep(std::string(data), work_dir() / "sweep.yaml");
     (void)sweep::results_header(sw);
-    // Not .dump()ed yet: invalid UTF-8 in a sweep file makes sweep.json's dump throw
-    // nlohmann type_error 316 (docs/reliability.md "Open"); add .dump() with the fix.
-    (void)sweep::sweep_json(sw, sweep::Shard{});
+    (void)sweep::sweep_json(sw, sweep::Shard{}).dump();  // as tres sweep writes sweep.json
     if (sw.runs > 0) (void)sweep::run_values(sw, sw.runs - 1);
   } catch (const InputError&) {
   }
 }
 
 inline void history(std::string_view data) {
-  if (skipped(Target::history, data)) return;
   const std::filesystem::path run = work_dir() / "run";
   std::filesystem::create_directories(run);
   static constexpr const char* kParts[] = {"history.csv", "summary.json", "scenario.resolved.yaml", "history.units.json"};

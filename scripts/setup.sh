@@ -11,9 +11,11 @@ packages=(
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core libassimp-dev
   ffmpeg
 )
-# Extra packages for the test suite only: a headless browser for the HTML checks, and a
-# single-machine Slurm that tests/sweep starts with its own configuration.
-optional=(chromium slurmctld slurmd slurm-client munge)
+# Extra packages for the test suite only: a headless browser for the HTML checks, a
+# single-machine Slurm that tests/sweep starts with its own configuration, and clang with its
+# sanitizer and libFuzzer runtimes for the sanitize and fuzz stages (scripts/check-build.sh;
+# without them those stages are skipped, loudly, and fail where CI=true).
+optional=(chromium slurmctld slurmd slurm-client munge clang libclang-rt-14-dev)
 if [[ "${1:-}" == "--test" ]]; then
   packages+=("${optional[@]}")
 fi

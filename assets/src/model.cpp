@@ -26,12 +26,13 @@ const Eigen::Affine3d& gltf_to_model() {
 }
 
 Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
-  Eigen::Matrix4d out;
+  // assimp's float matrix, widened explicitly (clang's -Wdouble-promotion).
+  Eigen::Matrix4f out;
   out << m.a1, m.a2, m.a3, m.a4,  //
       m.b1, m.b2, m.b3, m.b4,     //
       m.c1, m.c2, m.c3, m.c4,     //
       m.d1, m.d2, m.d3, m.d4;
-  return Eigen::Affine3d(out);
+  return Eigen::Affine3d(out.cast<double>());
 }
 
 Eigen::Vector3f material_color(const aiMaterial* material) {
@@ -73,8 +74,8 @@ struct Walker {
         for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
           const aiVector3D& p = mesh.mVertices[v];
           const aiVector3D& n = mesh.mNormals[v];
-          part.positions_ft.push_back(node_to_model * Eigen::Vector3d(p.x, p.y, p.z));
-          part.normals.push_back((normal_matrix * Eigen::Vector3d(n.x, n.y, n.z)).normalized());
+          part.positions_ft.push_back(node_to_model * Eigen::Vector3f(p.x, p.y, p.z).cast<double>());
+          part.normals.push_back((normal_matrix * Eigen::Vector3f(n.x, n.y, n.z).cast<double>()).normalized());
         }
         for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
           const aiFace& face = mesh.mFaces[f];

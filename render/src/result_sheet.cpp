@@ -55,9 +55,8 @@ Eigen::Vector2d exit_point(const Eigen::Vector2d& a, const Eigen::Vector2d& b, c
 
 class SheetPainter {
  public:
-  SheetPainter(TextEngine& text, const RunData& run, const assets::Model* aircraft, const SheetOptions& options,
-               std::vector<std::string>& warnings)
-      : text_(text), run_(run), aircraft_(aircraft), options_(options), warnings_(warnings),
+  SheetPainter(TextEngine& text, const RunData& run, const assets::Model* aircraft, const SheetOptions& options)
+      : text_(text), run_(run), aircraft_(aircraft), options_(options),
         style_(PlotStyle::for_dpi(options.dpi)), k_(options.dpi / 200.0),
         width_(static_cast<int>(std::lround(8.5 * options.dpi))), height_(static_cast<int>(std::lround(11.0 * options.dpi))),
         track_(run.history, BodySizes::from(run.scenario)), sizes_(BodySizes::from(run.scenario)) {}
@@ -488,7 +487,6 @@ class SheetPainter {
   const RunData& run_;
   const assets::Model* aircraft_;
   const SheetOptions& options_;
-  std::vector<std::string>& warnings_;
   PlotStyle style_;
   double k_;
   int width_, height_;
@@ -509,7 +507,7 @@ Figure FigureMaker::result_sheet(const RunData& run, const assets::Model* aircra
   Figure fig;
   fig.warnings = run.warnings;
   if (aircraft == nullptr) fig.warnings.push_back("no aircraft model: the views have no silhouettes");
-  SheetPainter painter(*text_, run, aircraft, options, fig.warnings);
+  SheetPainter painter(*text_, run, aircraft, options);
   painter.paint();
   fig.image = renderer_->render(painter.list(), text_->atlas(),
                                 {.width_px = painter.width(), .height_px = painter.height(), .samples = options.samples});

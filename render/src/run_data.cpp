@@ -40,12 +40,35 @@ std::vector<std::string_view> split_commas(std::string_view line) {
   return out;
 }
 
-std::string scalar_text(const YAML::Node& node) {
+// A value of scenario.resolved.yaml as one line of text, within the bounds of the scenario
+// reader's meta (sim/src/scenario.cpp): in a hand-edited file a YAML alias can refer to itself
+// ('a: &a [*a]' recursed until the stack overflowed) or expand into billions of values or
+// gigabytes of text. tres writes meta within the same bounds.
+constexpr long kTextMaxValues = 100000;
+constexpr int kTextMaxDepth = 64;
+constexpr std::size_t kTextMaxBytes = std::size_t{1} << 20;
+
+struct TextBudget {
+  std::string file;  ///< for messages
+  long values = kTextMaxValues;
+  std::size_t bytes = kTextMaxBytes;  ///< of strings
+};
+
+std::string scalar_text(const YAML::Node& node, TextBudget& budget, const std::string& field, int depth = 0) {
   if (!node) return "";
-  if (node.IsScalar()) return node.as<std::string>();
+  const auto fail = [&](const std::string& what) {
+    throw InputError(location(budget.file, node.Mark().line >= 0 ? node.Mark().line + 1 : 0), field, what);
+  };
+  if (--budget.values < 0) fail(fmt::format("more than {} values (YAML aliases expanding?)", kTextMaxValues));
+  if (depth > kTextMaxDepth) fail(fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", kTextMaxDepth));
+  if (node.IsScalar()) {
+    if (node.Scalar().size() > budget.bytes) fail("more than 1 MiB of text (YAML aliases expanding?)");
+    budget.bytes -= node.Scalar().size();
+    return node.Scalar();
+  }
   if (node.IsSequence()) {
     std::string out = "[";
-    for (std::size_t i = 0; i < node.size(); ++i) out += (i ? ", " : "") + scalar_text(node[i]);
+    for (std::size_t i = 0; i < node.size(); ++i) out += (i ? ", " : "") + scalar_text(node[i], budget, field, depth + 1);
     return out + "]";
   }
   return "{...}";
@@ -96,10 +119,14 @@ Scenario read_scenario(const fs::path& file) {
     throw InputError(location(file.string(), e.mark.line + 1), "", std::string("not valid YAML: ") + e.msg);
   }
   sc.present = true;
+  TextBudget budget{file.string()};
   try {
     if (root["title"]) sc.title = root["title"].as<std::string>();
     if (const auto meta = root["meta"]; meta && meta.IsMap()) {
-      for (const auto& kv : meta) sc.meta[kv.first.as<std::string>()] = scalar_text(kv.second);
+      for (const auto& kv : meta) {
+        const std::string key = kv.first.as<std::string>();
+        sc.meta[key] = scalar_text(kv.second, budget, "meta." + key);
+      }
     }
     if (const auto wind = root["aircraft"]["wind"]["value"]; wind && wind.IsSequence() && wind.size() == 3) {
       for (std::size_t i = 0; i < 3; ++i) sc.wind_ft_s[i] = wind[i].as<double>();
@@ -117,8 +144,9 @@ Scenario read_scenario(const fs::path& file) {
           if (ec == std::errc() && end == t.data() + t.size()) sc.parameters[name] = x;
         }
         if (p["changed"] && p["changed"].as<bool>()) {
-          sc.changed.push_back({name, scalar_text(value), p["unit"] ? p["unit"].as<std::string>() : "",
-                                scalar_text(p["default"]), p["meaning"] ? p["meaning"].as<std::string>() : ""});
+          sc.changed.push_back({name, scalar_text(value, budget, "parameters." + name), p["unit"] ? p["unit"].as<std::string>() : "",
+                                scalar_text(p["default"], budget, "parameters." + name + ".default"),
+                                p["meaning"] ? p["meaning"].as<std::string>() : ""});
         }
       }
     }

@@ -28,7 +28,8 @@ std::uint8_t encode(double linear) {
   return static_cast<std::uint8_t>(std::lround(255.0 * c));
 }
 
-Color to_color(const Eigen::Vector3f& linear, double alpha = 1.0) {
+Color to_color(const Eigen::Vector3f& linear_f, double alpha = 1.0) {
+  const Eigen::Vector3d linear = linear_f.cast<double>();
   return {encode(linear.x()), encode(linear.y()), encode(linear.z()),
           static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(alpha, 0.0, 1.0)))};
 }
@@ -178,7 +179,7 @@ image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& optio
       const Eigen::Vector3d to_eye = perspective ? Eigen::Vector3d(-(a + b + c) / 3.0) : Eigen::Vector3d::UnitZ();
       if (n.dot(to_eye) < 0.0) n = -n;
       const double shade = o.emissive ? 1.0 : kAmbient + kDiffuse * std::max(0.0, n.dot(light_C));
-      const Color col = to_color(Eigen::Vector3f(o.color * static_cast<float>(shade)), o.alpha);
+      const Color col = to_color(Eigen::Vector3f(o.color * static_cast<float>(shade)), static_cast<double>(o.alpha));
       for (const auto& p : {a, b, c}) out.push_back(vertex(P * p.homogeneous(), col));
     }
   }

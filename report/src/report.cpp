@@ -520,7 +520,7 @@ ReportSummary make_report(const ReportOptions& options) {
   page.appendix = options.sweeps;
   for (const auto& s : sweeps) {
     detail::SweepPage sp{s.name, s.file, s.sweep->info(), {}, false, false};
-    sp.finding = detail::sweep_finding(detail::read_sweep_table(out / sp.dir()), sp.info);
+    sp.finding = detail::sweep_finding(read_sweep_results(out / sp.dir()), sp.info);
     sp.figure = drawer && fs::exists(out / sp.figure_file());
     sp.thumb = drawer && fs::exists(out / "thumbs" / sp.figure_file());
     page.sweeps.push_back(std::move(sp));

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tres/common/sweep_results.hpp"
 #include "tres/report/report.hpp"
 
 namespace tres::report::detail {
@@ -28,24 +29,6 @@ struct FigurePage {
   bool thumb = false;       ///< thumbs/fig-NN.png is there
 };
 
-/// A finished sweep folder as the appendix reads it (DIR/sweep.json and DIR/results.csv,
-/// docs/sweeps.md), values in the variables' display units.
-struct SweepTable {
-  struct Variable {
-    std::string name, unit;  ///< "WA1", "deg/s"
-  };
-  struct Row {
-    std::vector<double> values;  ///< one per variable
-    bool extracted = false, clear = false, success = false;
-    std::optional<double> clearance_ft;
-    double peak_gees = 0.0, dri = 0.0;
-  };
-  std::vector<Variable> variables;
-  std::vector<Row> rows;       ///< in run order
-};
-/// Throws tres::InputError naming the file (and line) when a file is missing or malformed.
-[[nodiscard]] SweepTable read_sweep_table(const std::filesystem::path& dir);
-
 /// What a sweep shows, measured from its rows and set against the report's claims (success
 /// while roll and pitch rates stay below about 100 deg/s; about 15 deg of launcher tilt
 /// suffices up to 340 kt), or P(success) with its 95 % interval for a sampled sweep.
@@ -54,10 +37,8 @@ struct SweepFinding {
   std::string text;                  ///< plain UTF-8 sentences (escape for HTML)
   nlohmann::ordered_json numbers;    ///< the measured numbers the text states, for report.json
 };
-[[nodiscard]] SweepFinding sweep_finding(const SweepTable& table, const SweepInfo& info);
-
-/// 95 % Wilson score interval of k successes in n runs (z = 1.959963984540054).
-[[nodiscard]] std::pair<double, double> wilson_interval(std::int64_t k, std::int64_t n);
+/// From the folder's results (tres::read_sweep_results).
+[[nodiscard]] SweepFinding sweep_finding(const SweepData& table, const SweepInfo& info);
 
 /// "fig-sweep-<name>.png": the figure of the appendix's sweep <name> (and its thumbnail's name).
 [[nodiscard]] inline std::string sweep_figure_file(const std::string& name) { return "fig-sweep-" + name + ".png"; }

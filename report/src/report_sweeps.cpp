@@ -4,12 +4,10 @@
 // AppendixSweep) and the drawer's (report_figures.cpp).
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -22,7 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using detail::SweepFinding;
-using detail::SweepTable;
 
 std::string trim(std::string_view s) {
   const auto a = s.find_first_not_of(" \t\r");
@@ -40,32 +37,6 @@ bool plain_sweep_name(const std::string& name) {
   });
   const std::string ext = fs::path(name).extension().string();
   return chars && (ext == ".yaml" || ext == ".yml") && !fs::path(name).stem().empty();
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(p.string(), "", fs::exists(p) ? "cannot be read" : "file not found");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::vector<std::string> split_commas(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const auto comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
-
-std::optional<double> parse_number(const std::string& s) {
-  double v = 0.0;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
 }
 
 // ---- Text of values -------------------------------------------------------------------
@@ -137,12 +108,12 @@ constexpr double kClaimTilt_deg = 15.0;     // "about 15° of launcher tilt suff
 constexpr double kClaimAirspeed_kt = 340.0;
 constexpr double kDriLimit = 18.0;
 
-bool is_rate(const SweepTable::Variable& v) { return v.name == "WA1" || v.name == "WA2" || v.name == "WA3"; }
+bool is_rate(const SweepVariable& v) { return v.name == "WA1" || v.name == "WA2" || v.name == "WA3"; }
 const char* rate_name(const std::string& name) {
   return name == "WA1" ? "roll rate" : name == "WA2" ? "pitch rate" : "yaw rate";
 }
 /// THARV in degrees: the launcher's tilt ahead of vertical is 90° - THARV.
-bool is_tilt(const SweepTable::Variable& v) { return v.name == "THARV" && v.unit == "deg"; }
+bool is_tilt(const SweepVariable& v) { return v.name == "THARV" && v.unit == "deg"; }
 double tilt_of(double THARV_deg) { return 90.0 - THARV_deg; }
 
 /// The rows grouped by the values of `panel_vars`, in the order the groups first appear.
@@ -150,7 +121,7 @@ struct Panel {
   std::vector<double> key;
   std::vector<std::size_t> rows;
 };
-std::vector<Panel> panels_of(const SweepTable& t, const std::vector<std::size_t>& panel_vars) {
+std::vector<Panel> panels_of(const SweepData& t, const std::vector<std::size_t>& panel_vars) {
   std::vector<Panel> out;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     std::vector<double> key;
@@ -163,7 +134,7 @@ std::vector<Panel> panels_of(const SweepTable& t, const std::vector<std::size_t>
 }
 
 /// "At 13° of launcher tilt (THARV 77°)", "At CROPE = 0.5".
-std::string panel_text(const SweepTable& t, const std::vector<std::size_t>& panel_vars, const std::vector<double>& key) {
+std::string panel_text(const SweepData& t, const std::vector<std::size_t>& panel_vars, const std::vector<double>& key) {
   std::string out;
   for (std::size_t i = 0; i < panel_vars.size(); ++i) {
     const auto& v = t.variables[panel_vars[i]];
@@ -173,7 +144,7 @@ std::string panel_text(const SweepTable& t, const std::vector<std::size_t>& pane
   }
   return out;
 }
-Json panel_json(const SweepTable& t, const std::vector<std::size_t>& panel_vars, const std::vector<double>& key) {
+Json panel_json(const SweepData& t, const std::vector<std::size_t>& panel_vars, const std::vector<double>& key) {
   Json j = Json::object();
   for (std::size_t i = 0; i < panel_vars.size(); ++i) j[t.variables[panel_vars[i]].name] = key[i];
   return j;
@@ -192,7 +163,7 @@ struct Speeds {
   /// " at every airspeed from 80 to 340 kt", or "" without an airspeed variable.
   [[nodiscard]] std::string every() const { return var ? fmt::format(" at every airspeed from {}", span_of(lo, hi, unit)) : ""; }
 };
-Speeds speeds_of(const SweepTable& t) {
+Speeds speeds_of(const SweepData& t) {
   Speeds s;
   for (std::size_t i = 0; i < t.variables.size(); ++i) {
     if (t.variables[i].name != "airspeed") continue;
@@ -209,7 +180,7 @@ Speeds speeds_of(const SweepTable& t) {
 }
 
 /// The airspeeds of `rows`, sorted, as text: " (100 and 120 kt)"; "" without an airspeed variable.
-std::string speeds_in(const SweepTable& t, const Speeds& s, const std::vector<std::size_t>& rows) {
+std::string speeds_in(const SweepData& t, const Speeds& s, const std::vector<std::size_t>& rows) {
   if (!s.var) return "";
   std::vector<double> v;
   for (const auto r : rows) v.push_back(t.rows[r].values[*s.var]);
@@ -218,7 +189,7 @@ std::string speeds_in(const SweepTable& t, const Speeds& s, const std::vector<st
 
 /// How `rows` (failures) failed: "extracted but not clear" or "not extracted" for one; "all
 /// extracted, not clear", "none extracted" or "K not extracted, the rest not clear" for more.
-std::string failure_kind(const SweepTable& t, const std::vector<std::size_t>& rows) {
+std::string failure_kind(const SweepData& t, const std::vector<std::size_t>& rows) {
   std::size_t not_extracted = 0;
   for (const auto r : rows) not_extracted += t.rows[r].extracted ? 0 : 1;
   if (rows.size() == 1) return not_extracted == 0 ? "extracted but not clear" : "not extracted";
@@ -233,7 +204,7 @@ const char* fail_verb(std::size_t n) { return n == 1 ? "fails" : "fail"; }
 
 /// A grid over an angular rate (WA1..WA3): per panel, the rate up to which every run succeeds
 /// and the first failures; then the lowest failing rate against the report's 100°/s.
-SweepFinding rate_finding(const SweepTable& t, std::size_t rate, SweepFinding f) {
+SweepFinding rate_finding(const SweepData& t, std::size_t rate, SweepFinding f) {
   const Speeds speeds = speeds_of(t);
   const auto& rv = t.variables[rate];
   std::vector<std::size_t> panel_vars;
@@ -344,7 +315,7 @@ SweepFinding rate_finding(const SweepTable& t, std::size_t rate, SweepFinding f)
 
 /// A grid over the launcher's tilt (THARV in degrees) without a rate: the tilts at which every
 /// airspeed succeeds, and the tilts nearest the report's 15° against its 340 kt.
-SweepFinding tilt_finding(const SweepTable& t, std::size_t tharv, SweepFinding f) {
+SweepFinding tilt_finding(const SweepData& t, std::size_t tharv, SweepFinding f) {
   const Speeds speeds = speeds_of(t);
   std::vector<double> tilts;
   std::set<double> failing;
@@ -415,7 +386,7 @@ SweepFinding tilt_finding(const SweepTable& t, std::size_t tharv, SweepFinding f
 
 /// A Monte Carlo or Latin hypercube sample: P(success) with its Wilson interval, and the
 /// spread of peak g and DRI.
-SweepFinding sampled_finding(const SweepTable& t, const SweepInfo& info, SweepFinding f) {
+SweepFinding sampled_finding(const SweepData& t, const SweepInfo& info, SweepFinding f) {
   const std::int64_t n = f.runs, k = f.successes;
   std::int64_t extracted = 0, clear = 0, dri_above = 0;
   double g_lo = HUGE_VAL, g_hi = -HUGE_VAL, d_lo = HUGE_VAL, d_hi = -HUGE_VAL;
@@ -428,7 +399,7 @@ SweepFinding sampled_finding(const SweepTable& t, const SweepInfo& info, SweepFi
     d_lo = std::min(d_lo, r.dri);
     d_hi = std::max(d_hi, r.dri);
   }
-  const auto [lo, hi] = detail::wilson_interval(k, n);
+  const auto [lo, hi] = wilson_interval(k, n);
   std::string varied;
   for (std::size_t i = 0; i < t.variables.size(); ++i) {
     varied += (i == 0 ? "" : i + 1 == t.variables.size() ? " and " : ", ") + t.variables[i].name;
@@ -456,7 +427,7 @@ SweepFinding sampled_finding(const SweepTable& t, const SweepInfo& info, SweepFi
 }
 
 /// Any other grid: the count, and the span of each variable over the failures.
-SweepFinding counts_finding(const SweepTable& t, SweepFinding f) {
+SweepFinding counts_finding(const SweepData& t, SweepFinding f) {
   f.text = fmt::format("{} of {} runs succeed", f.successes, f.runs);
   if (f.successes < f.runs) {
     std::string spans;
@@ -510,71 +481,7 @@ std::vector<fs::path> load_appendix_list(const fs::path& dir) {
 
 namespace detail {
 
-std::pair<double, double> wilson_interval(std::int64_t k, std::int64_t n) {
-  if (n <= 0) return {0.0, 1.0};
-  const double z = 1.959963984540054;
-  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn;
-  const double denom = 1.0 + z * z / nn;
-  const double centre = (p + z * z / (2.0 * nn)) / denom;
-  const double half = z * std::sqrt(p * (1.0 - p) / nn + z * z / (4.0 * nn * nn)) / denom;
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
-SweepTable read_sweep_table(const fs::path& dir) {
-  SweepTable t;
-  const fs::path jf = dir / "sweep.json";
-  std::vector<std::string> columns;
-  try {
-    const auto j = nlohmann::json::parse(read_text(jf));
-    for (const auto& v : j.at("variables")) {
-      t.variables.push_back({v.at("name").get<std::string>(), v.value("unit", "")});
-      columns.push_back(v.value("column", t.variables.back().name));
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(jf.string(), "", fmt::format("not a sweep folder's sweep.json: {}", e.what()));
-  }
-  const fs::path cf = dir / "results.csv";
-  std::istringstream in(read_text(cf));
-  std::string line;
-  if (!std::getline(in, line)) throw InputError(location(cf.string(), 1), "", "empty; expected the header");
-  const auto head = split_commas(line);
-  auto col = [&](const std::string& name) {
-    const auto it = std::find(head.begin(), head.end(), name);
-    if (it == head.end()) throw InputError(location(cf.string(), 1), name, "column missing");
-    return static_cast<std::size_t>(it - head.begin());
-  };
-  std::vector<std::size_t> c_vars;
-  for (const auto& c : columns) c_vars.push_back(col(c));
-  const std::size_t c_ext = col("extracted"), c_clear = col("clear"), c_ok = col("success"), c_cl = col("clearance_ft"),
-                    c_g = col("peak_gees"), c_dri = col("dri");
-  for (int n = 2; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    const std::string where = location(cf.string(), n);
-    const auto f = split_commas(line);
-    if (f.size() != head.size()) throw InputError(where, "", fmt::format("{} fields; the header has {}", f.size(), head.size()));
-    auto number = [&](std::size_t c) {
-      const auto v = parse_number(f[c]);
-      if (!v) throw InputError(where, head[c], fmt::format("'{}' is not a number", f[c]));
-      return *v;
-    };
-    auto boolean = [&](std::size_t c) {
-      if (f[c] != "true" && f[c] != "false") throw InputError(where, head[c], fmt::format("'{}': expected true or false", f[c]));
-      return f[c] == "true";
-    };
-    SweepTable::Row r;
-    for (const auto c : c_vars) r.values.push_back(number(c));
-    r.extracted = boolean(c_ext);
-    r.clear = boolean(c_clear);
-    r.success = boolean(c_ok);
-    if (!f[c_cl].empty()) r.clearance_ft = number(c_cl);
-    r.peak_gees = number(c_g);
-    r.dri = number(c_dri);
-    t.rows.push_back(std::move(r));
-  }
-  return t;
-}
-
-SweepFinding sweep_finding(const SweepTable& t, const SweepInfo& info) {
+SweepFinding sweep_finding(const SweepData& t, const SweepInfo& info) {
   SweepFinding f;
   f.runs = static_cast<std::int64_t>(t.rows.size());
   for (const auto& r : t.rows) f.successes += r.success ? 1 : 0;

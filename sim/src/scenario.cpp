@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -10,6 +9,7 @@
 
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
+#include "tres/common/input_file.hpp"
 #include "tres/common/numfmt.hpp"
 #include "tres/sim/constants.hpp"
 
@@ -24,6 +24,11 @@ constexpr double kMinOutputDt_s = 1e-4;
 constexpr double kMaxOutputDt_s = 1.0;
 constexpr double kMaxRate_deg_s = 10000.0;
 constexpr double kMaxDVA_ft_s2 = 100.0 * kG0_ft_s2;
+// History rows: a run records one row every dt up to TMAX (and one per event), 59 doubles
+// (472 bytes) each in memory and about 570 bytes each in history.csv (condition 1). TMAX / dt
+// of 1,000,000 is 0.5 GB in memory and 0.6 GB on disk; it still admits the finest dt (1e-4 s)
+// for runs of up to 100 s, and every dt of 0.6 ms or more up to TMAX's 600 s.
+constexpr double kMaxOutputIntervals = 1'000'000;
 
 constexpr std::string_view kTopKeys[] = {"title", "meta", "aircraft", "parameters", "output"};
 constexpr std::string_view kAircraftKeys[] = {"PA2", "airspeed", "flight_path_angle", "DPA", "THAV", "THAB", "THAR",
@@ -48,6 +53,13 @@ struct Ctx {
 };
 
 std::string_view key_of(const YAML::Node& k) { return k.Scalar(); }
+
+// A scalar that goes into JSON (summary.json, the report), where it must be UTF-8: the file was,
+// but yaml-cpp's escapes may not be (kNotUtf8AfterYaml).
+const std::string& utf8_scalar(const Ctx& c, const YAML::Node& n, const std::string& field) {
+  if (!is_utf8(n.Scalar())) c.fail(n, field, std::string(kNotUtf8AfterYaml));
+  return n.Scalar();
+}
 
 void check_keys(const Ctx& c, const YAML::Node& map, std::span<const std::string_view> allowed, const std::string& prefix) {
   for (const auto& kv : map) {
@@ -87,16 +99,32 @@ Vec3 read_vec3(const Ctx& c, const YAML::Node& n, const std::string& field, cons
 }
 
 // meta is free-form, so it is copied as it is, but within bounds: YAML aliases can make a
-// short file expand into billions of values ("billion laughs") or refer to themselves.
+// short file expand into billions of values ("billion laughs") or gigabytes of text (one long
+// string aliased many times), or refer to themselves. meta labels a run (condition, notes) and
+// is copied into every summary.json: 1 MiB of text is a thousand times a generous one.
 constexpr long kMetaMaxValues = 100000;
 constexpr int kMetaMaxDepth = 64;
+constexpr std::size_t kMetaMaxBytes = std::size_t{1} << 20;
 
-nlohmann::json to_json(const Ctx& c, const YAML::Node& n, long& budget, int depth) {
-  if (--budget < 0) c.fail(n, "meta", fmt::format("more than {} values (YAML aliases expanding?); expected a small mapping", kMetaMaxValues));
+struct MetaBudget {
+  long values = kMetaMaxValues;
+  std::size_t bytes = kMetaMaxBytes;  ///< of keys and strings
+};
+
+void spend_text(const Ctx& c, const YAML::Node& n, MetaBudget& budget, std::size_t bytes) {
+  if (bytes > budget.bytes) c.fail(n, "meta", "more than 1 MiB of text (YAML aliases expanding?); expected a small mapping");
+  budget.bytes -= bytes;
+}
+
+nlohmann::json to_json(const Ctx& c, const YAML::Node& n, MetaBudget& budget, int depth) {
+  if (--budget.values < 0) c.fail(n, "meta", fmt::format("more than {} values (YAML aliases expanding?); expected a small mapping", kMetaMaxValues));
   if (depth > kMetaMaxDepth) c.fail(n, "meta", fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", kMetaMaxDepth));
   if (n.IsMap()) {
     nlohmann::json j = nlohmann::json::object();
-    for (const auto& kv : n) j[kv.first.Scalar()] = to_json(c, kv.second, budget, depth + 1);
+    for (const auto& kv : n) {
+      spend_text(c, kv.first, budget, kv.first.Scalar().size());
+      j[utf8_scalar(c, kv.first, "meta")] = to_json(c, kv.second, budget, depth + 1);
+    }
     return j;
   }
   if (n.IsSequence()) {
@@ -105,7 +133,8 @@ nlohmann::json to_json(const Ctx& c, const YAML::Node& n, long& budget, int dept
     return j;
   }
   if (!n.IsScalar() || n.IsNull()) return nullptr;
-  const std::string& s = n.Scalar();
+  const std::string& s = utf8_scalar(c, n, "meta");
+  spend_text(c, n, budget, s.size());
   if (n.Tag() != "!") {  // an unquoted scalar: YAML's plain types
     if (s == "true" || s == "True") return true;
     if (s == "false" || s == "False") return false;
@@ -127,6 +156,19 @@ const FieldUnit& column_unit(std::string_view col) {
   if (col == "T") return kTime;
   if (col.starts_with("DVA")) return kAccel;
   return kRate;
+}
+
+// What is wrong with a table column's value (internal units), or "" when it is in range: one text
+// for a table cell and for a column set as a constant (--set WA1=..., a sweep variable).
+std::string table_value_problem(std::string_view column, double v) {
+  if (!std::isfinite(v)) return "not a finite number";
+  if (column.starts_with("DVA") && std::abs(v) > kMaxDVA_ft_s2)
+    return fmt::format("{} ft/s^2 is out of range; expected at most {} ft/s^2 (100 g) in magnitude", shortest(v), shortest(kMaxDVA_ft_s2));
+  // 10 digits: the rate was read in deg/s and is held in rad/s, so 1e6 deg/s comes back as
+  // 999999.9999999999.
+  if (column.starts_with("WA") && std::abs(v) * kRadToDeg > kMaxRate_deg_s)
+    return fmt::format("{:.10g} deg/s is out of range; expected at most {} deg/s in magnitude", v * kRadToDeg, kMaxRate_deg_s);
+  return {};
 }
 
 // Fills the table rows from a list of cell texts per row, checking everything.
@@ -165,18 +207,11 @@ void build_table(AircraftInput& ac, const std::vector<std::vector<Cell>>& rows, 
       const auto v = parse_quantity(cells[i].text, column_unit(cols[i]), err);
       if (!v) throw InputError(cells[i].where, fmt::format("{} {}", field, cols[i]), err);
       const std::string& c = cols[i];
+      if (const std::string problem = table_value_problem(c, *v); !problem.empty())
+        throw InputError(cells[i].where, fmt::format("{} {}", field, c), problem);
       if (c == "T") row.t_s = *v;
-      else if (c.starts_with("DVA")) {
-        if (std::abs(*v) > kMaxDVA_ft_s2)
-          throw InputError(cells[i].where, fmt::format("{} {}", field, c),
-                           fmt::format("{} ft/s^2 is out of range; expected at most {} ft/s^2 (100 g) in magnitude", shortest(*v), shortest(kMaxDVA_ft_s2)));
-        row.DVA_A(c.back() - '1') = *v;
-      } else {
-        if (std::abs(*v) * kRadToDeg > kMaxRate_deg_s)
-          throw InputError(cells[i].where, fmt::format("{} {}", field, c),
-                           fmt::format("{} deg/s is out of range; expected at most {} deg/s in magnitude", shortest(*v * kRadToDeg), kMaxRate_deg_s));
-        row.w_EA_A(c.back() - '1') = *v;
-      }
+      else if (c.starts_with("DVA")) row.DVA_A(c.back() - '1') = *v;
+      else row.w_EA_A(c.back() - '1') = *v;
     }
     if (r == 0 && row.t_s != 0.0)
       throw InputError(cells.front().where, field + " T", fmt::format("the first row is at T = {} s; expected T = 0", shortest(row.t_s)));
@@ -189,8 +224,8 @@ void build_table(AircraftInput& ac, const std::vector<std::vector<Cell>>& rows, 
 }
 
 std::vector<std::vector<Cell>> read_csv_table(const fs::path& file, const std::string& label, std::vector<std::string>& columns) {
-  std::ifstream in(file);
-  if (!in) throw InputError(label, "table_csv", "cannot read the file");
+  // At most 16 MiB, and only a regular file: /dev/zero (no newline, ever) used to be read forever.
+  std::istringstream in(read_input_file(file, "table_csv", FileKinds::regular_only));
   std::vector<std::vector<Cell>> rows;
   std::string line;
   int line_no = 0;
@@ -263,9 +298,13 @@ void parse_aircraft(const Ctx& c, const YAML::Node& a, AircraftInput& ac, const 
   if (a["table_csv"]) {
     const auto& n = a["table_csv"];
     if (!n.IsScalar()) c.fail(n, "aircraft.table_csv", "expected a file name");
-    ac.table_csv = n.Scalar();
+    ac.table_csv = utf8_scalar(c, n, "aircraft.table_csv");
     const fs::path file = base_dir / ac.table_csv;
-    if (!fs::exists(file)) c.fail(n, "aircraft.table_csv", fmt::format("file '{}' not found (relative to the scenario)", file.string()));
+    // A device or a pipe here is a mistake (table_csv: /dev/zero used to be read forever).
+    if (const std::string problem = input_file_problem(file, FileKinds::regular_only); problem == "not found")
+      c.fail(n, "aircraft.table_csv", fmt::format("file '{}' not found (relative to the scenario)", file.string()));
+    else if (!problem.empty())
+      c.fail(n, "aircraft.table_csv", fmt::format("'{}' {}; expected a CSV file", file.string(), problem));
     ac.columns.clear();
     const auto rows = read_csv_table(file, file.string(), ac.columns);
     build_table(ac, rows, location(file.string(), 1));
@@ -346,6 +385,16 @@ void check_scenario(const Scenario& s, const std::string& where) {
   }
 }
 
+// TMAX / dt bounds the history's rows (kMaxOutputIntervals); `field` is the one to blame.
+void check_history_rows(const Scenario& s, const std::string& where, const std::string& field) {
+  const double intervals = s.params.TMAX / s.output_dt_s;
+  if (intervals > kMaxOutputIntervals * (1.0 + 1e-12))
+    throw InputError(where, field,
+                     fmt::format("TMAX / dt = {:g} s / {:g} s asks for {:.0f} history rows; expected at most {:.0f} "
+                                 "(a larger dt or a smaller TMAX; README \"Limits\")",
+                                 s.params.TMAX, s.output_dt_s, std::floor(intervals) + 1, kMaxOutputIntervals));
+}
+
 }  // namespace
 
 std::string nearest_name(std::string_view word, std::span<const std::string_view> candidates) {
@@ -398,8 +447,7 @@ AircraftMotion Scenario::motion() const {
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const fs::path& base_dir) {
   const Ctx c{file};
-  if (text.size() > (16u << 20)) throw InputError(location(file, 1), "", fmt::format("the file is {} bytes; expected at most 16 MiB (README \"Limits\")", text.size()));
-  try { (void)nlohmann::json(text).dump(); } catch (const nlohmann::json::exception&) { throw InputError(location(file, 1), "", "the file is not valid UTF-8 text; expected a YAML file in UTF-8"); }
+  check_input_text(text, file, "a YAML file");  // 16 MiB; UTF-8, as meta and title go into JSON
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -413,10 +461,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
 
   Scenario s;
   s.source = file;
-  s.title = root["title"] && root["title"].IsScalar() ? root["title"].Scalar() : fs::path(file).stem().string();
+  s.title = root["title"] && root["title"].IsScalar() ? utf8_scalar(c, root["title"], "title") : fs::path(file).stem().string();
   if (root["meta"]) {
     if (!root["meta"].IsMap()) c.fail(root["meta"], "meta", "expected a mapping of free-form fields");
-    long budget = kMetaMaxValues;
+    MetaBudget budget;
     s.meta = to_json(c, root["meta"], budget, 0);
   }
   if (!root["aircraft"]) c.fail(root, "aircraft", "missing required field (the flight condition)");
@@ -440,15 +488,15 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
     }
   }
   check_scenario(s, c.at(root["parameters"] ? root["parameters"] : root));
+  if (root["output"] && root["output"]["dt"]) check_history_rows(s, c.at(root["output"]["dt"]), "output.dt");
+  else if (root["parameters"] && root["parameters"]["TMAX"]) check_history_rows(s, c.at(root["parameters"]["TMAX"]), "parameters.TMAX");
+  else check_history_rows(s, c.at(root), "output.dt");
   return s;
 }
 
 Scenario load_scenario(const fs::path& file, std::span<const std::string> sets) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", fs::exists(file) ? "cannot read the file" : "file not found");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  Scenario s = parse_scenario(ss.str(), file.string(), file.parent_path());
+  // Any kind of file (tres run <(generate) is a pipe), but at most 16 MiB of it.
+  Scenario s = parse_scenario(read_input_file(file, "", FileKinds::any), file.string(), file.parent_path());
   for (const auto& set : sets) apply_set_option(s, set);
   return s;
 }
@@ -493,18 +541,26 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     range(s.output_dt_s, kMinOutputDt_s, kMaxOutputDt_s, false, "s");
   } else if (std::find(std::begin(kTableColumns) + 1, std::end(kTableColumns), name) != std::end(kTableColumns)) {
     // A table column given as a constant replaces that column for the whole run.
-    set_table_column(s, name, read(column_unit(name)));
+    const double v = read(column_unit(name));
+    try {
+      set_table_column(s, name, v);
+    } catch (const InputError& e) {
+      throw InputError(where, e.field(), e.message());
+    }
   } else {
     parse_parameter(s.params, name, value, where, name);
   }
   check_scenario(s, where);
+  check_history_rows(s, where, name);
 }
 
 void set_table_column(Scenario& s, const std::string& column, double value) {
-  const bool rate = column.starts_with("WA");
-  const int i = column.back() - '1';
   if ((column != "WA1" && column != "WA2" && column != "WA3" && column != "DVA1" && column != "DVA2" && column != "DVA3"))
     throw InputError("", column, "not a table column; expected WA1..WA3 or DVA1..DVA3");
+  // The limits of a table cell (a constant column is a table column).
+  if (const std::string problem = table_value_problem(column, value); !problem.empty()) throw InputError("", column, problem);
+  const bool rate = column.starts_with("WA");
+  const int i = column.back() - '1';
   for (auto& row : s.aircraft.table) (rate ? row.w_EA_A : row.DVA_A)(i) = value;
   if (std::find(s.aircraft.columns.begin(), s.aircraft.columns.end(), column) == s.aircraft.columns.end())
     s.aircraft.columns.push_back(column);

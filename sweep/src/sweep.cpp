@@ -4,16 +4,15 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <numeric>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
+#include "tres/common/input_file.hpp"
 #include "tres/common/numfmt.hpp"
 #include "tres/common/version.hpp"
 #include "tres/sim/parameters.hpp"
@@ -49,6 +48,13 @@ void check_keys(const Ctx& c, const YAML::Node& map, std::span<const std::string
            hint.empty() ? fmt::format("unknown key; expected one of: {}", fmt::join(allowed, ", "))
                         : fmt::format("unknown key; did you mean '{}'?", hint));
   }
+}
+
+// A scalar that goes into sweep.json, where it must be UTF-8: the file was, but yaml-cpp's
+// escapes may not be (kNotUtf8AfterYaml). Found by fuzzing: 'a: x<NUL>_' became 0xA0.
+const std::string& utf8_scalar(const Ctx& c, const YAML::Node& n, const std::string& field) {
+  if (!is_utf8(n.Scalar())) c.fail(n, field, std::string(kNotUtf8AfterYaml));
+  return n.Scalar();
 }
 
 /// The unit a variable's values are read in (same tables as the scenario reader).
@@ -212,18 +218,44 @@ Variable read_sampled(const Ctx& c, const YAML::Node& key, const YAML::Node& n, 
   return v;
 }
 
-nlohmann::ordered_json to_json(const YAML::Node& n) {
+// plot: is copied into sweep.json as it is, within the bounds of the scenario's meta
+// (sim/src/scenario.cpp): YAML aliases can make a short file expand into billions of values or
+// gigabytes of text, or refer to themselves ('plot: &p {x: *p}' recursed until the stack
+// overflowed). plot holds a few hints (x, y, panels): 1 MiB of text is far more than enough.
+constexpr long kPlotMaxValues = 100000;
+constexpr int kPlotMaxDepth = 64;
+constexpr std::size_t kPlotMaxBytes = std::size_t{1} << 20;
+
+struct PlotBudget {
+  long values = kPlotMaxValues;
+  std::size_t bytes = kPlotMaxBytes;  ///< of keys and strings
+};
+
+void spend_text(const Ctx& c, const YAML::Node& n, PlotBudget& budget, std::size_t bytes) {
+  if (bytes > budget.bytes) c.fail(n, "plot", "more than 1 MiB of text (YAML aliases expanding?); expected a small mapping");
+  budget.bytes -= bytes;
+}
+
+nlohmann::ordered_json to_json(const Ctx& c, const YAML::Node& n, PlotBudget& budget, int depth) {
+  if (--budget.values < 0) c.fail(n, "plot", fmt::format("more than {} values (YAML aliases expanding?); expected a small mapping", kPlotMaxValues));
+  if (depth > kPlotMaxDepth) c.fail(n, "plot", fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", kPlotMaxDepth));
   if (n.IsMap()) {
     nlohmann::ordered_json j = nlohmann::ordered_json::object();
-    for (const auto& kv : n) j[kv.first.Scalar()] = to_json(kv.second);
+    for (const auto& kv : n) {
+      spend_text(c, kv.first, budget, kv.first.Scalar().size());
+      j[utf8_scalar(c, kv.first, "plot")] = to_json(c, kv.second, budget, depth + 1);
+    }
     return j;
   }
   if (n.IsSequence()) {
     nlohmann::ordered_json j = nlohmann::ordered_json::array();
-    for (const auto& e : n) j.push_back(to_json(e));
+    for (const auto& e : n) j.push_back(to_json(c, e, budget, depth + 1));
     return j;
   }
-  if (n.IsScalar()) return n.Scalar();
+  if (n.IsScalar()) {
+    spend_text(c, n, budget, n.Scalar().size());
+    return utf8_scalar(c, n, "plot");
+  }
   return nullptr;
 }
 
@@ -255,6 +287,7 @@ std::string Variable::header() const { return unit.empty() ? name : fmt::format(
 
 Sweep parse_sweep(const std::string& text, const fs::path& file) {
   const Ctx c{file.string()};
+  check_input_text(text, c.file, "a YAML file");  // 16 MiB; UTF-8, as the title and the text go into sweep.json
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -271,12 +304,12 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
   if (!root["base"] || !root["base"].IsScalar() || root["base"].Scalar().empty())
     c.fail(root["base"] ? root["base"] : root, "base", "missing; expected the base scenario file, relative to this file");
   sw.base_file = file.parent_path() / root["base"].Scalar();
-  try {
-    sw.base = sim::load_scenario(sw.base_file);
-  } catch (const InputError& e) {
-    if (!fs::exists(sw.base_file)) c.fail(root["base"], "base", fmt::format("'{}' not found", sw.base_file.string()));
-    throw;
-  }
+  // A device or a pipe here is a mistake (base: /dev/stdin used to wait for ever).
+  if (const std::string problem = input_file_problem(sw.base_file, FileKinds::regular_only); problem == "not found")
+    c.fail(root["base"], "base", fmt::format("'{}' not found", sw.base_file.string()));
+  else if (!problem.empty())
+    c.fail(root["base"], "base", fmt::format("'{}' {}; expected a scenario file", sw.base_file.string(), problem));
+  sw.base = sim::load_scenario(sw.base_file);
   if (const auto& set = root["set"]) {
     if (!set.IsMap()) c.fail(set, "set", "expected a mapping NAME: VALUE of fixed settings");
     for (const auto& kv : set) {
@@ -287,13 +320,14 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
       } catch (const InputError& e) {
         throw InputError(c.at(kv.first), "set." + e.field(), e.message());
       }
-      sw.fixed.emplace_back(name, kv.second.Scalar());
+      sw.fixed.emplace_back(name, utf8_scalar(c, kv.second, "set." + name));
     }
   }
-  if (root["title"] && root["title"].IsScalar()) sw.base.title = root["title"].Scalar();
+  if (root["title"] && root["title"].IsScalar()) sw.base.title = utf8_scalar(c, root["title"], "title");
   if (root["plot"]) {
     if (!root["plot"].IsMap()) c.fail(root["plot"], "plot", "expected a mapping (x, y, panels)");
-    sw.plot = to_json(root["plot"]);
+    PlotBudget budget;
+    sw.plot = to_json(c, root["plot"], budget, 0);
   }
 
   const int sections = (root["grid"] ? 1 : 0) + (root["latin_hypercube"] ? 1 : 0) + (root["monte_carlo"] ? 1 : 0);
@@ -358,11 +392,8 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
 }
 
 Sweep load_sweep(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", fs::exists(file) ? "cannot read the file" : "file not found");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_sweep(ss.str(), file);
+  // Any kind of file (a pipe is fine), but at most 16 MiB of it.
+  return parse_sweep(read_input_file(file, "", FileKinds::any), file);
 }
 
 std::vector<double> run_values(const Sweep& sw, std::int64_t index) {

@@ -35,24 +35,20 @@ std::string read(const fs::path& file) {
 }
 
 template <class F>
-void replay(const std::string& target, tres::fuzz::Target t, F&& entry) {
-  int fed = 0, n_skipped = 0;
+void replay(const std::string& target, F&& entry) {
+  int fed = 0;
   for (const auto& file : inputs(target)) {
     const std::string data = read(file);
-    if (tres::fuzz::skipped(t, data)) {
-      ++n_skipped;
-      std::printf("    skipped (known, see fuzz/targets.hpp): %s\n", file.filename().c_str());
-      continue;
-    }
     SCOPED_TRACE(file.string());
     EXPECT_NO_THROW(entry(data));
     ++fed;
   }
-  std::printf("    %s: %d inputs fed, %d skipped\n", target.c_str(), fed, n_skipped);
+  EXPECT_GT(fed, 0) << "no inputs under tests/fuzz_regressions/" << target;
+  std::printf("    %s: %d inputs fed\n", target.c_str(), fed);
 }
 
 }  // namespace
 
-TEST(FuzzRegressions, Scenario) { replay("scenario", tres::fuzz::Target::scenario, [](const std::string& d) { tres::fuzz::scenario(d); }); }
-TEST(FuzzRegressions, Sweep) { replay("sweep", tres::fuzz::Target::sweep, [](const std::string& d) { tres::fuzz::sweep(d); }); }
-TEST(FuzzRegressions, History) { replay("history", tres::fuzz::Target::history, [](const std::string& d) { tres::fuzz::history(d); }); }
+TEST(FuzzRegressions, Scenario) { replay("scenario", [](const std::string& d) { tres::fuzz::scenario(d); }); }
+TEST(FuzzRegressions, Sweep) { replay("sweep", [](const std::string& d) { tres::fuzz::sweep(d); }); }
+TEST(FuzzRegressions, History) { replay("history", [](const std::string& d) { tres::fuzz::history(d); }); }

@@ -4,12 +4,14 @@
 // Bounds are generous (a loaded 2-core CI machine, and ASan in scripts/sanitize.sh roughly
 // doubles memory and triples time): 60 s and 1 GiB per case, 3 GiB under ASan.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,6 +32,7 @@ constexpr long kMaxRssMiB = 3072;
 constexpr long kMaxRssMiB = 1024;
 #endif
 constexpr double kMaxSeconds = 60.0;
+const std::string kNotRegular = "is not a regular file (a device, a pipe or a socket)";
 
 const std::string kHead =
     "title: limits\n"
@@ -129,8 +132,85 @@ TEST(Limits, TmaxOfADayIsRefused) {
   EXPECT_THROW(tres::sim::apply_set_option(s, "TMAX=86400"), InputError);
 }
 
-TEST(Limits, CsvTableOfMillionsOfRowsIsRefusedWhileReading) {
+TEST(Limits, TmaxOverDtIsBoundedAsHistoryRows) {
+  // 600 s at 1e-4 s would be 6,000,001 rows of 59 doubles (2.8 GB, several GB of CSV).
+  const Outcome o = parse(kHead + kTable + "parameters:\n  TMAX: 600 s\noutput:\n  dt: 1e-4 s\n");
+  ASSERT_TRUE(o.refused);
+  EXPECT_EQ(o.field, "output.dt");
+  EXPECT_NE(o.text.find("limits.yaml:11: output.dt: TMAX / dt = 600 s / 0.0001 s asks for 6000001 history rows; expected at most 1000000"),
+            std::string::npos) << o.text;
+  // At the limit: 600 s at 0.6 ms is exactly 1,000,000 intervals; 100 s at the finest dt is 1,000,000.
+  EXPECT_FALSE(parse(kHead + kTable + "parameters:\n  TMAX: 600 s\noutput:\n  dt: 0.6 ms\n").refused);
+  EXPECT_FALSE(parse(kHead + kTable + "parameters:\n  TMAX: 100 s\noutput:\n  dt: 1e-4 s\n").refused);
+  EXPECT_TRUE(parse(kHead + kTable + "parameters:\n  TMAX: 100.1 s\noutput:\n  dt: 1e-4 s\n").refused);
+  // Through --set (and so sweep set: and variables), blaming the setting that crosses the limit.
+  tres::sim::Scenario fine = parse_scenario(kHead + kTable + "output:\n  dt: 1e-4 s\n", "limits.yaml", ".");
+  try {
+    tres::sim::apply_set_option(fine, "TMAX=600");
+    FAIL() << "TMAX=600 with dt = 1e-4 s accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "TMAX");
+    EXPECT_NE(std::string(e.what()).find("history rows"), std::string::npos) << e.what();
+  }
+  tres::sim::Scenario longer = parse_scenario(kHead + kTable + "parameters:\n  TMAX: 600 s\n", "limits.yaml", ".");
+  EXPECT_EQ(longer.output_dt_s, 0.005);  // 120,000 rows: fine
+  try {
+    tres::sim::apply_set_option(longer, "dt=1e-4");
+    FAIL() << "dt=1e-4 with TMAX = 600 s accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "dt");
+  }
+}
+
+TEST(Limits, ConstantTableColumnsKeepTheTableLimits) {
+  // --set WA1=... (and sweep variables WA1..DVA3) replace a table column by a constant; the
+  // limits of a table cell (10,000 deg/s, 100 g) apply, with the same text.
+  const tres::sim::Scenario base = parse_scenario(kHead + kTable, "limits.yaml", ".");
+  const auto refusal = [&](const std::string& set) -> std::string {
+    tres::sim::Scenario s = base;
+    try {
+      tres::sim::apply_set_option(s, set);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(refusal("WA1=1e6deg/s"), "--set: WA1: 1000000 deg/s is out of range; expected at most 10000 deg/s in magnitude");
+  EXPECT_EQ(refusal("WA3=-20000"), "--set: WA3: -20000 deg/s is out of range; expected at most 10000 deg/s in magnitude");
+  EXPECT_EQ(refusal("DVA2=1e6g"), "--set: DVA2: 32174000 ft/s^2 is out of range; expected at most 3217.4 ft/s^2 (100 g) in magnitude");
+  EXPECT_EQ(refusal("WA1=10000deg/s"), "accepted");
+  EXPECT_EQ(refusal("DVA1=-100 g"), "accepted");
+  // The text a table cell gets for the same value.
+  const Outcome cell = parse(kHead + "  columns: [T, WA1]\n  table:\n    - [0, 1e6]\n");
+  ASSERT_TRUE(cell.refused);
+  EXPECT_NE(cell.text.find("table row 1 WA1: 1000000 deg/s is out of range; expected at most 10000 deg/s in magnitude"), std::string::npos)
+      << cell.text;
+  // The function itself, for any other caller (internal units: rad/s).
+  tres::sim::Scenario s = base;
+  EXPECT_THROW(tres::sim::set_table_column(s, "WA2", 1e3), InputError);
+  EXPECT_THROW(tres::sim::set_table_column(s, "DVA1", std::nan("")), InputError);
+  EXPECT_THROW(tres::sim::set_table_column(s, "", 0.0), InputError);
+  EXPECT_NO_THROW(tres::sim::set_table_column(s, "WA2", 1.0));
+}
+
+TEST(Limits, CsvTableOverTheRowLimitIsRefusedWhileReading) {
   const fs::path dir = temp_dir("csv");
+  {
+    std::ofstream out(dir / "long.csv");
+    out << "T,WA1\n";
+    for (long i = 0; i < 300'000; ++i) out << i << "e-3,1\n";  // about 3 MB
+  }
+  const std::string text = kHead + "  table_csv: long.csv\n";
+  expect_bounded(in_child([&] {
+    const Outcome o = parse(text, dir);
+    return o.refused && o.field == "table" && o.text.find("limit of 100000 rows") != std::string::npos;
+  }));
+  fs::remove_all(dir.parent_path());  // tres-limits-<pid>, this process's own
+}
+
+TEST(Limits, CsvTableOverTheSizeLimitIsRefusedWhileReading) {
+  // 3,000,000 rows (about 30 MB): reading stops one byte past 16 MiB.
+  const fs::path dir = temp_dir("csv-big");
   {
     std::ofstream out(dir / "big.csv");
     out << "T,WA1\n";
@@ -139,9 +219,53 @@ TEST(Limits, CsvTableOfMillionsOfRowsIsRefusedWhileReading) {
   const std::string text = kHead + "  table_csv: big.csv\n";
   expect_bounded(in_child([&] {
     const Outcome o = parse(text, dir);
-    return o.refused && o.field == "table" && o.text.find("limit of 100000 rows") != std::string::npos;
+    std::printf("    %s\n", o.text.c_str());
+    return o.refused && o.field == "table_csv" && o.text.find("more than 16 MiB") != std::string::npos;
   }));
   fs::remove_all(dir.parent_path());  // tres-limits-<pid>, this process's own
+}
+
+TEST(Limits, CsvTableThatIsNotARegularFileIsRefused) {
+  // /dev/zero has no newline, ever: it used to be read until memory ran out. A FIFO nobody
+  // writes would block at open. Both are refused before they are opened, as are a folder and
+  // a name the system refuses to look up.
+  const fs::path dir = temp_dir("csv-fifo");
+  ASSERT_EQ(mkfifo((dir / "pipe.csv").c_str(), 0600), 0);
+  fs::create_directory(dir / "folder.csv");
+  const std::pair<std::string, std::string> cases[] = {
+      {"/dev/zero", kNotRegular}, {"pipe.csv", kNotRegular}, {"folder.csv", "is a folder"},
+      {std::string(5000, 'x') + ".csv", "cannot be read: File name too long"}};
+  for (const auto& kase : cases) {
+    const std::string& name = kase.first;
+    const std::string& why = kase.second;
+    expect_bounded(in_child([&] {
+      const Outcome o = parse(kHead + "  table_csv: " + name + "\n", dir);
+      std::printf("    %s\n", o.text.substr(0, 160).c_str());
+      return o.refused && o.field == "aircraft.table_csv" && o.text.find("limits.yaml:5: ") == 0 &&
+             o.text.find(why + "; expected a CSV file") != std::string::npos;
+    }));
+  }
+  fs::remove_all(dir.parent_path());  // tres-limits-<pid>, this process's own
+}
+
+TEST(Limits, ScenarioFileReadingIsBounded) {
+  // The scenario named on the command line may be a pipe (tres run <(...)), so it is not
+  // refused for its kind, but reading stops one byte past 16 MiB: /dev/zero ends.
+  expect_bounded(in_child([&] {
+    try {
+      (void)tres::sim::load_scenario("/dev/zero");
+    } catch (const InputError& e) {
+      std::printf("    %s\n", e.what());
+      return std::string(e.what()) == "/dev/zero: the file is more than 16 MiB; expected at most 16 MiB (README \"Limits\")";
+    }
+    return false;
+  }));
+  try {
+    (void)tres::sim::load_scenario(fs::temp_directory_path());
+    FAIL() << "a folder accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Limits, CsvTableAtTheLimitRunsBounded) {
@@ -254,4 +378,20 @@ TEST(Limits, BillionLaughsAliasesAreBounded) {
   }
   expect_bounded(in_child([&] { return parse(text).refused; }));
   expect_bounded(in_child([&] { return parse(kHead + kTable + "meta: &m {a: *m}\n").refused; }));
+}
+
+TEST(Limits, LongStringAliasedManyTimesIsBounded) {
+  // 2 KB of text aliased 1,000 times is 2 MB of meta (6 KB more of file); 1 MB aliased
+  // 100,000 times would be 100 GB. meta's text is bounded at 1 MiB, with its aliases.
+  std::string text = kHead + kTable + "meta:\n  a: &a " + std::string(2'000, 'x') + "\n  b: [";
+  for (int i = 0; i < 1000; ++i) text += i ? ", *a" : "*a";
+  text += "]\n";
+  expect_bounded(in_child([&] {
+    const Outcome o = parse(text);
+    std::printf("    %s\n", o.text.substr(0, 200).c_str());
+    return o.refused && o.field == "meta" && o.text.find("more than 1 MiB of text") != std::string::npos;
+  }));
+  // A long note without aliases, below the bound, is kept.
+  const tres::sim::Scenario s = parse_scenario(kHead + kTable + "meta:\n  notes: " + std::string(1'000'000, 'n') + "\n", "limits.yaml", ".");
+  EXPECT_EQ(s.meta["notes"].get<std::string>().size(), 1'000'000u);
 }

@@ -300,12 +300,12 @@ TEST_F(ReportSweeps, BadSweepFilesAreInputErrorsBeforeAnythingRuns) {
 }
 
 /// A made-up table: one row per entry of `values`, success given by `ok`.
-report::detail::SweepTable table(std::vector<report::detail::SweepTable::Variable> vars,
-                                 const std::vector<std::vector<double>>& values, const std::vector<bool>& ok) {
-  report::detail::SweepTable t;
-  t.variables = std::move(vars);
+tres::SweepData table(const std::vector<std::pair<std::string, std::string>>& vars,
+                      const std::vector<std::vector<double>>& values, const std::vector<bool>& ok) {
+  tres::SweepData t;
+  for (const auto& [name, unit] : vars) t.variables.push_back({name, unit, name, {}});
   for (std::size_t i = 0; i < values.size(); ++i) {
-    report::detail::SweepTable::Row r;
+    tres::SweepRow r;
     r.values = values[i];
     r.extracted = true;
     r.clear = ok[i];

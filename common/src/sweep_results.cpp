@@ -1,0 +1,129 @@
+#include "tres/common/sweep_results.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "tres/common/error.hpp"
+#include "tres/common/input_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tres {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (const char ch : line) {
+    if (ch == '"') quoted = !quoted;
+    else if (ch == ',' && !quoted) { out.push_back(cur); cur.clear(); }
+    else cur += ch;
+  }
+  out.push_back(cur);
+  return out;
+}
+
+double number(const std::string& text, const std::string& where, const std::string& field) {
+  if (text.empty()) return kNaN;
+  double v = 0.0;
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || p != text.data() + text.size())
+    throw InputError(where, field, fmt::format("'{}' is not a number", text));
+  return v;
+}
+
+bool boolean(const std::string& text, const std::string& where, const std::string& field) {
+  if (text == "true") return true;
+  if (text == "false") return false;
+  throw InputError(where, field, fmt::format("'{}' is not true or false", text));
+}
+
+}  // namespace
+
+Interval wilson_interval(std::int64_t k, std::int64_t n) {
+  if (n <= 0) return {0.0, 1.0};
+  const double z = 1.959963984540054;
+  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn;
+  const double denom = 1.0 + z * z / nn;
+  const double centre = (p + z * z / (2.0 * nn)) / denom;
+  const double half = z * std::sqrt(p * (1.0 - p) / nn + z * z / (4.0 * nn * nn)) / denom;
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+SweepData read_sweep_results(const fs::path& dir) {
+  SweepData d;
+  const fs::path jf = dir / "sweep.json";
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_input_file(jf, "", FileKinds::any));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(jf.string(), "", fmt::format("not valid JSON: {}", e.what()));
+  }
+  try {
+    if (j.value("format", "") != "tres-sweep") throw InputError(jf.string(), "format", "not a tres sweep folder");
+    d.title = j.value("title", "");
+    d.sampling = j.value("sampling", "grid");
+    d.tres_version = j.value("tres_version", "");
+    d.fingerprint = j.value("fingerprint", "");
+    d.runs = j.value("runs", std::int64_t{0});
+    if (j.contains("seed") && j["seed"].is_number()) d.seed = j["seed"].get<std::uint64_t>();
+    for (const auto& v : j.at("variables")) {
+      SweepVariable sv;
+      sv.name = v.at("name").get<std::string>();
+      sv.unit = v.value("unit", "");
+      sv.column = v.value("column", sv.name);
+      if (v.contains("values")) sv.values = v["values"].get<std::vector<double>>();
+      d.variables.push_back(sv);
+    }
+    if (j.contains("plot") && j["plot"].is_object())
+      for (const auto& [key, val] : j["plot"].items())
+        if (val.is_string()) d.plot[key] = val.get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(jf.string(), "", fmt::format("unexpected content: {}", e.what()));
+  }
+  const fs::path cf = dir / "results.csv";
+  std::istringstream in(read_input_file(cf, "", FileKinds::any));
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(location(cf.string(), 1), "", "empty file; expected a header");
+  const auto head = split_csv(line);
+  auto col = [&](const std::string& name) -> std::size_t {
+    const auto it = std::find(head.begin(), head.end(), name);
+    if (it == head.end()) throw InputError(location(cf.string(), 1), name, "column missing");
+    return static_cast<std::size_t>(it - head.begin());
+  };
+  const std::size_t c_run = col("run"), c_ext = col("extracted"), c_clear = col("clear"), c_ok = col("success"),
+                    c_cl = col("clearance_ft"), c_g = col("peak_gees"), c_dri = col("dri"), c_em = col("emergence_s");
+  std::vector<std::size_t> c_vars;
+  for (const auto& v : d.variables) c_vars.push_back(col(v.column));
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const auto f = split_csv(line);
+    const std::string where = location(cf.string(), line_no);
+    if (f.size() != head.size()) throw InputError(where, "", fmt::format("{} fields; the header has {}", f.size(), head.size()));
+    SweepRow r;
+    r.run = static_cast<std::int64_t>(number(f[c_run], where, "run"));
+    for (const auto c : c_vars) r.values.push_back(number(f[c], where, head[c]));
+    r.extracted = boolean(f[c_ext], where, "extracted");
+    r.clear = boolean(f[c_clear], where, "clear");
+    r.success = boolean(f[c_ok], where, "success");
+    r.clearance_ft = number(f[c_cl], where, "clearance_ft");
+    r.peak_gees = number(f[c_g], where, "peak_gees");
+    r.dri = number(f[c_dri], where, "dri");
+    r.emergence_s = number(f[c_em], where, "emergence_s");
+    d.rows.push_back(std::move(r));
+  }
+  return d;
+}
+
+}  // namespace tres

@@ -1,0 +1,9 @@
+aircraft:
+  PA2: 10000 ft
+  airspeed: 110 kt
+  columns: [T, DVA1, DVA2, DVA3, WA1, WA2, WA3]
+  table: [[0, 0, 0, 0, 0, 0, 0]]
+parameters:
+  TMAX: 600 s
+output:
+  dt: 1e-4 s

@@ -1,0 +1,3 @@
+base: /dev/stdin
+grid:
+  airspeed: [100 kt]

@@ -1,0 +1,3 @@
+base: /dev/zero
+grid:
+  airspeed: [100 kt]

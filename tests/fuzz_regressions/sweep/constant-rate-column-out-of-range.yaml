@@ -1,0 +1,3 @@
+base: base.yaml
+grid:
+  WA1: [10 deg/s, 1e6 deg/s]

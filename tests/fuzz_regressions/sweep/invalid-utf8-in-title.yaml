@@ -1,0 +1,4 @@
+title: "EnvÅlope"
+base: base.yaml
+grid:
+  airspeed: [100 kt]
