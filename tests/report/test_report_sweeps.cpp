@@ -22,6 +22,7 @@
 
 #include "../../report/src/report_pages.hpp"
 #include "../cli/cli_harness.hpp"
+#include "report_test_util.hpp"
 #ifdef TRES_TEST_HAVE_RENDER
 #include "tres/image/image.hpp"
 #endif
@@ -30,35 +31,6 @@ namespace tres::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Final files (no path component starting with '.') under `root`, by relative path.
-std::map<std::string, fs::path> final_files(const fs::path& root) {
-  std::map<std::string, fs::path> out;
-  if (!fs::exists(root)) return out;
-  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
-    if (it->path().filename().string().front() == '.') {
-      if (it->is_directory()) it.disable_recursion_pending();
-      continue;
-    }
-    if (it->is_regular_file()) out[fs::relative(it->path(), root).string()] = it->path();
-  }
-  return out;
-}
-
-std::map<std::string, fs::file_time_type> mtimes(const fs::path& root) {
-  std::map<std::string, fs::file_time_type> out;
-  for (const auto& [rel, p] : final_files(root)) out[rel] = fs::last_write_time(p);
-  return out;
-}
-
-void expect_same_bytes(const fs::path& a, const fs::path& b) {
-  const auto fa = final_files(a), fb = final_files(b);
-  std::set<std::string> na, nb;
-  for (const auto& [k, v] : fa) na.insert(k);
-  for (const auto& [k, v] : fb) nb.insert(k);
-  ASSERT_EQ(na, nb);
-  for (const auto& [rel, p] : fa) EXPECT_TRUE(slurp(p) == slurp(fb.at(rel))) << rel << " differs";
-}
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 
