@@ -15,9 +15,12 @@ axes are right-handed and y is up, as in glTF, so the loader's glTF-to-tres matr
 identity (assets/src/model.cpp says so where it is applied).
 
 Every surface has explicit flat normals on per-face vertices (smooth-normal generation darkens
-flat slabs, RENDERING.md). The closed parts (fuselage with its open cockpit well, wing,
-tailplane, fin, and every rocket and crewman part) are watertight with outward winding; the
-script checks that before writing, because the clearance judgement's inside test relies on it.
+flat slabs, RENDERING.md). The closed parts (fuselage with its open cockpit well, the left and
+right halves of the wing and the tailplane, fin, and every rocket and crewman part) are
+watertight with outward winding; the script checks that before writing, because the clearance
+judgement's inside test relies on it. Each wing and tailplane half ends at the fuselage's side,
+its root face ROOT_BURIAL inside the skin, so that no surface of it lies deep inside the
+fuselage (the clearance judgement measures to every surface of a part).
 
 The aircraft is a likeness laid out after ../shared/AIRCRAFT.md: every position is an estimate
 matched to the published overall dimensions of the A-1H, not a survey of the airframe.
@@ -178,7 +181,9 @@ THRUST_LINE_Y = -0.5    # propeller centre height
 # Fuselage sections: x, deck centre height y_top, deck half-width a, shoulder height y_sh at
 # |z| = a, half-width w, height y_w of the widest point, bottom y_bot, lower-arc exponent.
 # Estimates: a 5 ft wide cowl at x = 8, a flat deck at the rim height over the cockpit, a
-# turtle deck behind it and a 2 ft deep tail end.
+# turtle deck behind it and a 2 ft deep tail end; the belly under the wing is deep enough to
+# enclose the wing's centre section (lowest -4.45 at x = 2), so that each wing half's root
+# lies wholly on the fuselage's side.
 FUSELAGE_ROWS = [
     (-24.85, 0.50, 0.20, 0.48, 0.50, -0.50, -1.50, 2.0),
     (-23.50, 0.52, 0.20, 0.50, 0.55, -0.50, -1.50, 2.0),
@@ -190,11 +195,11 @@ FUSELAGE_ROWS = [
     (-10.50, 1.15, 0.50, 0.90, 1.65, -1.00, -3.00, 2.2),
     (-8.50, 1.25, 0.60, 0.95, 1.85, -1.15, -3.40, 2.3),
     (-6.50, 1.30, 0.80, 0.95, 2.05, -1.25, -3.85, 2.4),
-    (-5.00, 1.05, 1.05, 0.75, 2.15, -1.30, -4.10, 2.4),
-    (-4.00, 0.50, 1.25, 0.50, 2.20, -1.30, -4.20, 2.4),
-    (2.00, 0.50, 1.25, 0.50, 2.25, -1.30, -4.20, 2.4),
-    (3.00, 0.70, 1.15, 0.65, 2.30, -1.20, -4.15, 2.4),
-    (4.00, 1.00, 1.00, 0.90, 2.35, -1.10, -4.00, 2.3),
+    (-5.00, 1.05, 1.05, 0.75, 2.15, -1.30, -4.20, 2.4),
+    (-4.00, 0.50, 1.25, 0.50, 2.20, -1.30, -4.35, 2.4),
+    (2.00, 0.50, 1.25, 0.50, 2.25, -1.30, -4.45, 2.4),
+    (3.00, 0.70, 1.15, 0.65, 2.30, -1.20, -4.40, 2.4),
+    (4.00, 1.00, 1.00, 0.90, 2.35, -1.10, -4.25, 2.3),
     (6.00, 1.60, 0.60, 1.55, 2.45, -0.80, -3.50, 2.2),
     (8.00, 1.95, 0.35, 1.95, 2.50, -0.60, -3.10, 2.0),
     (10.00, 1.95, 0.30, 1.95, 2.50, -0.55, -3.05, 2.0),
@@ -333,45 +338,153 @@ WING_Y = -3.5
 WING_HALF_SPAN = 25.0
 WING_DIHEDRAL_FROM = 6.0
 WING_DIHEDRAL_DEG = 6.0
-WING_STATIONS = [-25.0, -21.0, -17.0, -13.0, -9.5, -6.0, -3.0, 0.0, 3.0, 6.0, 9.5, 13.0, 17.0, 21.0, 25.0]
+WING_STATIONS = [0.0, 3.0, 6.0, 9.5, 13.0, 17.0, 21.0, 25.0]  # z of the right half; 0 is the centre line
+ROOT_BURIAL = 0.1     # ft: how far a half's root reaches inside the fuselage's skin (AIRCRAFT.md: at most 0.25)
+ROOT_CAP_STEPS = 4    # cells of a root face from the upper surface round to the lower one
 
 
 def wing_chord_y(z):
     return WING_Y + max(0.0, abs(z) - WING_DIHEDRAL_FROM) * math.tan(math.radians(WING_DIHEDRAL_DEG))
 
 
-def build_wing():
-    """Straight tapered, root chord 11 ft (x +5 to -6) on the centre line, tip chord 5 ft
-    (x +2.5 to -2.5) at |z| = 25, flat centre section, 6 deg dihedral outboard of |z| = 6;
-    thickness 15 % at the root to 9 % at the tip. Sections lie in planes z = const (sheared
-    for dihedral, not rotated), so the tips are flat caps at |z| = 25. One closed solid right
-    through the fuselage."""
-    mesh = Mesh(closed=True)
+def wing_rings():
+    """The right wing's sections from the centre line out: straight tapered, root chord 11 ft
+    (x +5 to -6) on the centre line, tip chord 5 ft (x +2.5 to -2.5) at z = 25, flat centre
+    section, 6 deg dihedral outboard of z = 6; thickness 15 % on the centre line to 9 % at the
+    tip. Sections lie in planes z = const (sheared for dihedral, not rotated), so the tip is a
+    flat cap at z = 25. Each ring runs from +x (LE) toward +y (the z-loft winding rule)."""
     rings = []
     for z in WING_STATIONS:
-        f = abs(z) / WING_HALF_SPAN
-        le, te = lerp(5.0, 2.5, f), lerp(-6.0, -2.5, f)
+        f = z / WING_HALF_SPAN
         y = wing_chord_y(z)
-        rings.append(airfoil((le, y, z), (te, y, z), lerp(0.15, 0.09, f), (0.0, 1.0, 0.0)))
-    mesh.loft(rings)  # z-loft: ring from +x (LE) toward +y (upper surface)
-    return mesh
+        rings.append(airfoil((lerp(5.0, 2.5, f), y, z), (lerp(-6.0, -2.5, f), y, z), lerp(0.15, 0.09, f),
+                             (0.0, 1.0, 0.0)))
+    return rings
 
 
 TAIL_Y = -0.5
-TAILPLANE_STATIONS = [-8.5, -4.25, 0.0, 4.25, 8.5]
+TAILPLANE_STATIONS = [0.0, 4.25, 8.5]  # z of the right half
 
 
-def build_tailplane():
-    """Straight tapered, 17 ft span at y = -0.5: root x -20.0 to -24.5, tip -22.0 to -24.5;
-    10 % thick at the root, 8 % at the tip."""
-    mesh = Mesh(closed=True)
+def tailplane_rings():
+    """The right tailplane's sections: straight tapered, 17 ft span at y = -0.5, root x -20.0 to
+    -24.5 on the centre line, tip -22.0 to -24.5; 10 % thick on the centre line, 8 % at the tip."""
     rings = []
     for z in TAILPLANE_STATIONS:
-        f = abs(z) / 8.5
-        rings.append(airfoil((lerp(-20.0, -22.0, f), TAIL_Y, z), (-24.5, TAIL_Y, z),
-                             lerp(0.10, 0.08, f), (0.0, 1.0, 0.0)))
-    mesh.loft(rings)
+        f = z / 8.5
+        rings.append(airfoil((lerp(-20.0, -22.0, f), TAIL_Y, z), (-24.5, TAIL_Y, z), lerp(0.10, 0.08, f),
+                             (0.0, 1.0, 0.0)))
+    return rings
+
+
+def segment_hits(p, q, tris):
+    """Parameters s in [0, 1] at which the segment p-q crosses the triangles (Moller-Trumbore),
+    in increasing order."""
+    d = sub(q, p)
+    hits = []
+    for a, b, c in tris:
+        e1, e2 = sub(b, a), sub(c, a)
+        h = cross(d, e2)
+        det = dot(e1, h)
+        if abs(det) < 1e-15:
+            continue
+        w = sub(p, a)
+        u = dot(w, h) / det
+        if u < 0.0 or u > 1.0:
+            continue
+        k = cross(w, e1)
+        v = dot(d, k) / det
+        if v < 0.0 or u + v > 1.0:
+            continue
+        t = dot(e2, k) / det
+        if 0.0 <= t <= 1.0:
+            hits.append(t)
+    hits.sort()  # a crossing through an edge or a vertex of the mesh is found once per triangle
+    return [t for i, t in enumerate(hits) if i == 0 or t - hits[i - 1] > 1e-9]
+
+
+def near_box(tris, lo, hi):
+    """The triangles whose bounding boxes meet the box lo-hi."""
+    return [t for t in tris
+            if all(min(p[k] for p in t) <= hi[k] and max(p[k] for p in t) >= lo[k] for k in range(3))]
+
+
+def right_half(name, rings, fuselage):
+    """The right half (z > 0) of a lifting surface whose full sections `rings` run from the
+    centre line out, as a closed solid from its root at the fuselage's side to the tip.
+
+    The root follows the fuselage's skin: each spanwise line of the surface (ring point j from
+    ring to ring) is followed inboard from the tip to where it enters the fuselage, and the root
+    point is put ROOT_BURIAL further in along it, so the outer surface is the full surface's own
+    and no gap shows at the junction. The root face closes the ring along the skin, ROOT_BURIAL
+    inside it: for each chordwise pair of upper and lower root points, the points between them
+    are pushed out, perpendicular to the pair's chord, to the skin and set back by ROOT_BURIAL.
+    So no surface of the half lies deeper than ROOT_BURIAL inside the fuselage (the clearance
+    judgement measures to every surface of a part)."""
+    n = len(rings[0])
+    lo = tuple(min(p[k] for r in rings[:3] for p in r) - 1.0 for k in range(3))
+    hi = tuple(max(p[k] for r in rings[:3] for p in r) + 1.0 for k in range(3))
+    skin = near_box(fuselage.tris, lo, hi)
+
+    root, segment = [], None
+    for j in range(n):
+        crossings = [(k, t) for k in range(len(rings) - 1) for t in segment_hits(rings[k][j], rings[k + 1][j], skin)]
+        if len(crossings) % 2 == 0:
+            raise ValueError(f"{name}: spanwise line {j} does not run from inside the fuselage to outside")
+        k, t = max(crossings)
+        if segment not in (None, k):
+            raise ValueError(f"{name}: the root crosses more than one segment of the loft")
+        segment = k
+        a, b = rings[k][j], rings[k + 1][j]
+        s = t - ROOT_BURIAL / norm(sub(b, a))
+        if s < 0.0:
+            raise ValueError(f"{name}: root point {j} too near a section to be set back")
+        root.append(add(a, scale(sub(b, a), s)))
+
+    mesh = Mesh(closed=True)
+    mesh.loft([root] + rings[segment + 1:], cap_start=False, cap_end=True)
+
+    # The root face. Ring points: 0 the LE, 1 .. m-1 the upper surface, m the TE, then the lower
+    # surface back toward the LE; upper i pairs with lower n - i. Column i runs from the upper
+    # point through points on the skin to the lower one; the LE and TE columns are single points.
+    m = n // 2
+    columns = [[root[0]] * (ROOT_CAP_STEPS + 1)]
+    for i in range(1, m):
+        upper, lower = root[i], root[n - i]
+        chord = sub(lower, upper)
+        out = (0.0, chord[2], -chord[1])
+        out = scale(out, 1.0 / norm(out))
+        if out[2] <= 0.0:
+            raise ValueError(f"{name}: root column {i} does not face outboard")
+        column = [upper]
+        for step in range(1, ROOT_CAP_STEPS):
+            p = add(upper, scale(chord, step / ROOT_CAP_STEPS))
+            hits = segment_hits(sub(p, out), add(p, out), skin)
+            if not hits:
+                raise ValueError(f"{name}: no skin within 1 ft of root face point {p}")
+            t = min(hits, key=lambda h: abs(h - 0.5))
+            column.append(add(p, scale(out, 2.0 * t - 1.0 - ROOT_BURIAL)))
+        column.append(lower)
+        columns.append(column)
+    columns.append([root[m]] * (ROOT_CAP_STEPS + 1))
+    for c0, c1 in zip(columns, columns[1:]):
+        for k in range(ROOT_CAP_STEPS):
+            # Wound against the loft's use of the ring edges, so the solid closes consistently.
+            a, b, c, d = c0[k], c0[k + 1], c1[k + 1], c1[k]
+            if a != b:
+                mesh.tri(a, b, c)
+            if c != d:
+                mesh.tri(a, c, d)
     return mesh
+
+
+def mirrored(mesh):
+    """The mirror image in z (left from right), wound to face outward again."""
+    out = Mesh(closed=mesh.closed)
+    flip = lambda p: (p[0], p[1], -p[2])
+    for a, b, c in mesh.tris:
+        out.tri(flip(a), flip(c), flip(b))
+    return out
 
 
 FIN_STATIONS = [0.0, 0.5, 2.0, 3.5, 5.0, 6.5]  # y; the first is a root extension inside the fuselage
@@ -665,9 +778,14 @@ def write_aircraft(out):
                                       "dimensions (AIRCRAFT.md), not a survey",
                           "length_ft": 38.85, "span_ft": 50.0})
     root = g.node("aircraft")
-    g.node("fuselage", root, mesh=build_fuselage(), color=AIRCRAFT_GREY)
-    g.node("wing", root, mesh=build_wing(), color=WING_GREY)
-    g.node("tailplane", root, mesh=build_tailplane(), color=WING_GREY)
+    fuselage = build_fuselage()
+    g.node("fuselage", root, mesh=fuselage, color=AIRCRAFT_GREY)
+    wing = right_half("wing", wing_rings(), fuselage)
+    tailplane = right_half("tailplane", tailplane_rings(), fuselage)
+    g.node("wing_left", root, mesh=mirrored(wing), color=WING_GREY)
+    g.node("wing_right", root, mesh=wing, color=WING_GREY)
+    g.node("tailplane_left", root, mesh=mirrored(tailplane), color=WING_GREY)
+    g.node("tailplane_right", root, mesh=tailplane, color=WING_GREY)
     g.node("fin", root, mesh=build_fin(), color=AIRCRAFT_GREY)
     prop = g.node("propeller", root, translation=(PROPELLER_X, THRUST_LINE_Y, 0.0),
                   mesh=build_propeller_disc(), color=(0.12, 0.12, 0.12), alpha=0.35, double_sided=True,

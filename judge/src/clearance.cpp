@@ -225,11 +225,13 @@ AircraftSurfaces::AircraftSurfaces(const assets::Model& aircraft) : impl_(std::m
     const char* reported;
     Kind kind;
   };
-  static constexpr std::array<Judged, 5> kJudged = {{{"fuselage", "fuselage", Kind::closed},
-                                                     {"wing", "wing", Kind::closed},
-                                                     {"tailplane", "tailplane", Kind::closed},
-                                                     {"fin", "fin", Kind::closed},
-                                                     {"propeller", "propeller disc", Kind::disc}}};
+  static constexpr std::array<Judged, 7> kJudged = {{{"fin", "fin", Kind::closed},
+                                                     {"tailplane_left", "tailplane_left", Kind::closed},
+                                                     {"tailplane_right", "tailplane_right", Kind::closed},
+                                                     {"wing_left", "wing_left", Kind::closed},
+                                                     {"wing_right", "wing_right", Kind::closed},
+                                                     {"fuselage", "fuselage", Kind::closed},
+                                                     {"propeller", "propeller", Kind::disc}}};
   for (const Judged& j : kJudged) {
     const assets::MeshPart* part = aircraft.find(j.node);
     if (part == nullptr || part->triangles.empty()) {

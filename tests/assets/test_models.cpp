@@ -1,8 +1,12 @@
 // The committed models (assets/models/*.gltf): named nodes and hierarchy, overall sizes against
 // AIRCRAFT.md and MODEL.md §9, triangle counts, flat normals, watertight closed parts, and the
-// generator reproducing the committed files byte for byte.
+// generator reproducing the committed files byte for byte; the wing and tailplane halves ending
+// at the fuselage's skin (AIRCRAFT.md: buried at most 0.25 ft) and mirroring each other.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <tuple>
+#include <vector>
 
 #include "tres/assets/model.hpp"
 #include "tres/common/error.hpp"
@@ -56,10 +61,107 @@ bool watertight(const MeshPart& p) {
   return true;
 }
 
+/// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).
+Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a;
+  const Eigen::Vector3d ac = c - a;
+  const Eigen::Vector3d ap = p - a;
+  const double d1 = ab.dot(ap);
+  const double d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp);
+  const double d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + ab * (d1 / (d1 - d3));
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp);
+  const double d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+double distance_to_surface(const MeshPart& part, const Eigen::Vector3d& p) {
+  double best = 1e300;
+  for (const auto& t : part.triangles) {
+    const Eigen::Vector3d q =
+        closest_on_triangle(p, part.positions_ft[t[0]], part.positions_ft[t[1]], part.positions_ft[t[2]]);
+    best = std::min(best, (q - p).norm());
+  }
+  return best;
+}
+
+/// The generalised winding number of a closed, outward-wound mesh about p: 1 inside, 0 outside
+/// (the sum of the triangles' solid angles over 4 pi, Van Oosterom and Strackee), independent
+/// of the clearance judgement's ray-parity test.
+double winding_number(const MeshPart& part, const Eigen::Vector3d& p) {
+  double sum = 0.0;
+  for (const auto& t : part.triangles) {
+    const Eigen::Vector3d a = part.positions_ft[t[0]] - p;
+    const Eigen::Vector3d b = part.positions_ft[t[1]] - p;
+    const Eigen::Vector3d c = part.positions_ft[t[2]] - p;
+    const double la = a.norm();
+    const double lb = b.norm();
+    const double lc = c.norm();
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    sum += 2.0 * std::atan2(a.dot(b.cross(c)), den);
+  }
+  return sum / (4.0 * M_PI);
+}
+
+std::vector<Eigen::Vector3d> vertices(const MeshPart& p) {
+  std::vector<Eigen::Vector3d> v;
+  for (const auto& t : p.triangles) {
+    for (int k = 0; k < 3; ++k) v.push_back(p.positions_ft[t[k]]);
+  }
+  return v;
+}
+
+/// Triangles as 9 numbers, each rotated to start at its lexicographically least corner (the
+/// winding kept), sorted: two meshes of the same triangles give the same list.
+using Tri9 = std::array<double, 9>;
+std::vector<Tri9> canonical_triangles(const MeshPart& p, bool mirror_z) {
+  std::vector<Tri9> out;
+  for (const auto& t : p.triangles) {
+    std::array<Eigen::Vector3d, 3> c = {p.positions_ft[t[0]], p.positions_ft[t[1]], p.positions_ft[t[2]]};
+    if (mirror_z) {
+      for (auto& v : c) v.z() = -v.z();
+      std::swap(c[1], c[2]);  // a mirror image is wound the other way round
+    }
+    const auto less = [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+      return std::tie(u.x(), u.y(), u.z()) < std::tie(v.x(), v.y(), v.z());
+    };
+    std::size_t first = 0;
+    for (std::size_t k = 1; k < 3; ++k) {
+      if (less(c[k], c[first])) first = k;
+    }
+    Tri9 row{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& v = c[(first + k) % 3];
+      row[3 * k] = v.x();
+      row[3 * k + 1] = v.y();
+      row[3 * k + 2] = v.z();
+    }
+    out.push_back(row);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+constexpr std::array<const char*, 4> kHalves = {"wing_left", "wing_right", "tailplane_left", "tailplane_right"};
+
 TEST(AssetsAircraft, NamedPartsUnderTheRoot) {
   const Model m = tres::assets::load_aircraft();
   EXPECT_EQ(m.name, "aircraft");
-  for (const char* name : {"fuselage", "canopy", "wing", "tailplane", "fin", "propeller"}) {
+  for (const char* name : {"fuselage", "canopy", "wing_left", "wing_right", "tailplane_left", "tailplane_right", "fin",
+                           "propeller"}) {
     const MeshPart* p = m.find(name);
     ASSERT_NE(p, nullptr) << name;
     EXPECT_EQ(p->parent, "aircraft") << name;
@@ -69,6 +171,9 @@ TEST(AssetsAircraft, NamedPartsUnderTheRoot) {
   ASSERT_NE(blades, nullptr);
   EXPECT_EQ(blades->parent, "propeller");  // the hierarchy is kept, not flattened
   ASSERT_NE(m.find_marker("aircraft"), nullptr);
+  // The old whole surfaces are gone (every judged part is a half now).
+  EXPECT_EQ(m.find("wing"), nullptr);
+  EXPECT_EQ(m.find("tailplane"), nullptr);
 }
 
 TEST(AssetsAircraft, BoundingBoxMatchesPublishedDimensions) {
@@ -85,13 +190,30 @@ TEST(AssetsAircraft, BoundingBoxMatchesPublishedDimensions) {
   // is at +6.5. The polygonal disc's bottom vertex sits exactly at -7.25.
   EXPECT_NEAR(box.max().y(), 6.5, kPosTol);
   EXPECT_NEAR(box.min().y(), -7.25, kPosTol);
-  // The judged parts without the disc: the fin top and the wing's underside at the root.
+  // The fin's top and chord.
   const MeshPart* fin = m.find("fin");
   Eigen::AlignedBox3d fin_box;
   for (const auto& v : fin->positions_ft) fin_box.extend(v);
   EXPECT_NEAR(fin_box.max().y(), 6.5, kPosTol);
   EXPECT_NEAR(fin_box.max().x(), -19.0, kPosTol);
   EXPECT_NEAR(fin_box.min().x(), -24.85, kPosTol);
+  // Each half spans from its root at the fuselage's side (|z| under 2.5, the fuselage's widest
+  // half-width) to its tip: the wing's at |z| = 25, the tailplane's at 8.5; left at z < 0.
+  for (const auto& [name, tip, sign] : {std::tuple{"wing_left", 25.0, -1.0}, std::tuple{"wing_right", 25.0, 1.0},
+                                        std::tuple{"tailplane_left", 8.5, -1.0},
+                                        std::tuple{"tailplane_right", 8.5, 1.0}}) {
+    const MeshPart* p = m.find(name);
+    ASSERT_NE(p, nullptr) << name;
+    double inner = 1e300;
+    double outer = 0.0;
+    for (const auto& v : p->positions_ft) {
+      EXPECT_GT(sign * v.z(), 0.0) << name << ": " << v.transpose();
+      inner = std::min(inner, std::abs(v.z()));
+      outer = std::max(outer, std::abs(v.z()));
+    }
+    EXPECT_NEAR(outer, tip, kPosTol) << name;
+    EXPECT_LT(inner, 2.5) << name;
+  }
 }
 
 TEST(AssetsAircraft, TriangleCounts) {
@@ -99,8 +221,9 @@ TEST(AssetsAircraft, TriangleCounts) {
   // Exact counts of the committed generator (regression: a change to the generator updates
   // these on purpose). Low poly: a few thousand in total.
   const std::map<std::string, std::size_t> expected = {
-      {"fuselage", 1360}, {"wing", 480}, {"tailplane", 160}, {"fin", 192},
-      {"propeller", 32},  {"propeller_blades", 128}, {"canopy", 180}};
+      {"fuselage", 1360},       {"wing_left", 296},        {"wing_right", 296},       {"tailplane_left", 136},
+      {"tailplane_right", 136}, {"fin", 192},              {"propeller", 32},         {"propeller_blades", 128},
+      {"canopy", 180}};
   std::size_t total = 0;
   for (const auto& [name, n] : expected) {
     ASSERT_NE(m.find(name), nullptr) << name;
@@ -114,15 +237,102 @@ TEST(AssetsAircraft, TriangleCounts) {
 
 TEST(AssetsAircraft, ClosedPartsAreWatertightAndWoundOutward) {
   const Model m = tres::assets::load_aircraft();
-  for (const char* name : {"fuselage", "wing", "tailplane", "fin"}) {
+  for (const char* name : {"fuselage", "wing_left", "wing_right", "tailplane_left", "tailplane_right", "fin"}) {
     const MeshPart* p = m.find(name);
     ASSERT_NE(p, nullptr);
     EXPECT_TRUE(watertight(*p)) << name;
     EXPECT_GT(signed_volume(*p), 0.0) << name;
   }
-  // Volumes by hand, 25 % bounds: the wing's planform is 400 ft² (AIRCRAFT.md), mean thickness
-  // about 12 % of an 8 ft mean chord times the NACA section's 0.685 area factor.
-  EXPECT_NEAR(signed_volume(*m.find("wing")), 400.0 * 8.0 * 0.12 * 0.685, 0.25 * 263.0);
+  // Volumes by hand, 10 % bounds. A NACA 4-digit section of thickness ratio t and chord c has
+  // the area 0.685 t c²; each half runs from its root near |z| = 1.5 (wing; the root is
+  // slanted along the fuselage's belly, from about 0.8 at the lower surface to 2.0 at the
+  // upper) or 0.5 (tailplane) to its tip, the chord and t linear in |z| (AIRCRAFT.md; the
+  // generator's 15 % to 9 % and 10 % to 8 %). Integrated by the midpoint rule here.
+  const auto half_volume = [](double z0, double z1, double c0, double c1, double t0, double t1, double root) {
+    constexpr int kN = 1000;
+    double v = 0.0;
+    for (int i = 0; i < kN; ++i) {
+      const double z = root + (z1 - root) * (i + 0.5) / kN;
+      const double f = (z - z0) / (z1 - z0);
+      const double c = c0 + (c1 - c0) * f;
+      const double t = t0 + (t1 - t0) * f;
+      v += 0.685 * t * c * c * (z1 - root) / kN;
+    }
+    return v;
+  };
+  const double wing = half_volume(0.0, 25.0, 11.0, 5.0, 0.15, 0.09, 1.5);
+  const double tail = half_volume(0.0, 8.5, 4.5, 2.5, 0.10, 0.08, 0.5);
+  for (const char* name : {"wing_left", "wing_right"}) {
+    EXPECT_NEAR(signed_volume(*m.find(name)), wing, 0.1 * wing) << name;
+  }
+  for (const char* name : {"tailplane_left", "tailplane_right"}) {
+    EXPECT_NEAR(signed_volume(*m.find(name)), tail, 0.1 * tail) << name;
+  }
+  RecordProperty("wing_half_volume_ft3", std::to_string(signed_volume(*m.find("wing_right"))));
+  RecordProperty("tailplane_half_volume_ft3", std::to_string(signed_volume(*m.find("tailplane_right"))));
+}
+
+TEST(AssetsAircraft, HalvesEndAtTheFuselagesSkin) {
+  // AIRCRAFT.md: each half's root is buried in the fuselage by at most 0.25 ft, with no surface
+  // deep inside it (the clearance judgement measures to every surface of a part). Every vertex
+  // and every triangle's centroid of a half that lies inside the fuselage (winding number > 1/2)
+  // is at most 0.25 ft from the fuselage's surface. And the root is buried, not short of the
+  // skin: every vertex inboard of the first outboard section (|z| 3 for the wing, 4.25 for the
+  // tailplane) is inside the fuselage, so no gap shows at the junction.
+  const Model m = tres::assets::load_aircraft();
+  const MeshPart* fuselage = m.find("fuselage");
+  ASSERT_NE(fuselage, nullptr);
+  // The fuselage's own winding number test: 1 at a point of its solid, 0 in the cockpit well.
+  EXPECT_NEAR(winding_number(*fuselage, Eigen::Vector3d(8.0, -0.5, 0.0)), 1.0, 1e-9);
+  EXPECT_NEAR(winding_number(*fuselage, Eigen::Vector3d(-1.0, -1.0, 0.0)), 0.0, 1e-9);
+  for (const char* name : kHalves) {
+    const MeshPart* p = m.find(name);
+    ASSERT_NE(p, nullptr) << name;
+    const double first_section = std::string(name).starts_with("wing") ? 3.0 : 4.25;
+    std::vector<Eigen::Vector3d> points = vertices(*p);
+    const std::size_t n_vertices = points.size();
+    for (const auto& t : p->triangles) {
+      points.push_back((p->positions_ft[t[0]] + p->positions_ft[t[1]] + p->positions_ft[t[2]]) / 3.0);
+    }
+    double deepest = 0.0;
+    double shallowest_root = 1e300;
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector3d& v = points[i];
+      const bool in = winding_number(*fuselage, v) > 0.5;
+      if (in) {
+        ++inside;
+        const double depth = distance_to_surface(*fuselage, v);
+        deepest = std::max(deepest, depth);
+        EXPECT_LE(depth, 0.25) << name << ": " << v.transpose();
+      }
+      if (i < n_vertices && std::abs(v.z()) < first_section - 0.01) {
+        EXPECT_TRUE(in) << name << ": root vertex outside the fuselage (a gap): " << v.transpose();
+        if (in) shallowest_root = std::min(shallowest_root, distance_to_surface(*fuselage, v));
+      }
+    }
+    EXPECT_GT(inside, 0U) << name;
+    RecordProperty(std::string(name) + "_deepest_ft", std::to_string(deepest));
+    RecordProperty(std::string(name) + "_shallowest_root_ft", std::to_string(shallowest_root));
+  }
+}
+
+TEST(AssetsAircraft, LeftAndRightHalvesMirrorEachOther) {
+  // The left half is the right one mirrored in z (x and y the same, z negated, the winding
+  // reversed), to 1e-9 ft.
+  const Model m = tres::assets::load_aircraft();
+  for (const auto& [left, right] : {std::pair{"wing_left", "wing_right"}, std::pair{"tailplane_left", "tailplane_right"}}) {
+    ASSERT_NE(m.find(left), nullptr);
+    ASSERT_NE(m.find(right), nullptr);
+    const std::vector<Tri9> l = canonical_triangles(*m.find(left), true);
+    const std::vector<Tri9> r = canonical_triangles(*m.find(right), false);
+    ASSERT_EQ(l.size(), r.size()) << left;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      for (std::size_t k = 0; k < 9; ++k) worst = std::max(worst, std::abs(l[i][k] - r[i][k]));
+    }
+    EXPECT_LE(worst, 1e-9) << left << " vs " << right;
+  }
 }
 
 TEST(AssetsAircraft, NormalsAreFlatAndOutward) {

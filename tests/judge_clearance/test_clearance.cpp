@@ -75,15 +75,22 @@ TEST(ClearancePrimitives, SegmentTriangleDistanceMatchesSampling) {
 TEST(ClearanceHandPlaced, WingTipClearTouchingAndPenetrating) {
   const double y = wing_tip_y();  // the tip section's chord plane; the tip cap is the plane z = 25
   Proximity p = surfaces().capsule({-1.0, y, 27.0}, {1.0, y, 27.0}, kRadius);
-  EXPECT_EQ(p.part, "wing");
+  EXPECT_EQ(p.part, "wing_right");
   EXPECT_NEAR(p.distance_ft, 2.0 - kRadius, kModelTol);
   p = surfaces().capsule({-1.0, y, 25.0 + kRadius}, {1.0, y, 25.0 + kRadius}, kRadius);
   EXPECT_NEAR(p.distance_ft, 0.0, kModelTol);  // touching
   // Axis 0.1 ft into the tip (thinner than the tip's half-thickness, ~0.2 ft there): depth 0.1.
   p = surfaces().capsule({0.0, y, 26.0}, {0.0, y, 24.9}, kRadius);
-  EXPECT_EQ(p.part, "wing");
+  EXPECT_EQ(p.part, "wing_right");
   EXPECT_NEAR(p.distance_ft, -0.1 - kRadius, kModelTol);
   EXPECT_NEAR(p.on_body_A.z(), 24.9, 1e-6);  // the deepest point is the inner end
+  // The left half is the right one's mirror image: the same distances beyond z = -25.
+  p = surfaces().capsule({-1.0, y, -27.0}, {1.0, y, -27.0}, kRadius);
+  EXPECT_EQ(p.part, "wing_left");
+  EXPECT_NEAR(p.distance_ft, 2.0 - kRadius, kModelTol);
+  p = surfaces().capsule({0.0, y, -26.0}, {0.0, y, -24.9}, kRadius);
+  EXPECT_EQ(p.part, "wing_left");
+  EXPECT_NEAR(p.distance_ft, -0.1 - kRadius, kModelTol);
 }
 
 TEST(ClearanceHandPlaced, FinTop) {
@@ -102,18 +109,18 @@ TEST(ClearanceHandPlaced, FinTop) {
 TEST(ClearanceHandPlaced, TailplaneTip) {
   // Beyond the right tip (z = 8.5, chord x -22.0 to -24.5, y = -0.5), 1 ft out.
   const Proximity p = surfaces().capsule({-23.0, -0.5, 9.5}, {-24.0, -0.5, 9.5}, kRadius);
-  EXPECT_EQ(p.part, "tailplane");
+  EXPECT_EQ(p.part, "tailplane_right");
   EXPECT_NEAR(p.distance_ft, 1.0 - kRadius, kModelTol);
 }
 
 TEST(ClearanceHandPlaced, PropellerDiscHasNoThickness) {
   // 1 ft ahead of the disc (plane x = 12.5), 4 ft above its centre (12.5, -0.5, 0).
   Proximity p = surfaces().capsule({13.5, 3.5, -1.0}, {13.5, 3.5, 1.0}, kRadius);
-  EXPECT_EQ(p.part, "propeller disc");
+  EXPECT_EQ(p.part, "propeller");
   EXPECT_NEAR(p.distance_ft, 1.0 - kRadius, kModelTol);
   // Through the disc: the axis meets it, no depth: distance = -radius.
   p = surfaces().capsule({12.0, 3.5, 0.3}, {13.0, 3.5, 0.3}, kRadius);
-  EXPECT_EQ(p.part, "propeller disc");
+  EXPECT_EQ(p.part, "propeller");
   EXPECT_NEAR(p.distance_ft, -kRadius, 1e-9);
   EXPECT_NEAR(p.on_aircraft_A.x(), 12.5, kModelTol);
 }
@@ -284,11 +291,11 @@ TEST(ClearanceTrack, SweptAftIntoTheFinIsNotClear) {
 }
 
 TEST(ClearanceTrack, SweptAftIntoTheTailplaneIsNotClear) {
-  // At the tailplane's height, 5 ft out on the right: behind the wing, into the tailplane.
+  // At the tailplane's height, 5 ft out on the right: behind the wing, into the right tailplane.
   const auto r = tres::judge::judge_clearance(surfaces(), swept_aft(-0.5, 5.0, -8.0, 0.005), tres::judge::BodySizes{});
   EXPECT_FALSE(r.clear);
   ASSERT_TRUE(r.crewman.has_value());
-  EXPECT_EQ(r.crewman->part, "tailplane");
+  EXPECT_EQ(r.crewman->part, "tailplane_right");
   EXPECT_LT(r.crewman->distance_ft, -kRadius);
 }
 

@@ -42,14 +42,15 @@ TEST(JudgeRuns, LevelFlightAt110KtIsExtractedClearAndASuccess) {
 }
 
 TEST(JudgeRuns, AViolentRollCarriesHimIntoTheWing) {
-  // 300 deg/s of roll from launch: emerged, but swept into the wing (measured: -1.3 ft at 0.58 s).
+  // 300 deg/s of roll from launch (right wing down): emerged, but the rising left wing sweeps
+  // into him (measured: -1.3 ft at 0.58 s).
   const auto r = run({"WA1=300"});
   const auto& o = r.outcome;
   EXPECT_TRUE(o.extracted);
   EXPECT_FALSE(o.clear);
   EXPECT_FALSE(o.success);
   ASSERT_TRUE(o.clearance.crewman);
-  EXPECT_EQ(o.clearance.crewman->part, "wing");
+  EXPECT_EQ(o.clearance.crewman->part, "wing_left");
   EXPECT_LT(o.clearance.crewman->distance_ft, 0.0);
   EXPECT_NE(o.text.find("NOT clear"), std::string::npos);
 }
@@ -61,6 +62,9 @@ TEST(JudgeRuns, RollingBothWaysIsMirrorSymmetric) {
   // and the model's float32 vertices are not exactly mirrored).
   const auto right = run({"WA1=300"}), left = run({"WA1=-300"});
   EXPECT_NEAR(right.outcome.clearance.crewman->distance_ft, left.outcome.clearance.crewman->distance_ft, 0.05);
+  // ... against the mirrored half: right wing down brings the left wing up into him.
+  EXPECT_EQ(right.outcome.clearance.crewman->part, "wing_left");
+  EXPECT_EQ(left.outcome.clearance.crewman->part, "wing_right");
   const auto& a = right.result.history.rows.back();
   const auto& b = left.result.history.rows.back();
   EXPECT_NEAR(a[sim::AMA3], -b[sim::AMA3], 1e-6);
