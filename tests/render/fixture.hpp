@@ -39,14 +39,18 @@ inline assets::MeshPart box_part(const std::string& name, Eigen::Vector3d lo, Ei
   return part;
 }
 
-/// A crude A-1-sized aircraft out of boxes (AIRCRAFT.md's overall dimensions).
+/// A crude A-1-sized aircraft out of boxes (AIRCRAFT.md's overall dimensions and node names):
+/// the wing and the tailplane in left and right halves from the fuselage's sides (|z| = 2.5)
+/// outward.
 inline assets::Model box_aircraft() {
   assets::Model m;
   m.name = "aircraft";
   m.parts.push_back(box_part("propeller", {12.4, -7.25, -6.75}, {12.6, 6.25, 6.75}));
   m.parts.push_back(box_part("fuselage", {-24.85, -3.5, -2.5}, {14.0, 0.5, 2.5}));
-  m.parts.push_back(box_part("wing", {-6.0, -4.0, -25.0}, {5.0, -3.0, 25.0}));
-  m.parts.push_back(box_part("tailplane", {-24.5, -0.8, -8.5}, {-20.0, -0.2, 8.5}));
+  m.parts.push_back(box_part("wing_left", {-6.0, -4.0, -25.0}, {5.0, -3.0, -2.5}));
+  m.parts.push_back(box_part("wing_right", {-6.0, -4.0, 2.5}, {5.0, -3.0, 25.0}));
+  m.parts.push_back(box_part("tailplane_left", {-24.5, -0.8, -8.5}, {-20.0, -0.2, -2.5}));
+  m.parts.push_back(box_part("tailplane_right", {-24.5, -0.8, 2.5}, {-20.0, -0.2, 8.5}));
   m.parts.push_back(box_part("fin", {-24.85, 0.5, -0.3}, {-21.0, 6.5, 0.3}));
   return m;
 }
