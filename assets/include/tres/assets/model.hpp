@@ -24,7 +24,7 @@ namespace tres::assets {
 /// One named node of a model with its triangles, already transformed into model axes by the
 /// node's global transform (the loader walks the intact hierarchy).
 struct MeshPart {
-  std::string name;                                  ///< node name: fuselage, wing, fin, ...
+  std::string name;                                  ///< node name: fuselage, wing_left, fin, ...
   std::string parent;                                ///< parent node name ("" at the root)
   std::vector<Eigen::Vector3d> positions_ft;         ///< vertices, model axes, ft
   std::vector<Eigen::Vector3d> normals;              ///< one per vertex (flat: per-face copies)

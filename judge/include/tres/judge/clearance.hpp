@@ -17,13 +17,13 @@ namespace tres::judge {
 /// The nearest approach of one primitive to the aircraft.
 struct Proximity {
   double distance_ft = 0.0;      ///< surface gap minus the radius; negative = penetration
-  std::string part;              ///< fin, tailplane, wing, fuselage, propeller disc
+  std::string part;              ///< the node: fin, tailplane_left/_right, wing_left/_right, fuselage, propeller
   Eigen::Vector3d on_body_A = Eigen::Vector3d::Zero();     ///< nearest point on the segment axis
   Eigen::Vector3d on_aircraft_A = Eigen::Vector3d::Zero(); ///< nearest point on the aircraft
 };
 
 /// The aircraft's judged surfaces (every part but the canopy) in A axes, with a bounding-volume
-/// tree over their triangles. Closed parts (fuselage, wing, tailplane, fin) count a segment
+/// tree over their triangles. Closed parts (fuselage, wing and tailplane halves, fin) count a segment
 /// inside them as penetration; the propeller is a disc of zero thickness.
 class AircraftSurfaces {
  public:
