@@ -419,8 +419,10 @@ def right_half(name, rings, fuselage):
     and no gap shows at the junction. The root face closes the ring along the skin, ROOT_BURIAL
     inside it: for each chordwise pair of upper and lower root points, the points between them
     are pushed out, perpendicular to the pair's chord, to the skin and set back by ROOT_BURIAL.
-    So no surface of the half lies deeper than ROOT_BURIAL inside the fuselage (the clearance
-    judgement measures to every surface of a part)."""
+    So no surface of the half lies much deeper than ROOT_BURIAL inside the fuselage (the faces
+    between those points cut a little deeper across the skin's curve: tests/assets measures
+    0.145 ft at the deepest, under AIRCRAFT.md's 0.25), since the clearance judgement measures
+    to every surface of a part."""
     n = len(rings[0])
     lo = tuple(min(p[k] for r in rings[:3] for p in r) - 1.0 for k in range(3))
     hi = tuple(max(p[k] for r in rings[:3] for p in r) + 1.0 for k in range(3))
