@@ -43,6 +43,7 @@ tres::judge::Track typical_track() {
   }
   track.emergence_s = t_e;
   track.release_s = 0.9;
+  track.deploy_s = 0.09;
   return track;
 }
 
@@ -55,8 +56,9 @@ void BM_JudgeClearanceTypicalRun(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
   const auto r = tres::judge::judge_clearance(surfaces, track, sizes);
-  state.counters["crew_min_ft"] = r.crewman ? r.crewman->distance_ft : 0.0;
-  state.counters["crew_t_s"] = r.crewman_t_s.value_or(0.0);
+  state.counters["crew_min_ft"] = r.strike ? r.strike->at.distance_ft : 0.0;
+  state.counters["crew_t_s"] = r.strike ? r.strike->t_s : 0.0;
+  state.counters["miss_ft"] = r.miss ? r.miss->at.distance_ft : 0.0;
 }
 BENCHMARK(BM_JudgeClearanceTypicalRun)->Unit(benchmark::kMicrosecond);
 

@@ -58,6 +58,8 @@ void params() {
   }
   fmt::print("{:<17} {:>9} {:<11} {}\n", "ignition", "deploy", "", "deploy (at deployment + TDB) or timer (at TRF)");
   fmt::print("{:<17} {:>9} {:<11} {}\n", "TRF", "-", "s", "timer ignition time, with ignition: timer");
+  fmt::print("{:<17} {:>9} {:<11} {}\n", "JUDGE_HORIZON", "exit", "",
+             "strikes decide until the first box exit (exit) or to the run's end (end) [choice]");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "geometry_bvh.hpp"
@@ -46,7 +47,7 @@ const std::array<Vector3d, 4>& ray_directions() {
 enum class Kind { closed, disc };
 
 struct Part {
-  std::string name;  ///< as reported: fin, tailplane, wing, fuselage, propeller disc
+  std::string name;  ///< as reported: one of kJudgedParts
   Kind kind;
   TriangleBvh bvh;
 };
@@ -185,19 +186,25 @@ double segment_box_gap(const Vector3d& p0, const Vector3d& p1, const Eigen::Alig
 }  // namespace
 
 struct AircraftSurfaces::Impl {
-  std::vector<Part> parts;
+  std::vector<Part> parts;  ///< in the order of kJudgedParts
   Eigen::AlignedBox3d bounds;
+  std::optional<ConvexHull> hull;
+  Disc disc;
+  Eigen::Vector2d fin_tip = Eigen::Vector2d::Zero();
 
-  [[nodiscard]] Proximity capsule(const Vector3d& p0, const Vector3d& p1, double radius, bool brute) const {
+  [[nodiscard]] Proximity capsule(const Vector3d& p0, const Vector3d& p1, double radius, bool brute,
+                                  PartMask mask) const {
     // Parts in order of their boxes' gap to the segment, so that the nearest is usually found
     // first and the others are pruned by it.
-    std::array<std::pair<double, std::size_t>, 16> order{};
-    const std::size_t n = std::min(parts.size(), order.size());
-    for (std::size_t i = 0; i < n; ++i) order[i] = {segment_box_gap(p0, p1, parts[i].bvh.bounds()), i};
+    std::array<std::pair<double, std::size_t>, kJudgedParts.size()> order{};
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if ((mask & part_bit(i)) != 0U) order[n++] = {segment_box_gap(p0, p1, parts[i].bvh.bounds()), i};
+    }
     std::stable_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n),
                      [](const auto& l, const auto& r) { return l.first < r.first; });
     PartResult best;
-    std::size_t best_part = 0;
+    std::size_t best_part = n > 0 ? order[0].second : 0;
     for (std::size_t k = 0; k < n; ++k) {
       const auto [gap, i] = order[k];
       // A segment clear of a part's box is outside the part: its distance is at least the gap.
@@ -220,46 +227,91 @@ struct AircraftSurfaces::Impl {
 AircraftSurfaces::AircraftSurfaces(const assets::Model& aircraft) : impl_(std::make_unique<Impl>()) {
   // The judged parts and how each counts (MODEL.md §10): the canopy and any decorative part
   // (the drawn propeller blades) are left out.
-  struct Judged {
-    const char* node;
-    const char* reported;
-    Kind kind;
-  };
-  static constexpr std::array<Judged, 7> kJudged = {{{"fin", "fin", Kind::closed},
-                                                     {"tailplane_left", "tailplane_left", Kind::closed},
-                                                     {"tailplane_right", "tailplane_right", Kind::closed},
-                                                     {"wing_left", "wing_left", Kind::closed},
-                                                     {"wing_right", "wing_right", Kind::closed},
-                                                     {"fuselage", "fuselage", Kind::closed},
-                                                     {"propeller", "propeller", Kind::disc}}};
-  for (const Judged& j : kJudged) {
-    const assets::MeshPart* part = aircraft.find(j.node);
+  std::vector<Vector3d> all_vertices;
+  for (std::size_t i = 0; i < kJudgedParts.size(); ++i) {
+    const std::string node(kJudgedParts[i]);
+    const assets::MeshPart* part = aircraft.find(node);
     if (part == nullptr || part->triangles.empty()) {
-      throw InputError(aircraft.name, j.node, "the aircraft model has no such part with triangles");
+      throw InputError(aircraft.name, node, "the aircraft model has no such part with triangles");
     }
     std::vector<Triangle> tris;
     tris.reserve(part->triangles.size());
     for (const auto& t : part->triangles) {
       tris.push_back({part->positions_ft[t[0]], part->positions_ft[t[1]], part->positions_ft[t[2]]});
     }
-    impl_->parts.push_back(Part{j.reported, j.kind, TriangleBvh(std::move(tris))});
+    const Kind kind = i == kPropeller ? Kind::disc : Kind::closed;
+    impl_->parts.push_back(Part{node, kind, TriangleBvh(std::move(tris))});
     impl_->bounds.extend(impl_->parts.back().bvh.bounds());
+    all_vertices.insert(all_vertices.end(), part->positions_ft.begin(), part->positions_ft.end());
   }
+  impl_->hull.emplace(all_vertices);
+
+  // The disc: the propeller part is flat across A's x; its centre and radius from its box.
+  const Eigen::AlignedBox3d prop = impl_->parts[kPropeller].bvh.bounds();
+  impl_->disc.centre_A = prop.center();
+  impl_->disc.radius_ft = 0.5 * std::max(prop.sizes().y(), prop.sizes().z());
+
+  // The fin tip's leading edge: the most forward vertex among those at the fin's top.
+  const assets::MeshPart* fin = aircraft.find("fin");
+  const double top = impl_->parts[0].bvh.bounds().max().y();
+  double x_lead = -kInf;
+  for (const Vector3d& v : fin->positions_ft) {
+    if (v.y() >= top - 1e-6) x_lead = std::max(x_lead, v.x());
+  }
+  impl_->fin_tip = {x_lead, top};
 }
 
 AircraftSurfaces::~AircraftSurfaces() = default;
 AircraftSurfaces::AircraftSurfaces(AircraftSurfaces&&) noexcept = default;
 AircraftSurfaces& AircraftSurfaces::operator=(AircraftSurfaces&&) noexcept = default;
 
-Proximity AircraftSurfaces::capsule(const Vector3d& p0_A, const Vector3d& p1_A, double radius_ft) const {
-  return impl_->capsule(p0_A, p1_A, radius_ft, false);
+Proximity AircraftSurfaces::capsule(const Vector3d& p0_A, const Vector3d& p1_A, double radius_ft, PartMask parts) const {
+  return impl_->capsule(p0_A, p1_A, radius_ft, false, parts);
 }
 
-Proximity AircraftSurfaces::capsule_brute_force(const Vector3d& p0_A, const Vector3d& p1_A, double radius_ft) const {
-  return impl_->capsule(p0_A, p1_A, radius_ft, true);
+Proximity AircraftSurfaces::capsule_brute_force(const Vector3d& p0_A, const Vector3d& p1_A, double radius_ft,
+                                                PartMask parts) const {
+  return impl_->capsule(p0_A, p1_A, radius_ft, true, parts);
 }
 
 Eigen::AlignedBox3d AircraftSurfaces::bounds_ft() const { return impl_->bounds; }
+Eigen::AlignedBox3d AircraftSurfaces::part_bounds_ft(std::size_t part) const { return impl_->parts.at(part).bvh.bounds(); }
+const ConvexHull& AircraftSurfaces::hull() const { return *impl_->hull; }
+const Disc& AircraftSurfaces::propeller_disc() const { return impl_->disc; }
+Eigen::Vector2d AircraftSurfaces::fin_tip_leading_edge_A() const { return impl_->fin_tip; }
+
+// ---------------------------------------------------------------------------------------------
+// The chimney (MODEL.md §10 "Egress"): AIRCRAFT.md's cockpit opening, x from +2.0 to -4.0 and
+// |z| <= 1.25 ft, grown by the capsule radius, from below up to HTSTR + CHIMNEY_HEIGHT.
+
+namespace {
+constexpr double kCockpitFore_ft = 2.0;
+constexpr double kCockpitAft_ft = -4.0;
+constexpr double kCockpitHalfWidth_ft = 1.25;
+}  // namespace
+
+bool segment_in_chimney(const Vector3d& p0_A, const Vector3d& p1_A, const BodySizes& sizes, const Rules& rules) {
+  const double r = sizes.crew_radius_ft;
+  const Vector3d lo(kCockpitAft_ft - r, -kInf, -kCockpitHalfWidth_ft - r);
+  const Vector3d hi(kCockpitFore_ft + r, sizes.structure_ft + rules.chimney_height_ft, kCockpitHalfWidth_ft + r);
+  // Slab clipping of the segment's parameter against the box.
+  double a = 0.0;
+  double b = 1.0;
+  const Vector3d d = p1_A - p0_A;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-300) {
+      if (p0_A[k] < lo[k] || p0_A[k] > hi[k]) return false;
+      continue;
+    }
+    double e0 = (lo[k] - p0_A[k]) / d[k];
+    double e1 = (hi[k] - p0_A[k]) / d[k];
+    if (e0 > e1) std::swap(e0, e1);
+    a = std::max(a, e0);
+    b = std::min(b, e1);
+    if (a > b) return false;
+  }
+  return true;
+}
 
 // ---------------------------------------------------------------------------------------------
 // The whole run. Poses are interpolated in a sample-index parameter u (sample i at u = i,
@@ -300,7 +352,7 @@ class TrackPath {
   [[nodiscard]] std::size_t size() const noexcept { return s_.size(); }
   [[nodiscard]] double u_last() const noexcept { return static_cast<double>(s_.size() - 1); }
 
-  /// The first u at which the time reaches t_s.
+  /// The first u at which the time reaches t_s (kInf when the track ends before).
   [[nodiscard]] double u_of_time(double t_s) const {
     if (t_s <= s_.front().t_s) return 0.0;
     for (std::size_t i = 0; i + 1 < s_.size(); ++i) {
@@ -400,77 +452,189 @@ class TrackPath {
   std::vector<double> crew_rate_, rocket_rate_, line_rate_;
 };
 
-struct Minimum {
-  std::optional<Proximity> at;
-  double t_s = 0.0;
+using Endpoints = std::function<std::pair<Vector3d, Vector3d>(const TrackPath::Pose&)>;
+
+/// One primitive and how it moves: its end points in a pose, its radius and its motion bound.
+struct Primitive {
+  Endpoints ends;
+  double radius_ft;
+  const std::vector<double>* rate;
 };
 
-/// The least clearance of one primitive over the windows, by conservative advancement: after
-/// an evaluation giving f with the running minimum m, no point of the primitive can come
-/// nearer than m before it has moved f - m (the clearance is 1-Lipschitz in the motion of its
-/// points), so the next evaluation is that far on, and never less than kSubstepMotion_ft.
-template <class Endpoints>
-void sweep(const AircraftSurfaces& aircraft, const TrackPath& path, const std::vector<Window>& windows,
-           const std::vector<double>& rate, double radius_ft, const Endpoints& endpoints, Minimum& out) {
+/// The least clearance of one primitive over [u0, u1] against the parts in `mask`, by
+/// conservative advancement: after an evaluation giving f with the running minimum m, no point
+/// of the primitive can come nearer than m before it has moved f - m (the clearance is
+/// 1-Lipschitz in the motion of its points), so the next evaluation is that far on, and never
+/// less than kSubstepMotion_ft. `each` sees every pair of consecutive evaluations.
+template <class Each>
+std::optional<Approach> sweep(const AircraftSurfaces& aircraft, const TrackPath& path, Window w, const Primitive& prim,
+                              PartMask mask, const Each& each) {
+  std::optional<Approach> out;
+  if (!(w.u0 <= w.u1) || mask == 0U) return out;
   double m = kInf;
-  for (const Window& w : windows) {
-    double u = w.u0;
-    for (;;) {
-      const auto [p0, p1] = endpoints(path.pose(u));
-      const Proximity prox = aircraft.capsule(p0, p1, radius_ft);
-      if (prox.distance_ft < m) {
-        m = prox.distance_ft;
-        out.at = prox;
-        out.t_s = path.time(u);
+  double u = w.u0;
+  std::optional<std::pair<Vector3d, Vector3d>> previous;
+  for (;;) {
+    const auto ends = prim.ends(path.pose(u));
+    if (previous) each(*previous, ends);
+    previous = ends;
+    const Proximity prox = aircraft.capsule(ends.first, ends.second, prim.radius_ft, mask);
+    if (prox.distance_ft < m) {
+      m = prox.distance_ft;
+      out = Approach{prox, path.time(u)};
+    }
+    if (u >= w.u1) break;
+    const double step = std::max(kSubstepMotion_ft, prox.distance_ft - m);
+    const double next = path.advance(u, step, w.u1, *prim.rate);
+    u = next > u ? next : w.u1;
+  }
+  return out;
+}
+
+std::optional<Approach> sweep(const AircraftSurfaces& aircraft, const TrackPath& path, Window w, const Primitive& prim,
+                              PartMask mask) {
+  return sweep(aircraft, path, w, prim, mask, [](const auto&, const auto&) {});
+}
+
+void keep_least(std::optional<Approach>& best, const std::optional<Approach>& a) {
+  if (a && (!best || a->at.distance_ft < best->at.distance_ft)) best = a;
+}
+
+/// t_x: the first u in [u0, u1] at which the crewman's axis segment is out of the chimney,
+/// scanned at steps of at most kEgressScan_ft of motion and bisected to kEgressTol_s.
+constexpr double kEgressScan_ft = 0.05;
+constexpr double kEgressTol_s = 1e-7;
+std::optional<double> egress_u(const TrackPath& path, Window w, const Primitive& crew, const BodySizes& sizes,
+                               const Rules& rules) {
+  const auto inside = [&](double u) {
+    const auto [p0, p1] = crew.ends(path.pose(u));
+    return segment_in_chimney(p0, p1, sizes, rules);
+  };
+  if (!inside(w.u0)) return w.u0;
+  double u = w.u0;
+  while (u < w.u1) {
+    const double next = path.advance(u, kEgressScan_ft, w.u1, *crew.rate);
+    const double v = next > u ? next : w.u1;
+    if (!inside(v)) {
+      double lo = u;  // inside
+      double hi = v;  // out
+      while (path.time(hi) - path.time(lo) > kEgressTol_s && hi - lo > 1e-15) {
+        const double mid = 0.5 * (lo + hi);
+        (inside(mid) ? lo : hi) = mid;
       }
-      if (u >= w.u1) break;
-      const double step = std::max(kSubstepMotion_ft, prox.distance_ft - m);
-      const double next = path.advance(u, step, w.u1, rate);
-      u = next > u ? next : w.u1;
+      return hi;
+    }
+    u = v;
+  }
+  return std::nullopt;
+}
+
+/// The tail clearance: at the first instant the CG passes aft of the fin tip's leading edge,
+/// the height of the capsule's lowest point above the fin tip.
+std::optional<double> tail_clearance(const TrackPath& path, const Primitive& crew, const Eigen::Vector2d& fin_tip,
+                                     double radius_ft) {
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double x0 = path.sample(i).p_AM_A.x() - fin_tip.x();
+    const double x1 = path.sample(i + 1).p_AM_A.x() - fin_tip.x();
+    if (x0 >= 0.0 && x1 < 0.0) {
+      const double u = static_cast<double>(i) + x0 / (x0 - x1);
+      const auto [p0, p1] = crew.ends(path.pose(u));
+      return std::min(p0.y(), p1.y()) - radius_ft - fin_tip.y();
     }
   }
+  return std::nullopt;
+}
+
+/// The least signed distance of the CG path over [u0, u1] to the convex hull. The signed
+/// distance to a convex body is a convex function of the point, so along each straight stretch
+/// of the path it is unimodal: golden-section search per stretch, skipped where the
+/// 1-Lipschitz bound (f(a) + f(b) - |b - a|) / 2 cannot beat the running minimum.
+std::optional<Approach> envelope(const ConvexHull& hull, const TrackPath& path, Window w) {
+  std::optional<Approach> best;
+  if (!(w.u0 <= w.u1)) return best;
+  const auto f = [&](double u) { return hull.signed_distance(path.pose(u).p_AM_A); };
+  const auto consider = [&](double u, double v) {
+    if (!best || v < best->at.distance_ft) best = Approach{Proximity{v, "hull", path.pose(u).p_AM_A, {}}, path.time(u)};
+  };
+  for (double a = w.u0; a < w.u1 || (a == w.u1 && !best);) {
+    const double b = std::min(w.u1, std::floor(a) + 1.0);
+    const double fa = f(a);
+    const double fb = f(b);
+    consider(a, fa);
+    consider(b, fb);
+    const double len = (path.pose(b).p_AM_A - path.pose(a).p_AM_A).norm();
+    if (0.5 * (fa + fb - len) < best->at.distance_ft) {
+      constexpr double kGolden = 0.6180339887498949;
+      double lo = a;
+      double hi = b;
+      double x1 = hi - kGolden * (hi - lo);
+      double x2 = lo + kGolden * (hi - lo);
+      double f1 = f(x1);
+      double f2 = f(x2);
+      for (int it = 0; it < 80 && (hi - lo) * len > 1e-7; ++it) {
+        if (f1 < f2) {
+          hi = x2, x2 = x1, f2 = f1, x1 = hi - kGolden * (hi - lo), f1 = f(x1);
+        } else {
+          lo = x1, x1 = x2, f1 = f2, x2 = lo + kGolden * (hi - lo), f2 = f(x2);
+        }
+      }
+      consider(x1, f1);
+      consider(x2, f2);
+    }
+    if (b <= a) break;
+    a = b;
+  }
+  return best;
+}
+
+/// Whether a line end point crossed the propeller's disc between two evaluations: the crossing
+/// of the disc's plane, interpolated, within its radius.
+bool crosses_disc(const Disc& disc, const Vector3d& a, const Vector3d& b) {
+  const double da = disc.normal_A.dot(a - disc.centre_A);
+  const double db = disc.normal_A.dot(b - disc.centre_A);
+  if ((da > 0.0) == (db > 0.0) || da == db) return false;
+  const Vector3d x = a + da / (da - db) * (b - a);
+  return (x - disc.centre_A).norm() <= disc.radius_ft;
 }
 
 }  // namespace
 
-ClearanceResult judge_clearance(const AircraftSurfaces& aircraft, const Track& track, const BodySizes& sizes) {
+ClearanceResult judge_clearance(const AircraftSurfaces& aircraft, const Track& track, const BodySizes& sizes,
+                                const Rules& rules) {
   ClearanceResult result;
-  result.clear = true;  // never inside the box after emergence (or never emerged): nothing to hit
-  if (track.samples.empty() || !track.emergence_s) return result;
+  result.horizon = rules.horizon;
+  if (track.samples.empty()) return result;
   const TrackPath path(track, sizes);
-  const double u_emerge = path.u_of_time(*track.emergence_s);
-  if (u_emerge == kInf) return result;
 
-  Eigen::AlignedBox3d box = aircraft.bounds_ft();
-  box.min().array() -= sizes.box_margin_ft;
-  box.max().array() += sizes.box_margin_ft;
-  const std::vector<Window> windows = path.inside_box(box, u_emerge);
-  if (windows.empty()) return result;
+  const Primitive crew{[&](const TrackPath::Pose& p) {
+                         const Vector3d m2 = p.q_AM * Vector3d::UnitY();
+                         return std::pair<Vector3d, Vector3d>{p.p_AM_A - sizes.feet_ft * m2, p.p_AM_A + sizes.head_ft * m2};
+                       },
+                       sizes.crew_radius_ft, &path.crew_rate()};
+  const Primitive rocket{[&](const TrackPath::Pose& p) {
+                           const Vector3d r1 = p.q_AR * Vector3d::UnitX();
+                           const double half = 0.5 * sizes.rocket_length_ft;
+                           return std::pair<Vector3d, Vector3d>{p.p_AR_A - half * r1, p.p_AR_A + half * r1};
+                         },
+                         sizes.rocket_radius_ft, &path.rocket_rate()};
+  const Primitive line{[&](const TrackPath::Pose& p) {
+                         const Vector3d tie = p.p_AR_A - sizes.rocket_tie_ft * (p.q_AR * Vector3d::UnitX());
+                         const Vector3d harness = p.p_AM_A + p.q_AM * Vector3d(sizes.harness_m1_ft, sizes.harness_m2_ft, 0.0);
+                         return std::pair<Vector3d, Vector3d>{tie, harness};
+                       },
+                       0.0, &path.line_rate()};
 
-  const auto crewman = [&](const TrackPath::Pose& p) {
-    const Vector3d m2 = p.q_AM * Vector3d::UnitY();
-    return std::pair<Vector3d, Vector3d>{p.p_AM_A - sizes.feet_ft * m2, p.p_AM_A + sizes.head_ft * m2};
-  };
-  const auto rocket = [&](const TrackPath::Pose& p) {
-    const Vector3d r1 = p.q_AR * Vector3d::UnitX();
-    const double half = 0.5 * sizes.rocket_length_ft;
-    return std::pair<Vector3d, Vector3d>{p.p_AR_A - half * r1, p.p_AR_A + half * r1};
-  };
-  const auto line = [&](const TrackPath::Pose& p) {
-    const Vector3d tie = p.p_AR_A - sizes.rocket_tie_ft * (p.q_AR * Vector3d::UnitX());
-    const Vector3d harness = p.p_AM_A + p.q_AM * Vector3d(sizes.harness_m1_ft, sizes.harness_m2_ft, 0.0);
-    return std::pair<Vector3d, Vector3d>{tie, harness};
-  };
+  // The window W: emergence to the first box exit (the simulation's event), or to the end.
+  const double u_last = path.u_last();
+  const double u_emerge = track.emergence_s ? path.u_of_time(*track.emergence_s) : kInf;
+  const bool emerged = u_emerge != kInf;
+  double u_exit = kInf;
+  if (track.box_exit_s) u_exit = path.u_of_time(*track.box_exit_s);
+  const double u_end = emerged ? (rules.horizon == Horizon::end ? u_last : std::min(u_exit, u_last)) : u_last;
 
-  Minimum crew_min;
-  Minimum rocket_min;
-  Minimum line_min;
-  sweep(aircraft, path, windows, path.crew_rate(), sizes.crew_radius_ft, crewman, crew_min);
-  sweep(aircraft, path, windows, path.rocket_rate(), sizes.rocket_radius_ft, rocket, rocket_min);
-
-  // The line while attached: up to its release (release_s, else the first sample flagged
-  // released).
-  double u_release = path.u_last();
+  // Rocket from launch, the line from its first taut instant while attached: information.
+  result.rocket = sweep(aircraft, path, {0.0, u_end}, rocket, kAllParts);
+  double u_release = u_last;
   if (track.release_s) {
     u_release = std::min(u_release, path.u_of_time(*track.release_s));
   } else {
@@ -481,19 +645,59 @@ ClearanceResult judge_clearance(const AircraftSurfaces& aircraft, const Track& t
       }
     }
   }
-  std::vector<Window> line_windows;
-  for (const Window& w : windows) {
-    if (w.u0 <= u_release) line_windows.push_back({w.u0, std::min(w.u1, u_release)});
+  if (track.deploy_s) {
+    const Window lw{path.u_of_time(*track.deploy_s), std::min(u_end, u_release)};
+    result.line = sweep(aircraft, path, lw, line, kAllParts);
+    bool crossed = false;
+    const Disc& disc = aircraft.propeller_disc();
+    const auto outside_fuselage = sweep(aircraft, path, lw, line, kAllParts & ~part_bit(kFuselage),
+                                        [&](const auto& before, const auto& after) {
+                                          crossed = crossed || crosses_disc(disc, before.first, after.first) ||
+                                                    crosses_disc(disc, before.second, after.second);
+                                        });
+    result.line_fouled = crossed || (outside_fuselage && outside_fuselage->at.distance_ft <= 0.0);
   }
-  sweep(aircraft, path, line_windows, path.line_rate(), 0.0, line, line_min);
 
-  result.crewman = crew_min.at;
-  if (crew_min.at) result.crewman_t_s = crew_min.t_s;
-  result.rocket = rocket_min.at;
-  if (rocket_min.at) result.rocket_t_s = rocket_min.t_s;
-  result.line = line_min.at;
-  if (line_min.at) result.line_t_s = line_min.t_s;
-  result.clear = !crew_min.at || crew_min.at->distance_ft > sizes.clear_margin_ft;
+  result.tail_clearance_ft = tail_clearance(path, crew, aircraft.fin_tip_leading_edge_A(), sizes.crew_radius_ft);
+  if (!emerged) return result;
+  result.window_end_s = path.time(u_end);
+
+  // Egress, then the strike test as the least of the stretch before it and every part after.
+  const std::optional<double> u_x = egress_u(path, {u_emerge, u_end}, crew, sizes, rules);
+  const double u_before_end = u_x ? *u_x : u_end;
+  std::optional<Approach> before = sweep(aircraft, path, {u_emerge, u_before_end}, crew, kAllParts);
+  if (u_x && *u_x <= u_emerge) before.reset();  // out at once: [emergence, t_x) is empty
+  if (before) result.egress_clearance_ft = before->at.distance_ft;
+  result.strike = before;
+  if (u_x) {
+    result.egress_s = path.time(*u_x);
+    for (std::size_t i = 0; i < kJudgedParts.size(); ++i) {
+      result.parts[i] = sweep(aircraft, path, {*u_x, u_end}, crew, part_bit(i));
+      keep_least(result.strike, result.parts[i]);
+      if (i != kFuselage) keep_least(result.miss, result.parts[i]);
+    }
+    const auto env = envelope(aircraft.hull(), path, {*u_x, u_end});
+    if (env) {
+      result.envelope_ft = env->at.distance_ft;
+      result.envelope_t_s = env->t_s;
+    }
+  }
+  result.clear = !result.strike || result.strike->at.distance_ft > sizes.clear_margin_ft;
+
+  // A recontact: a later entry of the CG into the grown box after the first exit.
+  if (u_exit != kInf) {
+    Eigen::AlignedBox3d box = aircraft.bounds_ft();
+    box.min().array() -= sizes.box_margin_ft;
+    box.max().array() += sizes.box_margin_ft;
+    for (const Window& w : path.inside_box(box, u_exit)) {
+      if (w.u0 <= u_exit + 1e-9) continue;  // the exit itself, on the box's face
+      const auto least = sweep(aircraft, path, {w.u0, u_last}, crew, kAllParts);
+      if (least) {
+        result.recontact = Recontact{path.time(w.u0), *least, least->at.distance_ft <= sizes.clear_margin_ft};
+      }
+      break;
+    }
+  }
   return result;
 }
 

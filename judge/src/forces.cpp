@@ -166,7 +166,7 @@ Peak peak_onset_rate(std::span<const double> t_s, std::span<const double> g, dou
   const double span_s = t_s.back() - t_s.front();
   if (span_s <= window_s) {
     // Shorter than one window: the whole span is the window.
-    return {std::max(0.0, (g.back() - g.front()) / span_s), 0.5 * (t_s.front() + t_s.back())};
+    return {std::abs(g.back() - g.front()) / span_s, 0.5 * (t_s.front() + t_s.back())};
   }
   // The secant S(a) = (G(a + W) − G(a)) / W over the window [a, a + W] is piecewise linear in a
   // with breaks (and jumps, at repeated times) only where an end meets a sample. Its supremum is
@@ -174,11 +174,11 @@ Peak peak_onset_rate(std::span<const double> t_s, std::span<const double> g, dou
   // Anchoring keeps that end exact, so a jump there is never lost to rounding.
   const double a_min = t_s.front();
   const double a_max = t_s.back() - window_s;
-  Peak best{-std::numeric_limits<double>::infinity(), 0.0};
+  Peak best{0.0, t_s.front()};
   const auto consider = [&](double a, double b) {
     if (a < a_min || a > a_max) return;
-    const double rate_right = (value_right(t_s, g, b) - value_right(t_s, g, a)) / window_s;
-    const double rate_left = (value_left(t_s, g, b) - value_left(t_s, g, a)) / window_s;
+    const double rate_right = std::abs(value_right(t_s, g, b) - value_right(t_s, g, a)) / window_s;
+    const double rate_left = std::abs(value_left(t_s, g, b) - value_left(t_s, g, a)) / window_s;
     const double rate = std::max(rate_right, rate_left);
     if (rate > best.value) best = {rate, 0.5 * (a + b)};
   };
@@ -187,26 +187,85 @@ Peak peak_onset_rate(std::span<const double> t_s, std::span<const double> g, dou
     consider(ti - window_s, ti);  // window ending at a sample
   }
   consider(a_max, t_s.back());
-  best.value = std::max(best.value, 0.0);  // onset counts rises only; a falling run reports 0
   return best;
 }
 
-ForceResult judge_forces(const Track& track) { return judge_forces(track, kOnsetWindowDefault_s); }
+namespace {
 
-ForceResult judge_forces(const Track& track, double onset_window_s) {
+/// A pose of the track at time t, the right limit at a repeated time: positions and velocities
+/// linear between samples, attitudes by slerp.
+struct PoseAt {
+  Eigen::Vector3d p_AM_A, p_AR_A, v_EM_E;
+  Eigen::Quaterniond q_AM, q_AR, q_EA;
+};
+PoseAt pose_right(const std::vector<PoseSample>& s, double t) {
+  const auto it = std::upper_bound(s.begin(), s.end(), t, [](double v, const PoseSample& p) { return v < p.t_s; });
+  const std::size_t i = it == s.begin() ? 0 : static_cast<std::size_t>(it - s.begin()) - 1;
+  const std::size_t j = std::min(i + 1, s.size() - 1);
+  const double h = s[j].t_s - s[i].t_s;
+  const double f = (j == i || h <= 0.0) ? 0.0 : std::clamp((t - s[i].t_s) / h, 0.0, 1.0);
+  const auto lerp = [f](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return Eigen::Vector3d(a + f * (b - a)); };
+  return {lerp(s[i].p_AM_A, s[j].p_AM_A), lerp(s[i].p_AR_A, s[j].p_AR_A), lerp(s[i].v_EM_E, s[j].v_EM_E),
+          s[i].q_AM.normalized().slerp(f, s[j].q_AM.normalized()), s[i].q_AR.normalized().slerp(f, s[j].q_AR.normalized()),
+          s[i].q_EA.normalized().slerp(f, s[j].q_EA.normalized())};
+}
+
+/// The line from the harness to the rocket's tie point, A axes.
+Eigen::Vector3d harness_to_tie_A(const PoseAt& p, const BodySizes& sizes) {
+  const Eigen::Vector3d tie = p.p_AR_A - sizes.rocket_tie_ft * (p.q_AR * Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d harness = p.p_AM_A + p.q_AM * Eigen::Vector3d(sizes.harness_m1_ft, sizes.harness_m2_ft, 0.0);
+  return tie - harness;
+}
+
+double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
+}
+
+/// The largest value of the piecewise-linear signal over [a, b], with its time: at a sample
+/// inside or at an end (right limits at the ends).
+Peak max_over(std::span<const double> t_s, std::span<const double> g, double a, double b) {
+  Peak best{value_right(t_s, g, a), a};
+  const double vb = value_left(t_s, g, b);
+  if (vb > best.value) best = {vb, b};
+  for (std::size_t i = 0; i < t_s.size(); ++i) {
+    if (t_s[i] >= a && t_s[i] <= b && g[i] > best.value) best = {g[i], t_s[i]};
+  }
+  return best;
+}
+
+/// The integral of the piecewise-linear signal over [a, b] (a discontinuity adds nothing).
+double integral_over(std::span<const double> t_s, std::span<const double> g, double a, double b) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < t_s.size(); ++i) {
+    const double lo = std::max(a, t_s[i - 1]);
+    const double hi = std::min(b, t_s[i]);
+    if (hi <= lo) continue;
+    const double h = t_s[i] - t_s[i - 1];
+    const auto at = [&](double t) { return g[i - 1] + (t - t_s[i - 1]) / h * (g[i] - g[i - 1]); };
+    sum += 0.5 * (at(lo) + at(hi)) * (hi - lo);
+  }
+  return sum;
+}
+
+}  // namespace
+
+ForceResult judge_forces(const Track& track, const BodySizes& sizes, const Rules& rules, double window_s) {
   ForceResult result;
-  result.onset_window_s = onset_window_s;
+  result.onset_window_s = window_s;
   if (track.samples.empty()) return result;
 
   const std::size_t n = track.samples.size();
-  std::vector<double> t_s(n), gees_g(n), gmm2_g(n);
+  std::vector<double> t_s(n), gees_g(n), gmm_g[3], neg_gmm2_g(n), tension_lbf(n);
+  for (auto& v : gmm_g) v.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const PoseSample& s = track.samples[i];
     t_s[i] = s.t_s;
     gees_g[i] = s.gees_g;
-    gmm2_g[i] = s.gmm2_g;
-    if (!s.gmm_g.allFinite()) {
-      throw InternalError("force judgement: non-finite GMM at index " + std::to_string(i));
+    for (int c = 0; c < 3; ++c) gmm_g[c][i] = s.gmm_g[c];
+    neg_gmm2_g[i] = -s.gmm_g[1];
+    tension_lbf[i] = s.tension_lbf;
+    if (!s.gmm_g.allFinite() || !std::isfinite(s.tension_lbf)) {
+      throw InternalError("force judgement: non-finite GMM or TENSION at index " + std::to_string(i));
     }
   }
   check_samples(t_s, gees_g, "GEES");
@@ -214,24 +273,76 @@ ForceResult judge_forces(const Track& track, double onset_window_s) {
   // Peaks: the signals are linear between samples, so their extremes are at samples. The first
   // occurrence wins a tie.
   result.gees = {gees_g[0], t_s[0]};
-  for (int c = 0; c < 3; ++c) result.gmm[c] = {track.samples[0].gmm_g[c], t_s[0]};
+  for (int c = 0; c < 3; ++c) result.axes[c] = {{gmm_g[c][0], t_s[0]}, {gmm_g[c][0], t_s[0]}};
   for (std::size_t i = 1; i < n; ++i) {
-    const PoseSample& s = track.samples[i];
-    if (s.gees_g > result.gees.value) result.gees = {s.gees_g, s.t_s};
+    if (gees_g[i] > result.gees.value) result.gees = {gees_g[i], t_s[i]};
     for (int c = 0; c < 3; ++c) {
-      if (std::abs(s.gmm_g[c]) > std::abs(result.gmm[c].value)) result.gmm[c] = {s.gmm_g[c], s.t_s};
+      if (gmm_g[c][i] > result.axes[c].max.value) result.axes[c].max = {gmm_g[c][i], t_s[i]};
+      if (gmm_g[c][i] < result.axes[c].min.value) result.axes[c].min = {gmm_g[c][i], t_s[i]};
     }
   }
-  for (int k = 0; k < 3; ++k) result.time_above_g_s[k] = time_above(t_s, gees_g, kTimeAboveThresholds_g[k]);
+  for (int k = 0; k < 3; ++k) {
+    result.time_above_gees_s[k] = time_above(t_s, gees_g, kTimeAboveThresholds_g[k]);
+    // |GMM2| > X is GMM2 > X or -GMM2 > X, each exact on the linear signal.
+    result.time_above_gmm2_s[k] = time_above(t_s, gmm_g[1], kTimeAboveThresholds_g[k]) +
+                                  time_above(t_s, neg_gmm2_g, kTimeAboveThresholds_g[k]);
+  }
 
-  const Peak onset = peak_onset_rate(t_s, gees_g, onset_window_s);
-  result.onset_peak_g_per_s = onset.value;
-  result.onset_t_s = onset.t_s;
+  result.onset[0] = peak_onset_rate(t_s, gees_g, window_s);
+  for (int c = 0; c < 3; ++c) result.onset[c + 1] = peak_onset_rate(t_s, gmm_g[c], window_s);
 
-  const DriResult dri = dynamic_response_index(t_s, gmm2_g);
-  result.dri = dri.dri;
-  result.dri_t_s = dri.t_s;
-  result.dri_above_18 = dri.dri > kDriIndicator;
+  const DriResult whole = dynamic_response_index(t_s, gmm_g[1]);
+  result.dri = whole.dri;
+  result.dri_t_s = whole.t_s;
+  result.dri_above_18 = whole.dri > kDriIndicator;
+  // On the rail: the samples up to and including emergence.
+  std::size_t n_rail = n;
+  if (track.emergence_s) {
+    n_rail = static_cast<std::size_t>(std::upper_bound(t_s.begin(), t_s.end(), *track.emergence_s) - t_s.begin());
+  }
+  result.dri_rail = dynamic_response_index(std::span(t_s).first(n_rail), std::span(gmm_g[1]).first(n_rail));
+
+  const double t_end = t_s.back();
+  if (track.deploy_s && *track.deploy_s <= t_end) {
+    Snatch sn;
+    sn.t_s = *track.deploy_s;
+    const double b = std::min(t_end, sn.t_s + rules.snatch_window_s);
+    const Peak g = max_over(t_s, gees_g, sn.t_s, b);
+    sn.peak_g = g.value;
+    sn.peak_t_s = g.t_s;
+    sn.peak_tension_lbf = max_over(t_s, tension_lbf, sn.t_s, b).value;
+    const PoseAt at_taut = pose_right(track.samples, sn.t_s);
+    const Eigen::Vector3d n_E = (at_taut.q_EA * harness_to_tie_A(at_taut, sizes)).normalized();
+    sn.dv_ft_s = (pose_right(track.samples, b).v_EM_E - at_taut.v_EM_E).dot(n_E);
+    result.snatch = sn;
+  }
+  if (track.ignition_s) {
+    const double from = *track.ignition_s + 3.0 * rules.thrust_rise_s;
+    const double to = std::min(track.burnout_s.value_or(t_end), t_end);
+    if (to > from) {
+      Tow tow;
+      tow.from_s = from;
+      tow.to_s = to;
+      tow.mean_gmm2_g = integral_over(t_s, gmm_g[1], from, to) / (to - from);
+      tow.max_gmm2_g = max_over(t_s, gmm_g[1], from, to).value;
+      tow.max_gees = max_over(t_s, gees_g, from, to).value;
+      result.tow = tow;
+    }
+  }
+
+  // Misalignment: the line against the rail's upward axis u_A (MODEL.md §6.1), and how far the
+  // aircraft turned between launch and emergence.
+  const Eigen::Vector3d u_A(-std::sin(sizes.rail_aft_rad), std::cos(sizes.rail_aft_rad), 0.0);
+  if (track.deploy_s && *track.deploy_s <= t_end) {
+    result.misalignment.at_taut_deg = angle_deg(harness_to_tie_A(pose_right(track.samples, *track.deploy_s), sizes), u_A);
+  }
+  if (track.emergence_s && *track.emergence_s <= t_end) {
+    const PoseAt at_em = pose_right(track.samples, *track.emergence_s);
+    result.misalignment.at_emergence_deg = angle_deg(harness_to_tie_A(at_em, sizes), u_A);
+    const Eigen::Quaterniond turn = at_em.q_EA * track.samples.front().q_EA.normalized().conjugate();
+    result.misalignment.aircraft_rotation_deg =
+        2.0 * std::atan2(turn.vec().norm(), std::abs(turn.w())) * 180.0 / std::numbers::pi;
+  }
   return result;
 }
 

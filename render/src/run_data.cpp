@@ -273,8 +273,8 @@ RunData read_run(const fs::path& dir) {
     } catch (const nlohmann::json::exception& e) {
       throw InputError(units.string(), "", std::string("not valid JSON: ") + e.what());
     }
-    if (j.contains("format_version") && j["format_version"] != 1) {
-      throw InputError(units.string(), "format_version", fmt::format("{} is not supported (expected 1)", j["format_version"].dump()));
+    if (j.contains("format_version") && j["format_version"] != 1 && j["format_version"] != 2) {
+      throw InputError(units.string(), "format_version", fmt::format("{} is not supported (expected 1 or 2)", j["format_version"].dump()));
     }
   } else {
     run.warnings.push_back(fmt::format("{}: missing", units.string()));

@@ -75,6 +75,8 @@ const std::array kTable{
     ParameterInfo{"BOX_MARGIN", &P::BOX_MARGIN, kFt, "growth of the aircraft's bounding box", true, 0.0, 1000.0, false},
     ParameterInfo{"CREW_RADIUS", &P::CREW_RADIUS, kFt, "radius of the crewman's capsule", true, 0.0, 10.0, true},
     ParameterInfo{"CLEAR_MARGIN", &P::CLEAR_MARGIN, kFt, "least clearance that counts as clear", true, -10.0, 100.0, false},
+    ParameterInfo{"CHIMNEY_HEIGHT", &P::CHIMNEY_HEIGHT, kFt, "height of the egress chimney above HTSTR", true, 0.0, 20.0, true},
+    ParameterInfo{"SNATCH_WINDOW", &P::SNATCH_WINDOW, kS, "the snatch window after the line first comes taut", true, 0.0, 0.5, true},
 };
 }  // namespace
 

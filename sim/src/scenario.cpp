@@ -349,6 +349,12 @@ void parse_parameter(Parameters& p, const std::string& name, const std::string& 
     else throw InputError(where, field, fmt::format("'{}' is not an ignition mode; expected deploy or timer", text));
     return;
   }
+  if (name == "JUDGE_HORIZON") {
+    if (text == "exit") p.JUDGE_HORIZON = JudgeHorizon::exit;
+    else if (text == "end") p.JUDGE_HORIZON = JudgeHorizon::end;
+    else throw InputError(where, field, fmt::format("'{}' is not a judging horizon; expected exit or end", text));
+    return;
+  }
   if (name == "TRF") {
     std::string err;
     const auto v = parse_quantity(text, kTime, err);
@@ -359,7 +365,7 @@ void parse_parameter(Parameters& p, const std::string& name, const std::string& 
   }
   const ParameterInfo* info = find_parameter(name);
   if (!info) {
-    std::vector<std::string_view> names{"ignition", "TRF"};
+    std::vector<std::string_view> names{"ignition", "TRF", "JUDGE_HORIZON"};
     for (const auto& i : parameter_table()) names.push_back(i.name);
     const std::string hint = nearest_name(name, names);
     throw InputError(where, field, hint.empty() ? "unknown parameter; `tres params` lists them"
@@ -633,6 +639,9 @@ std::string resolved_yaml(const Scenario& s) {
   out << YAML::Key << "ignition" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
       << (s.params.ignition == Ignition::deploy ? "deploy" : "timer") << YAML::Key << "default" << YAML::Value << "deploy"
       << YAML::Key << "changed" << YAML::Value << (s.params.ignition != Ignition::deploy) << YAML::EndMap;
+  out << YAML::Key << "JUDGE_HORIZON" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
+      << (s.params.JUDGE_HORIZON == JudgeHorizon::exit ? "exit" : "end") << YAML::Key << "default" << YAML::Value << "exit"
+      << YAML::Key << "changed" << YAML::Value << (s.params.JUDGE_HORIZON != JudgeHorizon::exit) << YAML::EndMap;
   if (s.params.TRF)
     out << YAML::Key << "TRF" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
         << num(*s.params.TRF) << YAML::Key << "unit" << YAML::Value << "s" << YAML::Key << "changed" << YAML::Value << true

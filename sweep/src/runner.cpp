@@ -82,7 +82,7 @@ std::string result_row(const Sweep& sw, std::int64_t index, const report::Outcom
   row += o.extracted ? ",true" : ",false";
   row += o.clear ? ",true" : ",false";
   row += o.success ? ",true" : ",false";
-  append_optional(row, o.clearance.crewman ? std::optional<double>(o.clearance.crewman->distance_ft) : std::nullopt);
+  append_optional(row, o.clearance.strike ? std::optional<double>(o.clearance.strike->at.distance_ft) : std::nullopt);
   row += ',';
   append_shortest(row, o.forces.gees.value);
   row += ',';

@@ -50,7 +50,10 @@ TEST(CliRun, WritesTheFourFilesWithTheContract) {
   for (const char* k : {"deploy", "ignition", "emergence", "burnout", "release", "apogee", "ground", "rail", "line"})
     EXPECT_TRUE(summary["events"].contains(k)) << k;
   EXPECT_TRUE(summary["events"]["ground"].is_null());
-  EXPECT_EQ(summary["format_version"], 1);
+  EXPECT_EQ(summary["format_version"], 2);
+  for (const char* k : {"egress_s", "miss_ft", "miss_part", "tail_clearance_ft", "parts", "envelope_ft", "recontact", "snatch",
+                        "tow", "axes", "time_above", "onset", "dri_rail", "misalignment"})
+    EXPECT_TRUE(summary["outcome"].contains(k)) << k;
   EXPECT_EQ(summary["meta"]["condition"], "1");
   EXPECT_TRUE(summary["extracted"].get<bool>());
   EXPECT_TRUE(summary["outcome"]["success"].get<bool>());

@@ -248,6 +248,7 @@ tres::judge::Track straight_up() {
   }
   track.emergence_s = t_e;
   track.release_s = 0.8;
+  track.deploy_s = 0.09;
   return track;
 }
 
@@ -255,17 +256,17 @@ TEST(ClearanceTrack, StraightUpOutOfTheCockpitIsClear) {
   const tres::judge::Track track = straight_up();
   const auto r = tres::judge::judge_clearance(surfaces(), track, tres::judge::BodySizes{});
   EXPECT_TRUE(r.clear);
-  ASSERT_TRUE(r.crewman.has_value());
+  ASSERT_TRUE(r.strike.has_value());
   // At emergence his feet are at the rim's height on the centre line: 1.25 ft from the
   // opening's side walls, less the radius.
-  EXPECT_EQ(r.crewman->part, "fuselage");
-  EXPECT_NEAR(r.crewman->distance_ft, 0.5, kModelTol);
-  EXPECT_NEAR(*r.crewman_t_s, 0.26, 1e-9);
+  EXPECT_EQ(r.strike->at.part, "fuselage");
+  EXPECT_NEAR(r.strike->at.distance_ft, 0.5, kModelTol);
+  EXPECT_NEAR(r.strike->t_s, 0.26, 1e-9);
   ASSERT_TRUE(r.rocket.has_value());
   ASSERT_TRUE(r.line.has_value());
-  EXPECT_GT(r.rocket->distance_ft, 5.0);
-  EXPECT_GT(r.line->distance_ft, 1.0);
-  EXPECT_LE(*r.line_t_s, 0.8 + 1e-12);
+  EXPECT_GT(r.rocket->at.distance_ft, 5.0);
+  EXPECT_GT(r.line->at.distance_ft, 1.0);
+  EXPECT_LE(r.line->t_s, 0.8 + 1e-12);
 }
 
 /// Upright, carried straight aft at height y and span station z, 40 ft/s.
@@ -283,20 +284,20 @@ TEST(ClearanceTrack, SweptAftIntoTheFinIsNotClear) {
   // (<= 1.3 ft) and passes through the fin (top at 6.5).
   const auto r = tres::judge::judge_clearance(surfaces(), swept_aft(6.0, 0.0, -6.0, 0.005), tres::judge::BodySizes{});
   EXPECT_FALSE(r.clear);
-  ASSERT_TRUE(r.crewman.has_value());
-  EXPECT_EQ(r.crewman->part, "fin");
-  EXPECT_LT(r.crewman->distance_ft, -kRadius);  // the axis itself inside the fin
-  EXPECT_GT(r.crewman->on_aircraft_A.x(), -24.85 - kModelTol);
-  EXPECT_LT(r.crewman->on_aircraft_A.x(), -19.0);
+  ASSERT_TRUE(r.strike.has_value());
+  EXPECT_EQ(r.strike->at.part, "fin");
+  EXPECT_LT(r.strike->at.distance_ft, -kRadius);  // the axis itself inside the fin
+  EXPECT_GT(r.strike->at.on_aircraft_A.x(), -24.85 - kModelTol);
+  EXPECT_LT(r.strike->at.on_aircraft_A.x(), -19.0);
 }
 
 TEST(ClearanceTrack, SweptAftIntoTheTailplaneIsNotClear) {
   // At the tailplane's height, 5 ft out on the right: behind the wing, into the right tailplane.
   const auto r = tres::judge::judge_clearance(surfaces(), swept_aft(-0.5, 5.0, -8.0, 0.005), tres::judge::BodySizes{});
   EXPECT_FALSE(r.clear);
-  ASSERT_TRUE(r.crewman.has_value());
-  EXPECT_EQ(r.crewman->part, "tailplane_right");
-  EXPECT_LT(r.crewman->distance_ft, -kRadius);
+  ASSERT_TRUE(r.strike.has_value());
+  EXPECT_EQ(r.strike->at.part, "tailplane_right");
+  EXPECT_LT(r.strike->at.distance_ft, -kRadius);
 }
 
 TEST(ClearanceTrack, ThinPartBetweenTwoSamplesIsNotSkipped) {
@@ -308,25 +309,29 @@ TEST(ClearanceTrack, ThinPartBetweenTwoSamplesIsNotSkipped) {
   track.emergence_s = 0.0;
   const auto r = tres::judge::judge_clearance(surfaces(), track, tres::judge::BodySizes{});
   EXPECT_FALSE(r.clear);
-  ASSERT_TRUE(r.crewman.has_value());
-  EXPECT_EQ(r.crewman->part, "fin");
-  EXPECT_GT(*r.crewman_t_s, 0.0);
-  EXPECT_LT(*r.crewman_t_s, 0.1);
+  ASSERT_TRUE(r.strike.has_value());
+  EXPECT_EQ(r.strike->at.part, "fin");
+  EXPECT_GT(r.strike->t_s, 0.0);
+  EXPECT_LT(r.strike->t_s, 0.1);
 }
 
-TEST(ClearanceTrack, NeverInsideTheBoxOrNeverEmergedIsClearWithoutAMinimum) {
+TEST(ClearanceTrack, FarAboveIsClearAndNeverEmergedHasNoStrikeTest) {
+  // Far above the aircraft the strike test still has its minimum (the window runs to the end
+  // when no box exit is given), a large one; without emergence there is no window at all.
   tres::judge::Track far;
   far.samples.push_back(sample_at(0.0, {0.0, 100.0, 0.0}, Quaterniond::Identity()));
   far.samples.push_back(sample_at(0.1, {0.0, 110.0, 0.0}, Quaterniond::Identity()));
   far.emergence_s = 0.0;
   auto r = tres::judge::judge_clearance(surfaces(), far, tres::judge::BodySizes{});
   EXPECT_TRUE(r.clear);
-  EXPECT_FALSE(r.crewman.has_value());
+  ASSERT_TRUE(r.strike.has_value());
+  EXPECT_GT(r.strike->at.distance_ft, 90.0);
   tres::judge::Track stuck = straight_up();
   stuck.emergence_s.reset();
   r = tres::judge::judge_clearance(surfaces(), stuck, tres::judge::BodySizes{});
-  EXPECT_TRUE(r.clear);
-  EXPECT_FALSE(r.crewman.has_value());
+  EXPECT_FALSE(r.strike.has_value());
+  EXPECT_FALSE(r.window_end_s.has_value());
+  EXPECT_FALSE(r.egress_s.has_value());
 }
 
 TEST(ClearanceTrack, MinimumAgreesWithDenseSampling) {
@@ -344,8 +349,8 @@ TEST(ClearanceTrack, MinimumAgreesWithDenseSampling) {
   track.emergence_s = 0.0;
   const tres::judge::BodySizes sizes;
   const auto r = tres::judge::judge_clearance(surfaces(), track, sizes);
-  ASSERT_TRUE(r.crewman.has_value());
-  EXPECT_EQ(r.crewman->part, "fin");
+  ASSERT_TRUE(r.strike.has_value());
+  EXPECT_EQ(r.strike->at.part, "fin");
   double dense = 1e300;
   for (std::size_t i = 0; i + 1 < track.samples.size(); ++i) {
     const auto& s0 = track.samples[i];
@@ -360,12 +365,12 @@ TEST(ClearanceTrack, MinimumAgreesWithDenseSampling) {
   }
   EXPECT_GT(dense, 0.0);  // a near miss, not a hit
   EXPECT_LT(dense, 1.0);
-  EXPECT_GE(r.crewman->distance_ft, dense - 1e-3);
-  EXPECT_LE(r.crewman->distance_ft, dense + 0.05);
+  EXPECT_GE(r.strike->at.distance_ft, dense - 1e-3);
+  EXPECT_LE(r.strike->at.distance_ft, dense + 0.05);
   std::ostringstream msg;
-  msg << std::scientific << r.crewman->distance_ft - dense;
+  msg << std::scientific << r.strike->at.distance_ft - dense;
   RecordProperty("judged_minus_dense_ft", msg.str());
-  RecordProperty("judged_ft", std::to_string(r.crewman->distance_ft));
+  RecordProperty("judged_ft", std::to_string(r.strike->at.distance_ft));
 }
 
 }  // namespace

@@ -29,9 +29,9 @@ Track make_track(const std::vector<double>& t, const std::vector<double>& gees) 
   return track;
 }
 
-TEST(ForcePeaks, LargestMagnitudeWithSignAndTime) {
-  // GMM1 reaches +8 and −12: the peak is −12 (its sign kept); GMM3 ties at ±5, first wins.
-  // Exact values from the samples (tolerance 0: the peaks are sample values).
+TEST(ForcePeaks, LargestAndLeastByAxisWithTimes) {
+  // GMM1 reaches +8 and −12, GMM2 +9 and −4, GMM3 +5 and −5. Exact values from the samples
+  // (tolerance 0: the extremes are sample values); the first occurrence wins a tie.
   Track track;
   const std::vector<double> t = {0.0, 0.1, 0.2, 0.3, 0.3, 0.5};
   const std::vector<Eigen::Vector3d> gmm = {{0, 1, 0}, {8, 3, 5}, {-2, 9, 1}, {-12, -4, 0}, {1, 2, -5}, {0, 1, 0}};
@@ -44,12 +44,18 @@ TEST(ForcePeaks, LargestMagnitudeWithSignAndTime) {
     track.samples.push_back(s);
   }
   const ForceResult r = judge_forces(track);
-  EXPECT_EQ(r.gmm[0].value, -12.0);
-  EXPECT_EQ(r.gmm[0].t_s, 0.3);
-  EXPECT_EQ(r.gmm[1].value, 9.0);
-  EXPECT_EQ(r.gmm[1].t_s, 0.2);
-  EXPECT_EQ(r.gmm[2].value, 5.0);
-  EXPECT_EQ(r.gmm[2].t_s, 0.1);
+  EXPECT_EQ(r.axes[0].min.value, -12.0);
+  EXPECT_EQ(r.axes[0].min.t_s, 0.3);
+  EXPECT_EQ(r.axes[0].max.value, 8.0);
+  EXPECT_EQ(r.axes[0].max.t_s, 0.1);
+  EXPECT_EQ(r.axes[1].max.value, 9.0);
+  EXPECT_EQ(r.axes[1].max.t_s, 0.2);
+  EXPECT_EQ(r.axes[1].min.value, -4.0);
+  EXPECT_EQ(r.axes[1].min.t_s, 0.3);
+  EXPECT_EQ(r.axes[2].max.value, 5.0);
+  EXPECT_EQ(r.axes[2].max.t_s, 0.1);
+  EXPECT_EQ(r.axes[2].min.value, -5.0);
+  EXPECT_EQ(r.axes[2].min.t_s, 0.3);
   EXPECT_DOUBLE_EQ(r.gees.value, std::sqrt(144.0 + 16.0));
   EXPECT_EQ(r.gees.t_s, 0.3);
 }
@@ -59,9 +65,9 @@ TEST(ForceTimeAbove, TrianglePulse) {
   // Tolerance 1e-12 s; measured ≤ 2.2e-16 s.
   const Track track = make_track({0.0, 1.0, 2.0}, {0.0, 30.0, 0.0});
   const ForceResult r = judge_forces(track);
-  EXPECT_NEAR(r.time_above_g_s[0], 4.0 / 3.0, 1e-12);
-  EXPECT_NEAR(r.time_above_g_s[1], 1.0, 1e-12);
-  EXPECT_NEAR(r.time_above_g_s[2], 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(r.time_above_gees_s[0], 4.0 / 3.0, 1e-12);
+  EXPECT_NEAR(r.time_above_gees_s[1], 1.0, 1e-12);
+  EXPECT_NEAR(r.time_above_gees_s[2], 2.0 / 3.0, 1e-12);
   EXPECT_EQ(r.gees.value, 30.0);
   EXPECT_EQ(r.gees.t_s, 1.0);
 }
@@ -124,15 +130,18 @@ TEST(ForceOnset, LineSnatchStepIsReportedAsStepOverWindow) {
   // Through judge_forces with its default window.
   const ForceResult r = judge_forces(make_track({0.0, 0.087, 0.087, 0.3}, {1.0, 1.0, 21.0, 21.0}));
   EXPECT_EQ(r.onset_window_s, 0.010);
-  EXPECT_NEAR(r.onset_peak_g_per_s, 2000.0, 1e-9);
-  EXPECT_GE(r.onset_t_s, 0.087 - 0.005 - 1e-12);
-  EXPECT_LE(r.onset_t_s, 0.087 + 0.005 + 1e-12);
+  EXPECT_NEAR(r.onset[0].value, 2000.0, 1e-9);
+  EXPECT_GE(r.onset[0].t_s, 0.087 - 0.005 - 1e-12);
+  EXPECT_LE(r.onset[0].t_s, 0.087 + 0.005 + 1e-12);
 }
 
-TEST(ForceOnset, FallingOnlyAndShortTracks) {
-  // Offsets do not count: a falling run reports 0. A track shorter than the window uses its
-  // whole span (10 g over 4 ms = 2500 g/s, tolerance 1e-9, measured 0).
-  EXPECT_EQ(peak_onset_rate(std::vector<double>{0.0, 0.5}, std::vector<double>{10.0, 1.0}, 0.01).value, 0.0);
+TEST(ForceOnset, FallsCountLikeRisesAndShortTracks) {
+  // Rises and falls alike (MODEL.md §10): a fall of 9 g over 0.5 s reads 18 g/s, a falling step
+  // of 20 g reads 20 g / W. A track shorter than the window uses its whole span (10 g over 4 ms
+  // = 2500 g/s). Tolerance 1e-9 g/s, measured 0.
+  EXPECT_NEAR(peak_onset_rate(std::vector<double>{0.0, 0.5}, std::vector<double>{10.0, 1.0}, 0.01).value, 18.0, 1e-9);
+  EXPECT_NEAR(peak_onset_rate(std::vector<double>{0.0, 0.2, 0.2, 0.4}, std::vector<double>{21.0, 21.0, 1.0, 1.0}, 0.01).value,
+              2000.0, 1e-9);
   EXPECT_NEAR(peak_onset_rate(std::vector<double>{0.0, 0.004}, std::vector<double>{0.0, 10.0}, 0.01).value, 2500.0, 1e-9);
   EXPECT_EQ(peak_onset_rate(std::vector<double>{0.2}, std::vector<double>{3.0}, 0.01).value, 0.0);
 }

@@ -104,9 +104,9 @@ TEST(Parameters, TableHasEveryModelName) {
                            "ACDR2", "ACDR3", "XJR1", "XJR2", "XJR3", "TBR", "TDB", "TTB", "TTD", "LJTMAX", "RELEASE_FRACTION",
                            "WTM", "XJM1", "XJM2", "XJM3", "ACDM1", "ACDM2", "ACDM3", "HMH", "HMF", "HMA", "XLM1", "XLM2", "GAMM",
                            "THARV", "THARB", "VRL", "DR1", "DR2", "DR3", "CFR1C", "WRO", "HTSTR", "TMAX", "BOX_MARGIN",
-                           "CREW_RADIUS", "CLEAR_MARGIN"})
+                           "CREW_RADIUS", "CLEAR_MARGIN", "CHIMNEY_HEIGHT", "SNATCH_WINDOW"})
     EXPECT_NE(find_parameter(name), nullptr) << name;
-  EXPECT_EQ(parameter_table().size(), 50u);
+  EXPECT_EQ(parameter_table().size(), 52u);
 }
 
 TEST(Atmosphere, US1976SeaLevelAndLayers) {

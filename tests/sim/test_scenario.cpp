@@ -125,7 +125,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"tiny_dt", replace(kGood, "dt: 0.005 s", "dt: 1e-9 s"), "s.yaml:20: output.dt: 1e-09 s is out of range; expected at least 0.0001 s and at most 1 s"},
         BadCase{"huge_tmax", replace(kGood, "THARV: 63 deg", "TMAX: 86400 s"), "parameters.TMAX: 86400 s is out of range"},
         BadCase{"bad_ignition", replace(kGood, "THARV: 63 deg", "ignition: fuse"), "parameters.ignition: 'fuse' is not an ignition mode; expected deploy or timer"},
-        BadCase{"timer_without_time", replace(kGood, "THARV: 63 deg", "ignition: timer"), "TRF: ignition is 'timer' but no TRF"}),
+        BadCase{"timer_without_time", replace(kGood, "THARV: 63 deg", "ignition: timer"), "TRF: ignition is 'timer' but no TRF"},
+        BadCase{"chimney_zero", replace(kGood, "THARV: 63 deg", "CHIMNEY_HEIGHT: 0 ft"),
+                "s.yaml:17: parameters.CHIMNEY_HEIGHT: 0 ft is out of range; expected above 0 ft and at most 20 ft"},
+        BadCase{"chimney_tall", replace(kGood, "THARV: 63 deg", "CHIMNEY_HEIGHT: 25 ft"),
+                "s.yaml:17: parameters.CHIMNEY_HEIGHT: 25 ft is out of range"},
+        BadCase{"snatch_window_long", replace(kGood, "THARV: 63 deg", "SNATCH_WINDOW: 0.6 s"),
+                "s.yaml:17: parameters.SNATCH_WINDOW: 0.6 s is out of range; expected above 0 s and at most 0.5 s"},
+        BadCase{"snatch_window_zero", replace(kGood, "THARV: 63 deg", "SNATCH_WINDOW: 0"),
+                "s.yaml:17: parameters.SNATCH_WINDOW: 0 s is out of range"},
+        BadCase{"bad_horizon", replace(kGood, "THARV: 63 deg", "JUDGE_HORIZON: later"),
+                "s.yaml:17: parameters.JUDGE_HORIZON: 'later' is not a judging horizon; expected exit or end"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(Scenario, TableFromCsvWithLineNumbers) {

@@ -9,14 +9,18 @@
 
 namespace tres::judge {
 
-/// One instant of a run, everything relative to the aircraft, in aircraft axes A (ft).
+/// One instant of a run, everything relative to the aircraft, in aircraft axes A (ft), except
+/// where a name says E.
 struct PoseSample {
   double t_s = 0.0;
   Eigen::Vector3d p_AM_A = Eigen::Vector3d::Zero();   ///< crewman CG relative to the aircraft point
   Eigen::Quaterniond q_AM = Eigen::Quaterniond::Identity();  ///< crewman axes -> A
   Eigen::Vector3d p_AR_A = Eigen::Vector3d::Zero();   ///< rocket CG relative to the aircraft point
   Eigen::Quaterniond q_AR = Eigen::Quaterniond::Identity();  ///< rocket axes -> A
+  Eigen::Quaterniond q_EA = Eigen::Quaterniond::Identity();  ///< aircraft axes -> E (attitude)
+  Eigen::Vector3d v_EM_E = Eigen::Vector3d::Zero();   ///< crewman CG velocity in E (DPM), ft/s
   bool line_attached = true;                          ///< paying out or deployed (not released)
+  double tension_lbf = 0.0;                           ///< TENSION
   double gmm2_g = 0.0;                                ///< specific force along foot-to-head, g
   Eigen::Vector3d gmm_g = Eigen::Vector3d::Zero();    ///< GMM1..3, g
   double gees_g = 0.0;                                ///< GEES, g
@@ -34,12 +38,28 @@ struct BodySizes {
   double rocket_tie_ft = 1.2;      ///< XLR, tie point aft of the rocket CG
   double box_margin_ft = 10.0;     ///< BOX_MARGIN
   double clear_margin_ft = 0.0;    ///< CLEAR_MARGIN
+  double structure_ft = 0.5;       ///< HTSTR, fuselage structure above the seated CG
+  double rail_aft_rad = 0.12217304763960307;  ///< GAMM, the rail aft of the aircraft's up axis (7 deg)
+};
+
+/// Until when a strike decides the run (MODEL.md §10 "Window"; JUDGE_HORIZON).
+enum class Horizon { exit, end };
+
+/// The judging rules that are parameters of a run (MODEL.md §9).
+struct Rules {
+  Horizon horizon = Horizon::exit;  ///< JUDGE_HORIZON
+  double chimney_height_ft = 6.0;   ///< CHIMNEY_HEIGHT, above HTSTR
+  double snatch_window_s = 0.06;    ///< SNATCH_WINDOW
+  double thrust_rise_s = 0.03;      ///< TTB: the steady pull starts 3 TTB after ignition
 };
 
 struct Track {
   std::vector<PoseSample> samples;       ///< ordered by t_s; includes event instants
   std::optional<double> emergence_s;     ///< when he left the rail; none if never
   std::optional<double> release_s;       ///< when the line was released
+  std::optional<double> deploy_s;        ///< the line's first taut instant (deployment)
+  std::optional<double> ignition_s, burnout_s;
+  std::optional<double> box_exit_s;      ///< his CG first leaving the grown box (the simulation's event)
   double rail_travel_max_ft = 0.0;       ///< largest S reached on the rail
 };
 

@@ -38,6 +38,7 @@ struct Outcome {
 /// The judgement's view of a history: poses relative to the aircraft, A axes.
 [[nodiscard]] judge::Track track_from_history(const sim::History& h, const sim::RunResult& r);
 [[nodiscard]] judge::BodySizes body_sizes(const sim::Parameters& p);
+[[nodiscard]] judge::Rules judge_rules(const sim::Parameters& p);
 
 [[nodiscard]] Outcome judge_run(const Judge& judge, const sim::Scenario& s, const sim::RunResult& r);
 

@@ -11,6 +11,8 @@
 namespace tres::sim {
 
 enum class Ignition { deploy, timer };
+/// Until when a strike decides a run (MODEL.md §10): the first box exit, or the run's end.
+enum class JudgeHorizon { exit, end };
 
 struct Parameters {
   // Towline (MODEL.md §5)
@@ -70,6 +72,9 @@ struct Parameters {
   double BOX_MARGIN = 10.0;  ///< ft, growth of the aircraft's bounding box [choice]
   double CREW_RADIUS = 0.75; ///< ft, crewman capsule radius [choice]
   double CLEAR_MARGIN = 0.0; ///< ft, least clearance that counts as clear [choice]
+  double CHIMNEY_HEIGHT = 6.0;  ///< ft, egress chimney above HTSTR, in (0, 20] [choice]
+  JudgeHorizon JUDGE_HORIZON = JudgeHorizon::exit;  ///< strikes decide until the first box exit, or the end [choice]
+  double SNATCH_WINDOW = 0.06;  ///< s, the snatch window after the line first comes taut, in (0, 0.5] [choice]
 };
 
 /// One row of the parameter table: how a numeric field is named, read, checked and shown.
@@ -83,8 +88,8 @@ struct ParameterInfo {
   bool min_exclusive;              ///< min itself is not allowed
 };
 
-/// Every numeric parameter of MODEL.md §9 in the table's order (TRF and ignition excluded:
-/// they are handled by name).
+/// Every numeric parameter of MODEL.md §9 in the table's order (TRF, ignition and JUDGE_HORIZON
+/// excluded: they are handled by name).
 [[nodiscard]] std::span<const ParameterInfo> parameter_table();
 [[nodiscard]] const ParameterInfo* find_parameter(std::string_view name);
 
