@@ -66,28 +66,67 @@ bool record_complete(const fs::path& p, const Chunk& c) {
   return expect == c.end;
 }
 
-void append_optional(std::string& out, const std::optional<double>& v) {
+using Json = nlohmann::ordered_json;
+
+const Json& null_json() {
+  static const Json null;  // const: no state, only something to refer to
+  return null;
+}
+
+/// The outcome's `key`, or null when it is absent (a format-1 outcome has no egress, miss, ...).
+const Json& field(const Json& j, const char* key) {
+  if (!j.is_object()) return null_json();
+  const auto it = j.find(key);
+  return it == j.end() ? null_json() : *it;
+}
+
+/// A string cell, quoted as in the header when it holds a comma or a quote (RFC 4180).
+void append_text(std::string& out, const std::string& s) {
+  if (s.find_first_of("\r\n") != std::string::npos) throw InternalError(fmt::format("results.csv: a line break in the cell '{}'", s));
+  if (s.find_first_of(",\"") == std::string::npos) {
+    out += s;
+    return;
+  }
+  out += '"';
+  for (const char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  out += '"';
+}
+
+/// One cell from an outcome value: a number in its shortest round-trip text, true/false, a
+/// string, or empty for null.
+void append_cell(std::string& out, const Json& v, const char* column) {
   out += ',';
-  if (v) append_shortest(out, *v);
+  if (v.is_null()) return;
+  if (v.is_boolean()) out += v.get<bool>() ? "true" : "false";
+  else if (v.is_number()) append_shortest(out, v.get<double>());
+  else if (v.is_string()) append_text(out, v.get<std::string>());
+  else throw InternalError(fmt::format("results.csv: {}: the outcome holds {}, expected a number, a boolean or a string", column, v.dump()));
 }
 
 }  // namespace
 
-std::string result_row(const Sweep& sw, std::int64_t index, const report::Outcome& o, const sim::RunResult& r) {
+// Every cell comes from the outcome object written to summary.json (MODEL.md §10), so a row and
+// its run's summary cannot disagree; docs/sweeps.md lists the columns.
+std::string result_row(const Sweep& sw, std::int64_t index, const report::Outcome& o, const sim::RunResult& /*result*/) {
+  const Json& j = o.json;
   std::string row = std::to_string(index);
   for (const double v : run_values(sw, index)) {
     row += ',';
     append_shortest(row, v);
   }
-  row += o.extracted ? ",true" : ",false";
-  row += o.clear ? ",true" : ",false";
-  row += o.success ? ",true" : ",false";
-  append_optional(row, o.clearance.crewman ? std::optional<double>(o.clearance.crewman->distance_ft) : std::nullopt);
-  row += ',';
-  append_shortest(row, o.forces.gees.value);
-  row += ',';
-  append_shortest(row, o.forces.dri);
-  append_optional(row, r.events.emergence);
+  for (const char* key : {"extracted", "clear", "success", "clearance_ft", "peak_gees", "dri", "emergence_s", "egress_s", "miss_ft",
+                          "miss_part", "tail_clearance_ft", "envelope_ft", "inside_envelope"}) {
+    append_cell(row, field(j, key), key);
+  }
+  append_cell(row, field(field(j, "snatch"), "peak_g"), "snatch_peak_g");
+  append_cell(row, field(field(j, "tow"), "mean_gmm2_g"), "tow_mean_gmm2_g");
+  append_cell(row, field(field(j, "recontact"), "late_strike"), "recontact_late_strike");
+  append_cell(row, field(j, "line_fouled"), "line_fouled");
+  // The margin: the miss distance of a clear run (its ranking figure), the strike's clearance
+  // (at or below CLEAR_MARGIN) of a struck one; its zero contour is the success boundary.
+  const Json& clear = field(j, "clear");
+  const Json& margin = !clear.is_boolean() ? null_json() : field(j, clear.get<bool>() ? "miss_ft" : "clearance_ft");
+  append_cell(row, margin, "margin_ft");
   return row;
 }
 

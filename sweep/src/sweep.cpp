@@ -505,7 +505,10 @@ std::string results_header(const Sweep& sw) {
     h += ',';
     h += col.find_first_of(",\"") == std::string::npos ? col : "\"" + col + "\"";
   }
+  // The judged outcome (MODEL.md §10), in result_row's order (docs/sweeps.md).
   h += ",extracted,clear,success,clearance_ft,peak_gees,dri,emergence_s";
+  h += ",egress_s,miss_ft,miss_part,tail_clearance_ft,envelope_ft,inside_envelope,snatch_peak_g,tow_mean_gmm2_g,"
+       "recontact_late_strike,line_fouled,margin_ft";
   return h;
 }
 

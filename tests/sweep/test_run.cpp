@@ -5,7 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <set>
 #include <thread>
 
 #include <fmt/format.h>
@@ -43,6 +46,51 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   return rows;
 }
 
+bool is_number(const std::string& s) {
+  double v = 0.0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && ec == std::errc() && p == s.data() + s.size();
+}
+
+/// The judged columns of a real run's row are there and well formed: booleans true/false (or
+/// empty where MODEL.md §10 allows null), numbers in full, a part name of the model, margin_ft
+/// the miss distance of a clear run and the clearance of a struck one. Values are checked on
+/// synthetic outcomes (test_result_row.cpp).
+void expect_judged_columns(const std::vector<std::string>& header, const std::vector<std::string>& r) {
+  const std::vector<std::string> judged = {"extracted", "clear", "success", "clearance_ft", "peak_gees", "dri", "emergence_s",
+                                           "egress_s", "miss_ft", "miss_part", "tail_clearance_ft", "envelope_ft",
+                                           "inside_envelope", "snatch_peak_g", "tow_mean_gmm2_g", "recontact_late_strike",
+                                           "line_fouled", "margin_ft"};
+  ASSERT_EQ(header.size(), r.size());
+  ASSERT_GE(header.size(), judged.size());
+  const std::size_t base = header.size() - judged.size();
+  ASSERT_EQ(std::vector<std::string>(header.begin() + static_cast<long>(base), header.end()), judged);
+  auto cell = [&](const std::string& name) {
+    const auto at = std::find(judged.begin(), judged.end(), name) - judged.begin();
+    return r.at(base + static_cast<std::size_t>(at));
+  };
+  for (const char* b : {"extracted", "success"}) EXPECT_TRUE(cell(b) == "true" || cell(b) == "false") << b << ": " << cell(b);
+  for (const char* b : {"clear", "inside_envelope", "recontact_late_strike", "line_fouled"})
+    EXPECT_TRUE(cell(b).empty() || cell(b) == "true" || cell(b) == "false") << b << ": " << cell(b);
+  for (const char* n : {"clearance_ft", "emergence_s", "egress_s", "miss_ft", "tail_clearance_ft", "envelope_ft", "snatch_peak_g",
+                        "tow_mean_gmm2_g", "margin_ft"})
+    EXPECT_TRUE(cell(n).empty() || is_number(cell(n))) << n << ": " << cell(n);
+  EXPECT_TRUE(is_number(cell("peak_gees"))) << cell("peak_gees");
+  EXPECT_TRUE(is_number(cell("dri"))) << cell("dri");
+  const std::set<std::string> parts = {"", "fin", "tailplane_left", "tailplane_right", "wing_left", "wing_right", "propeller"};
+  EXPECT_TRUE(parts.count(cell("miss_part"))) << cell("miss_part");
+  EXPECT_EQ(cell("miss_ft").empty(), cell("miss_part").empty());
+  if (cell("clear") == "true") {
+    EXPECT_EQ(cell("margin_ft"), cell("miss_ft"));
+  } else if (cell("clear") == "false" && cell("extracted") == "true") {
+    EXPECT_EQ(cell("margin_ft"), cell("clearance_ft"));
+  }
+  if (cell("extracted") == "false") {
+    for (const char* n : {"emergence_s", "egress_s", "miss_ft", "miss_part", "envelope_ft", "inside_envelope", "margin_ft"})
+      EXPECT_EQ(cell(n), "") << "not extracted: " << n;
+  }
+}
+
 }  // namespace
 
 TEST(SweepRun, KnownBoundaryTmaxAgainstEmergence) {
@@ -65,7 +113,8 @@ TEST(SweepRun, KnownBoundaryTmaxAgainstEmergence) {
       const auto& r = rows[static_cast<std::size_t>(1 + 8 * l + k)];
       const double tmax = std::stod(r[2]);
       const bool success = r[5] == "true";
-      ASSERT_EQ(r.size(), 10U);
+      ASSERT_EQ(r.size(), 21U);
+      expect_judged_columns(rows[0], r);
       EXPECT_EQ(r[3], r[5]) << "extraction decides success here";
       if (success) {
         EXPECT_LT(std::stod(r[9]), tmax);

@@ -47,7 +47,9 @@ TEST(SweepSpec, GridIsTheFullFactorialLastVariableFastest) {
   EXPECT_EQ(sweep::run_values(sw, 22), (std::vector<double>{200, 0, 77}));
   EXPECT_EQ(sweep::run_values(sw, 65), (std::vector<double>{300, 200, 63}));
   EXPECT_EQ(sweep::results_header(sw),
-            "run,airspeed [kt],WA1 [deg/s],THARV [deg],extracted,clear,success,clearance_ft,peak_gees,dri,emergence_s");
+            "run,airspeed [kt],WA1 [deg/s],THARV [deg],extracted,clear,success,clearance_ft,peak_gees,dri,emergence_s,"
+            "egress_s,miss_ft,miss_part,tail_clearance_ft,envelope_ft,inside_envelope,snatch_peak_g,tow_mean_gmm2_g,"
+            "recontact_late_strike,line_fouled,margin_ft");
   // The values reach the scenario: condition 1 gives DPA, so airspeed scales it.
   const auto s = sweep::run_scenario(sw, 65);
   EXPECT_NEAR(s.aircraft.DPA_E_ft_s->norm(), 300 * 1.6878098571011957, 1e-9);
