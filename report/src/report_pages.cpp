@@ -57,6 +57,48 @@ std::string clearance_cell(const nlohmann::json& o) {
   return fmt::format("{}{:.1f} ft{}", clear ? "" : "NOT clear: ", *d, part.empty() ? "" : fmt::format(" ({})", part));
 }
 
+const nlohmann::json& member(const nlohmann::json& j, const char* key) {
+  static const nlohmann::json kNull;  // const: only something to refer to
+  if (j.is_object() && j.contains(key)) return j[key];
+  return kNull;
+}
+
+/// "8.2 ft (wing_left)": the miss distance after egress and its part (MODEL.md §10).
+std::string miss_cell(const nlohmann::json& o) {
+  const auto d = number(o, "miss_ft");
+  if (!d) return "&mdash;";
+  const std::string part = html_escape(text(o, "miss_part"));
+  return fmt::format("{:.1f} ft{}", *d, part.empty() ? "" : fmt::format(" ({})", part));
+}
+
+/// "+31.0 ft": the capsule's lowest point above the fin tip as his CG passes aft of it.
+std::string tail_cell(const nlohmann::json& o) {
+  const auto d = number(o, "tail_clearance_ft");
+  return d ? fmt::format("{:+.1f} ft", *d) : "&mdash;";
+}
+
+/// "+2.4 ft" or "-1.5 ft, inside": his CG's least signed distance to the aircraft's hull.
+std::string envelope_cell(const nlohmann::json& o) {
+  const auto d = number(o, "envelope_ft");
+  if (!d) return "&mdash;";
+  return fmt::format("{:+.1f} ft{}", *d, boolean(o, "inside_envelope").value_or(false) ? ", inside" : "");
+}
+
+/// "2.61 s (tailplane_left), late strike": the first re-entry into the grown box after the
+/// exit, the part it came nearest to, flagged when that came within CLEAR_MARGIN; "none" when
+/// the outcome says there was none, a dash when it does not say (a format-1 summary).
+std::string recontact_cell(const nlohmann::json& o) {
+  if (!o.is_object() || !o.contains("recontact")) return "&mdash;";
+  const auto& r = o["recontact"];
+  if (!r.is_object()) return "none";
+  const std::string part = html_escape(text(r, "part"));
+  std::string cell = fmt::format("{} s{}", fixed(number(r, "t_s"), 2), part.empty() ? "" : fmt::format(" ({})", part));
+  if (boolean(r, "late_strike").value_or(false)) cell += ", <span class=\"differ\">late strike</span>";
+  return cell;
+}
+
+bool has_reference(const PlannedRun& p) { return p.reference_outcome == "success" || p.reference_outcome == "failure"; }
+
 std::string animation_path(const std::string& run, const char* file) { return fmt::format("animations/{}/{}", run, file); }
 
 const char* sampling_text(const std::string& sampling) {
@@ -121,19 +163,35 @@ std::string our_outcome(const nlohmann::json& summary) {
   return *success ? "success" : "failure";
 }
 
+Confusion confusion(const std::vector<RunPage>& runs) {
+  Confusion c;
+  for (const auto& r : runs) {
+    const std::string ours = our_outcome(r.summary);
+    if (ours.empty() || !has_reference(*r.plan)) {
+      ++c.not_compared;
+      continue;
+    }
+    const bool ours_ok = ours == "success", report_ok = r.plan->reference_outcome == "success";
+    if (ours_ok && report_ok) ++c.both_success;
+    else if (!ours_ok && !report_ok) ++c.both_failure;
+    else if (ours_ok) ++c.ours_success_report_failure;
+    else ++c.ours_failure_report_success;
+  }
+  return c;
+}
+
 std::string report_json(const PageInput& in) {
   Json j;
   j["format_version"] = 1;
   j["tres_version"] = std::string(version());
   j["stack_fingerprint"] = in.fingerprint.empty() ? Json(nullptr) : Json(in.fingerprint);
   j["reconstruction_note"] = in.plan->reconstruction_note;
-  int successes = 0, agreements = 0;
+  int successes = 0;
   Json runs = Json::array();
   for (const auto& r : in.runs) {
     const auto& o = outcome_of(r.summary);
     const std::string ours = our_outcome(r.summary);
     successes += ours == "success" ? 1 : 0;
-    agreements += !ours.empty() && ours == r.plan->reference_outcome ? 1 : 0;
     Json e;
     e["run"] = r.plan->run;
     e["condition"] = r.plan->condition;
@@ -147,16 +205,28 @@ std::string report_json(const PageInput& in) {
     e["end_reason"] = copy(r.summary, "end_reason");
     e["reference_outcome"] = r.plan->reference_outcome;
     e["outcome"] = ours.empty() ? Json(nullptr) : Json(ours);
-    e["agrees"] = ours.empty() ? Json(nullptr) : Json(ours == r.plan->reference_outcome);
-    for (const char* key : {"extracted", "clear", "success", "emergence_s", "rail_travel_ft", "clearance_ft",
-                            "clearance_part", "clearance_t_s", "rocket_clearance_ft", "line_clearance_ft", "peak_gees",
-                            "peak_gees_t_s", "dri", "dri_above_18", "text"}) {
+    e["agrees"] = ours.empty() || !has_reference(*r.plan) ? Json(nullptr) : Json(ours == r.plan->reference_outcome);
+    // The outcome's keys as summary.json has them (MODEL.md §10); null where a summary lacks one.
+    for (const char* key : {"extracted", "clear", "success", "emergence_s", "rail_travel_ft", "clearance_ft", "clearance_part",
+                            "clearance_t_s", "egress_s", "miss_ft", "miss_t_s", "miss_part", "tail_clearance_ft", "envelope_ft",
+                            "inside_envelope", "recontact", "rocket_clearance_ft", "line_clearance_ft", "line_fouled", "snatch",
+                            "tow", "peak_gees", "peak_gees_t_s", "dri", "dri_above_18", "misalignment", "text"}) {
       e[key] = copy(o, key);
     }
     e["animation"] = r.animation ? Json(animation_path(r.plan->run, "animation.mp4")) : Json(nullptr);
     runs.push_back(std::move(e));
   }
-  j["counts"] = {{"runs", in.runs.size()}, {"successes", successes}, {"agreements", agreements}};
+  const Confusion matrix = confusion(in.runs);
+  Json counts;
+  counts["runs"] = in.runs.size();
+  counts["successes"] = successes;
+  counts["agreements"] = matrix.agreements();
+  counts["confusion"] = {{"both_success", matrix.both_success},
+                         {"both_failure", matrix.both_failure},
+                         {"ours_success_report_failure", matrix.ours_success_report_failure},
+                         {"ours_failure_report_success", matrix.ours_failure_report_success}};
+  counts["not_compared"] = matrix.not_compared;  // no stated outcome, or not judged
+  j["counts"] = std::move(counts);
   j["runs"] = std::move(runs);
   Json figures = Json::array();
   for (const auto& f : in.figures) {
@@ -183,7 +253,7 @@ std::string index_html(const PageInput& in) {
   add("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
   add("<title>tres report: Three-Dimensional Tractor Rocket Ejection Studies</title>\n");
   add("<style>\n"
-      "body{font-family:sans-serif;margin:2em auto;max-width:78em;padding:0 1em;color:#222;line-height:1.4}\n"
+      "body{font-family:sans-serif;margin:2em auto;max-width:100em;padding:0 1em;color:#222;line-height:1.4}\n"
       "table{border-collapse:collapse;margin:1em 0;font-size:0.9em}\n"
       "th,td{border:1px solid #bbb;padding:0.25em 0.5em;text-align:left;vertical-align:top}\n"
       "th{background:#eef1f5}\n"
@@ -202,20 +272,28 @@ std::string index_html(const PageInput& in) {
                   "reconstructions, not the test data.</strong> {}</p>\n",
                   html_escape(in.plan->reconstruction_note)));
 
-  // The run table.
-  int successes = 0, agreements = 0, judged = 0;
-  for (const auto& r : in.runs) {
-    const std::string ours = our_outcome(r.summary);
-    judged += ours.empty() ? 0 : 1;
-    successes += ours == "success" ? 1 : 0;
-    agreements += !ours.empty() && ours == r.plan->reference_outcome ? 1 : 0;
-  }
+  // The counts and the confusion matrix against the report's stated outcomes.
+  int successes = 0;
+  for (const auto& r : in.runs) successes += our_outcome(r.summary) == "success" ? 1 : 0;
+  const Confusion matrix = confusion(in.runs);
   const auto count = [](std::size_t n, const char* one, const char* many) { return fmt::format("{} {}", n, n == 1 ? one : many); };
-  add(fmt::format("<p>{}: {} (extracted and clear); {} of {} agree with the report&#39;s stated "
-                  "outcome. The report&#39;s outcomes are shown beside ours for comparison; the conditions were "
-                  "not tuned to match them.</p>\n",
-                  count(in.runs.size(), "run", "runs"), count(static_cast<std::size_t>(successes), "success", "successes"),
-                  agreements, judged));
+  const auto runs_of = [&count](int n) { return count(static_cast<std::size_t>(n), "run", "runs"); };
+  add(fmt::format("<p>{}: {} (extracted and clear). Our outcomes against the report&#39;s stated outcomes (the "
+                  "conditions were not tuned to match them):</p>\n",
+                  count(in.runs.size(), "run", "runs"), count(static_cast<std::size_t>(successes), "success", "successes")));
+  add(fmt::format("<table id=\"confusion\">\n<thead><tr><th></th><th>report: success</th><th>report: failure</th></tr></thead>\n"
+                  "<tbody>\n<tr><th>ours: success</th><td class=\"num\" id=\"both-success\">{}</td>"
+                  "<td class=\"num\" id=\"ours-success-report-failure\">{}</td></tr>\n"
+                  "<tr><th>ours: failure</th><td class=\"num\" id=\"ours-failure-report-success\">{}</td>"
+                  "<td class=\"num\" id=\"both-failure\">{}</td></tr>\n</tbody>\n</table>\n",
+                  matrix.both_success, matrix.ours_success_report_failure, matrix.ours_failure_report_success, matrix.both_failure));
+  std::string agreement_text = fmt::format("<p id=\"agreement\">On the diagonal, {} of {} agree; answering &ldquo;success&rdquo; for every "
+                                      "run would agree on {}.",
+                                      matrix.agreements(), runs_of(matrix.compared()), matrix.report_successes());
+  if (matrix.not_compared > 0) {
+    agreement_text += fmt::format(" Not counted: {} without the report&#39;s outcome or ours.", runs_of(matrix.not_compared));
+  }
+  add(agreement_text + "</p>\n");
   if (in.appendix) {
     std::int64_t sweep_runs = 0;
     for (const auto& sw : in.sweeps) sweep_runs += sw.finding.runs;
@@ -224,14 +302,15 @@ std::string index_html(const PageInput& in) {
                     in.sweeps.size(), sweep_runs));
   }
   add("<h2>Runs</h2>\n<table id=\"runs\">\n<thead><tr><th>run</th><th>condition: what it represents</th>"
-      "<th>THARV</th><th>extracted</th><th>clearance (part)</th><th>peak g</th><th>DRI</th><th>our outcome</th>"
+      "<th>THARV</th><th>extracted</th><th>clearance (strike test)</th><th>miss (part)</th><th>tail clearance</th>"
+      "<th>envelope</th><th>snatch g</th><th>pull g</th><th>recontact</th><th>DRI</th><th>our outcome</th>"
       "<th>report&#39;s outcome</th><th>agreement</th><th>figures</th><th>animation</th></tr></thead>\n<tbody>\n");
   for (const auto& r : in.runs) {
     const auto& p = *r.plan;
     const auto& o = outcome_of(r.summary);
     const std::string ours = our_outcome(r.summary);
     std::string agreement = "&mdash;";
-    if (!ours.empty()) {
+    if (!ours.empty() && has_reference(p)) {
       agreement = ours == p.reference_outcome ? "<span class=\"agree\">&#10003; agrees</span>"
                                               : "<span class=\"differ\">&#10007; differs</span>";
     }
@@ -256,16 +335,25 @@ std::string index_html(const PageInput& in) {
                                   : std::string("MP4"));
     }
     add(fmt::format("<tr id=\"run-{0}\"><td>{0}</td><td>{1}: {2}</td><td class=\"num\">{3:g}&deg;</td><td class=\"nw\">{4}</td>"
-                    "<td>{5}</td><td class=\"num\">{6}</td><td class=\"num\">{7}</td><td>{8}</td><td>{9}</td>"
-                    "<td>{10}</td><td>{11}</td><td>{12}</td></tr>\n",
+                    "<td>{5}</td><td class=\"nw\">{6}</td><td class=\"num\">{7}</td><td class=\"num\">{8}</td>"
+                    "<td class=\"num\">{9}</td><td class=\"num\">{10}</td><td>{11}</td><td class=\"num\">{12}</td>"
+                    "<td>{13}</td><td>{14}</td><td>{15}</td><td>{16}</td><td>{17}</td></tr>\n",
                     html_escape(p.run), html_escape(p.condition), html_escape(p.description), p.THARV_deg, extracted,
-                    clearance_cell(o), fixed(number(o, "peak_gees"), 1), fixed(number(o, "dri"), 1),
-                    ours.empty() ? "not judged" : ours, html_escape(p.reference_outcome), agreement, figs, anim));
+                    clearance_cell(o), miss_cell(o), tail_cell(o), envelope_cell(o),
+                    fixed(number(member(o, "snatch"), "peak_g"), 1), fixed(number(member(o, "tow"), "mean_gmm2_g"), 1),
+                    recontact_cell(o), fixed(number(o, "dri"), 1), ours.empty() ? "not judged" : ours,
+                    html_escape(p.reference_outcome), agreement, figs, anim));
   }
   add("</tbody>\n</table>\n");
-  add("<p>Clearance: the least distance between the crewman and the aircraft after emergence, with the part it "
-      "came nearest to. Peak g: the largest GEES on the crewman. DRI: the dynamic response index. THARV 77&deg; is "
-      "the rocket 13&deg; ahead of vertical, 63&deg; is 27&deg; ahead.</p>\n");
+  add("<p>Clearance (the strike test, which decides the outcome): the least distance between the crewman and the aircraft "
+      "from emergence until he leaves the aircraft&#39;s box, with the part it came nearest to. Miss: the least distance to "
+      "the fin, tailplanes, wings and propeller disc once he is out of the cockpit, the figure that ranks successes. Tail "
+      "clearance: his lowest point above the fin tip as he passes aft of it. Envelope: his centre of gravity&#39;s least "
+      "distance to the aircraft&#39;s convex hull, &ldquo;inside&rdquo; when his path dips into it (information only). "
+      "Snatch g: the peak GEES as the towline comes taut; pull g: the mean GMM2 of the rocket&#39;s steady pull. "
+      "Recontact: a re-entry into the aircraft&#39;s box after he left it, with the part it came nearest to, flagged as a "
+      "late strike when it touched. DRI: the dynamic response index. THARV 77&deg; is the rocket 13&deg; ahead of "
+      "vertical, 63&deg; is 27&deg; ahead.</p>\n");
 
   // Thumbnails.
   add("<h2>Figures</h2>\n<div class=\"figs\">\n");

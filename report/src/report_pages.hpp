@@ -67,6 +67,19 @@ struct PageInput {
 /// Our outcome of a run from its summary: "success", "failure" or "" (not judged).
 [[nodiscard]] std::string our_outcome(const nlohmann::json& summary);
 
+/// Our outcomes against the report's stated ones (report.json's counts.confusion). A run
+/// without a stated outcome ("success" or "failure") or without ours is not compared.
+struct Confusion {
+  int both_success = 0, both_failure = 0;
+  int ours_success_report_failure = 0, ours_failure_report_success = 0;
+  int not_compared = 0;
+  [[nodiscard]] int agreements() const { return both_success + both_failure; }
+  [[nodiscard]] int compared() const { return agreements() + ours_success_report_failure + ours_failure_report_success; }
+  /// What answering "success" for every compared run would agree on.
+  [[nodiscard]] int report_successes() const { return both_success + ours_failure_report_success; }
+};
+[[nodiscard]] Confusion confusion(const std::vector<RunPage>& runs);
+
 [[nodiscard]] std::string report_json(const PageInput& in);
 [[nodiscard]] std::string index_html(const PageInput& in);
 

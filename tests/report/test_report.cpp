@@ -103,6 +103,8 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
   const auto rj = read_json(out / "report.json");
   ASSERT_EQ(rj["runs"].size(), kSmallRuns.size());
   int successes = 0, agreements = 0;
+  std::map<std::string, int> confusion = {
+      {"both_success", 0}, {"both_failure", 0}, {"ours_success_report_failure", 0}, {"ours_failure_report_success", 0}};
   for (std::size_t i = 0; i < kSmallRuns.size(); ++i) {
     const auto& r = rj["runs"][i];
     SCOPED_TRACE(kSmallRuns[i]);
@@ -113,6 +115,15 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
     for (const char* key : {"extracted", "clear", "success", "emergence_s", "clearance_ft", "clearance_part", "peak_gees", "dri", "text"}) {
       EXPECT_EQ(r[key], s["outcome"][key]) << key;
     }
+    // The keys of MODEL.md §10's format 2, null where this summary does not have them yet.
+    for (const char* key : {"egress_s", "miss_ft", "miss_t_s", "miss_part", "tail_clearance_ft", "envelope_ft", "inside_envelope",
+                            "recontact", "snatch", "tow", "line_fouled", "misalignment"}) {
+      ASSERT_TRUE(r.contains(key)) << key;
+      EXPECT_EQ(r[key], s["outcome"].contains(key) ? s["outcome"][key] : nlohmann::json(nullptr)) << key;
+    }
+    const bool ours_ok = s["outcome"]["success"].get<bool>(), report_ok = s["meta"]["reference_outcome"] == "success";
+    ++confusion[ours_ok ? (report_ok ? "both_success" : "ours_success_report_failure")
+                        : (report_ok ? "ours_failure_report_success" : "both_failure")];
     EXPECT_EQ(r["reference_outcome"], s["meta"]["reference_outcome"]);
     EXPECT_EQ(r["outcome"], s["outcome"]["success"].get<bool>() ? "success" : "failure");
     EXPECT_EQ(r["agrees"], r["outcome"] == r["reference_outcome"]);
@@ -123,6 +134,17 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
   EXPECT_EQ(rj["counts"]["runs"], 3);
   EXPECT_EQ(rj["counts"]["successes"], successes);
   EXPECT_EQ(rj["counts"]["agreements"], agreements);
+  EXPECT_EQ(rj["counts"]["confusion"], nlohmann::json(confusion));
+  EXPECT_EQ(rj["counts"]["not_compared"], 0);
+  {
+    const std::string html = slurp(out / "index.html");
+    EXPECT_NE(html.find("<table id=\"confusion\">"), std::string::npos);
+    EXPECT_NE(html.find("<td class=\"num\" id=\"both-success\">" + std::to_string(confusion["both_success"]) + "</td>"), std::string::npos);
+    EXPECT_NE(html.find("On the diagonal, " + std::to_string(agreements) + " of 3 runs agree"), std::string::npos);
+    EXPECT_NE(html.find("<th>miss (part)</th><th>tail clearance</th><th>envelope</th><th>snatch g</th><th>pull g</th>"
+                        "<th>recontact</th>"),
+              std::string::npos);
+  }
   EXPECT_NE(first.err.find(std::to_string(agreements) + " of 3 agree"), std::string::npos) << first.err;
 
 #ifdef TRES_TEST_HAVE_RENDER
