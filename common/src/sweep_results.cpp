@@ -115,7 +115,8 @@ SweepData read_sweep_results(const fs::path& dir) {
     r.run = static_cast<std::int64_t>(number(f[c_run], where, "run"));
     for (const auto c : c_vars) r.values.push_back(number(f[c], where, head[c]));
     r.extracted = boolean(f[c_ext], where, "extracted");
-    r.clear = boolean(f[c_clear], where, "clear");
+    // `clear` is empty for a run that never emerged (summary.json's null, format 2).
+    r.clear = f[c_clear].empty() ? false : boolean(f[c_clear], where, "clear");
     r.success = boolean(f[c_ok], where, "success");
     r.clearance_ft = number(f[c_cl], where, "clearance_ft");
     r.peak_gees = number(f[c_g], where, "peak_gees");
