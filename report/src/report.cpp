@@ -246,8 +246,12 @@ bool holds_other_sweep(const fs::path& dir, const std::string& fingerprint) {
 }  // namespace
 
 std::string ReportSummary::line() const {
-  std::string s = fmt::format("tres report: {} runs ({} simulated), {} successes, {} of {} agree with the report's stated outcomes",
-                              runs, runs_done, successes, agreements, runs);
+  // The confusion matrix, not a bare agreement count: answering "success" every time would
+  // agree on most of the report's runs.
+  std::string s = fmt::format("tres report: {} runs ({} simulated), {} successes; against the report's stated outcomes: "
+                              "{} both success, {} both failure, {} we succeed where it failed, {} we fail where it succeeded",
+                              runs, runs_done, successes, both_success, both_failure, ours_success_report_failure,
+                              ours_failure_report_success);
   if (figures_available) s += fmt::format("; {} figures ({} drawn)", figures, figures_drawn);
   else s += "; no figures (built without the renderer)";
   if (sweeps > 0) {
@@ -510,6 +514,13 @@ ReportSummary make_report(const ReportOptions& options) {
     const std::string ours = detail::our_outcome(rp.summary);
     summary.successes += ours == "success" ? 1 : 0;
     summary.agreements += !ours.empty() && ours == r.plan->reference_outcome ? 1 : 0;
+    const std::string& theirs = r.plan->reference_outcome;
+    if (!ours.empty() && (theirs == "success" || theirs == "failure")) {
+      const bool we = ours == "success";
+      const bool they = theirs == "success";
+      (we ? (they ? summary.both_success : summary.ours_success_report_failure)
+          : (they ? summary.ours_failure_report_success : summary.both_failure)) += 1;
+    }
     page.runs.push_back(std::move(rp));
   }
   if (drawer) {

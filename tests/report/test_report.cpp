@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "../cli/cli_harness.hpp"
@@ -145,7 +146,14 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
                         "<th>recontact</th>"),
               std::string::npos);
   }
-  EXPECT_NE(first.err.find(std::to_string(agreements) + " of 3 agree"), std::string::npos) << first.err;
+  // The summary line gives the confusion matrix, as the page does.
+  EXPECT_NE(first.err.find(fmt::format("against the report's stated outcomes: {} both success, {} both failure, {} we succeed "
+                                       "where it failed, {} we fail where it succeeded",
+                                       confusion["both_success"], confusion["both_failure"],
+                                       confusion["ours_success_report_failure"],
+                                       confusion["ours_failure_report_success"])),
+            std::string::npos)
+      << first.err;
 
 #ifdef TRES_TEST_HAVE_RENDER
   // The figures, numbered as in CONDITIONS.md, each saying it shows a reconstruction.

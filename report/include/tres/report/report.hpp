@@ -131,6 +131,8 @@ struct ReportOptions {
 struct ReportSummary {
   int runs = 0, runs_done = 0;            ///< selected; simulated this time
   int successes = 0, agreements = 0;
+  /// Our outcome against the report's stated one, over the runs that have both.
+  int both_success = 0, both_failure = 0, ours_success_report_failure = 0, ours_failure_report_success = 0;
   int figures = 0, figures_drawn = 0;
   int animations = 0, animations_done = 0;
   bool figures_available = true;          ///< false when tres was built without the renderer
