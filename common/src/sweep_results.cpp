@@ -47,6 +47,11 @@ bool boolean(const std::string& text, const std::string& where, const std::strin
   throw InputError(where, field, fmt::format("'{}' is not true or false", text));
 }
 
+std::optional<bool> optional_boolean(const std::string& text, const std::string& where, const std::string& field) {
+  if (text.empty()) return std::nullopt;
+  return boolean(text, where, field);
+}
+
 }  // namespace
 
 Interval wilson_interval(std::int64_t k, std::int64_t n) {
@@ -102,6 +107,18 @@ SweepData read_sweep_results(const fs::path& dir) {
   };
   const std::size_t c_run = col("run"), c_ext = col("extracted"), c_clear = col("clear"), c_ok = col("success"),
                     c_cl = col("clearance_ft"), c_g = col("peak_gees"), c_dri = col("dri"), c_em = col("emergence_s");
+  // Columns added with MODEL.md §10's format 2; a sweep written before them has none of them.
+  constexpr std::size_t kAbsent = std::numeric_limits<std::size_t>::max();
+  auto optional_col = [&](const std::string& name) {
+    const auto it = std::find(head.begin(), head.end(), name);
+    return it == head.end() ? kAbsent : static_cast<std::size_t>(it - head.begin());
+  };
+  const std::size_t c_egress = optional_col("egress_s"), c_miss = optional_col("miss_ft"),
+                    c_miss_part = optional_col("miss_part"), c_tail = optional_col("tail_clearance_ft"),
+                    c_env = optional_col("envelope_ft"), c_inside = optional_col("inside_envelope"),
+                    c_snatch = optional_col("snatch_peak_g"), c_tow = optional_col("tow_mean_gmm2_g"),
+                    c_late = optional_col("recontact_late_strike"), c_fouled = optional_col("line_fouled"),
+                    c_margin = optional_col("margin_ft");
   std::vector<std::size_t> c_vars;
   for (const auto& v : d.variables) c_vars.push_back(col(v.column));
   int line_no = 1;
@@ -115,15 +132,33 @@ SweepData read_sweep_results(const fs::path& dir) {
     r.run = static_cast<std::int64_t>(number(f[c_run], where, "run"));
     for (const auto c : c_vars) r.values.push_back(number(f[c], where, head[c]));
     r.extracted = boolean(f[c_ext], where, "extracted");
-    r.clear = boolean(f[c_clear], where, "clear");
+    r.clear = f[c_clear].empty() ? false : boolean(f[c_clear], where, "clear");  // empty: never extracted
     r.success = boolean(f[c_ok], where, "success");
     r.clearance_ft = number(f[c_cl], where, "clearance_ft");
     r.peak_gees = number(f[c_g], where, "peak_gees");
     r.dri = number(f[c_dri], where, "dri");
     r.emergence_s = number(f[c_em], where, "emergence_s");
+    const auto num = [&](std::size_t c) { return c == kAbsent ? kNaN : number(f[c], where, head[c]); };
+    const auto flag = [&](std::size_t c) { return c == kAbsent ? std::nullopt : optional_boolean(f[c], where, head[c]); };
+    r.egress_s = num(c_egress);
+    r.miss_ft = num(c_miss);
+    if (c_miss_part != kAbsent) r.miss_part = f[c_miss_part];
+    r.tail_clearance_ft = num(c_tail);
+    r.envelope_ft = num(c_env);
+    r.inside_envelope = flag(c_inside);
+    r.snatch_peak_g = num(c_snatch);
+    r.tow_mean_gmm2_g = num(c_tow);
+    r.recontact_late_strike = flag(c_late);
+    r.line_fouled = flag(c_fouled);
+    r.margin_ft = num(c_margin);
     d.rows.push_back(std::move(r));
   }
+  d.columns = head;
   return d;
+}
+
+bool SweepData::has_column(const std::string& name) const {
+  return std::find(columns.begin(), columns.end(), name) != columns.end();
 }
 
 }  // namespace tres

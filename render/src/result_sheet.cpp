@@ -2,7 +2,8 @@
 // (scenario title, outcome line; changed parameters top right), the three trajectory views
 // arranged as an engineering drawing at one common scale (side view, rear view to its right
 // sharing the vertical axis, top view below sharing the horizontal axis; the fourth quadrant
-// holds the legend and event times), the force panel, the direction panel, the caption.
+// holds the legend and event times; the outcome table of MODEL.md §10 stands to their right),
+// the force panel, the direction panel, the caption.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -30,6 +31,16 @@ constexpr Color kBodyFill = rgb(0xD3D9E1);
 constexpr Color kPropFill = rgb(0xE9ECF0);
 constexpr Color kOutline = rgb(0x5A626C);
 constexpr double kMarkInterval_s = 0.1;  // the report draws the bodies every 0.1 s
+
+constexpr double kFinTipLeadingEdge_ft = -22.5;  // MODEL.md §10, tail clearance: x of the fin tip's leading edge
+constexpr double kFigureHeadroom_ft = 2.0;       // above his highest head or feet point in a grown window
+constexpr std::string_view kDash = "\u2014";      // a null figure
+
+std::string ft(const std::optional<double>& v, int decimals = 2) { return v ? format_number(*v, decimals) : std::string(kDash); }
+std::string with_unit(const std::optional<double>& v, int decimals, std::string_view unit) {
+  return v ? fmt::format("{} {}", format_number(*v, decimals), unit) : std::string(kDash);
+}
+std::string at_s(const std::optional<double>& v) { return v ? format_number(*v, 3) : std::string(); }
 
 /// The aircraft's box when no model is loaded: AIRCRAFT.md's overall dimensions.
 Eigen::AlignedBox3d fallback_aircraft_box() {
@@ -64,6 +75,7 @@ class SheetPainter {
   [[nodiscard]] int width() const { return width_; }
   [[nodiscard]] int height() const { return height_; }
   [[nodiscard]] const DrawList& list() const { return list_; }
+  [[nodiscard]] const ResultSheetLayout& layout() const { return layout_; }
 
   void paint() {
     const double header_bottom = header();
@@ -134,10 +146,15 @@ class SheetPainter {
     return top - px(20);
   }
 
+  /// The views' window: the aircraft's box grown by BOX_MARGIN (the judge's grown box, MODEL.md
+  /// §10) or by --window's margin, then grown upward only, so that the scale stays common, to hold
+  /// his figure until he has left that box (events.box_exit) and passed over the tail (his CG
+  /// aft of the fin tip's leading edge, where MODEL.md measures the tail clearance), whichever
+  /// comes later. kAuto holds both whole tracks instead.
   Eigen::AlignedBox3d window_box() {
     Eigen::AlignedBox3d box = fallback_aircraft_box();
     if (aircraft_ != nullptr && !aircraft_->parts.empty()) box = model_bounds_ft(*aircraft_);
-    const double margin = options_.window.mode == ViewWindow::Mode::kMargin ? options_.window.margin_ft : 10.0;
+    const double margin = options_.window.mode == ViewWindow::Mode::kMargin ? options_.window.margin_ft : box_margin_ft();
     box.min().array() -= margin;
     box.max().array() += margin;
     if (options_.window.mode == ViewWindow::Mode::kAuto) {
@@ -148,9 +165,30 @@ class SheetPainter {
           if (q.allFinite()) box.extend(q - Eigen::Vector3d::Constant(3.0));
         }
       }
+      return box;
+    }
+    const auto& t = run_.history.column("T");
+    const auto& x = run_.history.column("AMA1");
+    std::optional<double> until = run_.summary.event("box_exit");
+    for (std::size_t r = 0; r < run_.history.rows(); ++r) {
+      if (x[r] < kFinTipLeadingEdge_ft) {
+        until = std::max(until.value_or(t[r]), t[r]);
+        break;
+      }
+    }
+    if (!until) return box;
+    grown_until_s_ = *until;
+    for (std::size_t r = 0; r < run_.history.rows() && t[r] <= *until + 1e-9; ++r) {
+      const ScenePose p = track_.at_row(r);
+      for (const auto& q : {p.head_A, p.feet_A}) {
+        if (q.allFinite()) box.max().y() = std::max(box.max().y(), q.y() + kFigureHeadroom_ft);
+      }
     }
     return box;
   }
+
+  /// BOX_MARGIN from scenario.resolved.yaml (MODEL.md §9's 10 ft when absent).
+  double box_margin_ft() const { return run_.scenario.parameter("BOX_MARGIN", 10.0); }
 
   void layout_and_draw(double header_bottom, double caption_top) {
     const Eigen::AlignedBox3d box = window_box();
@@ -160,13 +198,21 @@ class SheetPainter {
     const double gap_x = px(175), gap_y = px(165);
     const double views_top = header_bottom + px(85);
     const double time_min_h = px(300), time_gap = px(135), time_bottom = px(75);
-    const double wa = right - left - gap_x;
+    // The event times and the outcome table take a column at the right (the views are usually
+    // limited by the page's height, so it costs them little); the views share what is left.
+    const auto rows = table_rows();
+    const double table_w = rows.empty() ? 0.0 : table_width(rows);
+    const double table_gap = rows.empty() ? 0.0 : px(70);
+    const double wa = right - left - gap_x - table_w - table_gap;
     const double ha = caption_top - views_top - gap_y - (2 * time_min_h + time_gap + px(135) + time_bottom);
     const double s = std::min(wa / (xr + zr), ha / (yr + zr));  // px per ft, the same in every view
     const double x0 = left + 0.5 * (wa - s * (xr + zr));
     const Rect side{x0, views_top, x0 + s * xr, views_top + s * yr};
     const Rect rear{side.x1 + gap_x, side.y0, side.x1 + gap_x + s * zr, side.y1};
     const Rect top{side.x0, side.y1 + gap_y, side.x1, side.y1 + gap_y + s * zr};
+    const Rect info{rear.x0 - px(40), top.y0, rows.empty() ? right : std::max(rear.x1, right - table_w - table_gap), top.y1};
+    layout_ = {box, s, side, rear, top, info, {}, grown_until_s_};
+    if (!rows.empty()) layout_.table = draw_table({right - table_w, side.y0 - px(30), right, top.y1 + px(60)}, rows);
     ViewPanel panels[3] = {
         {View::kSide, Axes(side, box.min().x(), box.max().x(), box.min().y(), box.max().y()),
          "Side view (from the right)", "AMA1, ARA1 (ft, forward)", "AMA2, ARA2 (ft, up)"},
@@ -176,7 +222,7 @@ class SheetPainter {
          "Top view (from above)", "AMA1, ARA1 (ft, forward)", "AMA3, ARA3 (ft, right)"},
     };
     for (const auto& panel : panels) draw_view(panel, s);
-    info_block({rear.x0 - px(40), top.y0, right, top.y1}, s);
+    info_block(info, s);
 
     const double t_top = top.y1 + px(135);
     const double t_h = (caption_top - time_bottom - t_top - time_gap) / 2.0;
@@ -391,25 +437,82 @@ class SheetPainter {
     };
     line(fmt::format("Bodies every {:.1f} s, labelled in s.", kMarkInterval_s));
     line(fmt::format("Views at one scale: 1 in = {:.1f} ft.", options_.dpi / px_per_ft));
-    std::string win = "Window: aircraft + 10 ft.";
+    std::string win = fmt::format("Window: aircraft + {} ft", format_number(box_margin_ft(), 0));
+    if (options_.window.mode == ViewWindow::Mode::kMargin) win = fmt::format("Window: aircraft + {} ft", options_.window.margin_ft);
+    if (grown_until_s_ >= 0.0) {
+      win += fmt::format(", raised to show him until he has left that box and passed over the fin ({} s)",
+                         format_number(grown_until_s_, 2));
+    }
+    win += ".";
     if (options_.window.mode == ViewWindow::Mode::kAuto) win = "Window: aircraft and both tracks.";
-    if (options_.window.mode == ViewWindow::Mode::kMargin) win = fmt::format("Window: aircraft + {} ft.", options_.window.margin_ft);
     line(win);
     line("An arrow marks where a track leaves the window, with the time.");
+    line("Times in s after launch; distances signed, negative for penetration.");
     if (aircraft_ == nullptr) line("No aircraft model: silhouettes not drawn.");
-    y += 0.5 * size;
-    if (!run_.summary.events.empty()) {
-      line("Events (s after launch)", FontStyle::kBold);
-      const double value_x = x + text_.measure("emergence  ", size) + text_.measure("0.000", size);
-      for (const auto& e : run_.summary.events) {
-        if (e.name == "end" || e.name == "launch" || y + size > area.y1) continue;
-        list_.text(text_, {x, y}, e.name, ts);  // names left, times right-aligned in a column
-        TextStyle right_aligned = ts;
-        right_aligned.halign = HAlign::kRight;
-        list_.text(text_, {value_x, y}, format_number(e.t_s, 3), right_aligned);
-        y += 1.3 * size;
-      }
+  }
+
+  /// The right-hand column: the event times, then MODEL.md §10's figures.
+  std::vector<OutcomeTableRow> table_rows() const {
+    std::vector<OutcomeTableRow> rows;
+    for (const auto& e : run_.summary.events) {
+      if (e.name == "end" || e.name == "launch") continue;
+      if (rows.empty()) rows.push_back({"Events", "", "at s", true});
+      rows.push_back({e.name, "", format_number(e.t_s, 3)});
     }
+    for (auto& r : outcome_table(run_.summary.outcome)) rows.push_back(std::move(r));
+    return rows;
+  }
+
+  int table_font() const { return std::max(8, style_.tick_font_px - 2); }
+
+  /// Label, value and time columns, each as wide as its widest cell, with a gap between.
+  std::array<double, 3> table_columns(const std::vector<OutcomeTableRow>& rows) const {
+    std::array<double, 3> w{0.0, 0.0, 0.0};
+    const int size = table_font();
+    for (const auto& r : rows) {
+      const FontStyle f = r.heading ? FontStyle::kBold : FontStyle::kRegular;
+      if (!r.heading) w[0] = std::max(w[0], static_cast<double>(text_.measure(r.label, size, f)));
+      w[1] = std::max(w[1], static_cast<double>(text_.measure(r.value, size, f)));
+      w[2] = std::max(w[2], static_cast<double>(text_.measure(r.time, size, f)));
+    }
+    // A heading may reach into the value column, short of its own column head.
+    for (const auto& r : rows) {
+      if (!r.heading) continue;
+      const double reach = text_.measure(r.label, size, FontStyle::kBold) + px(16) +
+                           text_.measure(r.value, size, FontStyle::kBold) - (px(24) + w[1]);
+      w[0] = std::max(w[0], reach);
+    }
+    return w;
+  }
+  double table_width(const std::vector<OutcomeTableRow>& rows) const {
+    const auto w = table_columns(rows);
+    return w[0] + w[1] + w[2] + 2.0 * px(24);
+  }
+
+  /// The outcome table in `area` from its top; values and times right-aligned in their columns,
+  /// a rule under each heading. Returns the box it took.
+  Rect draw_table(const Rect& area, const std::vector<OutcomeTableRow>& rows) {
+    const int size = table_font();
+    const auto w = table_columns(rows);
+    const double x_value = area.x0 + w[0] + px(24) + w[1], x_time = area.x1;
+    const double line_h = 1.3 * size;
+    double y = area.y0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const auto& r = rows[i];
+      if (r.heading && i > 0) y += 0.45 * size;
+      if (y + line_h > area.y1) break;
+      TextStyle ts{.size_px = size, .color = style_.text_color, .font = r.heading ? FontStyle::kBold : FontStyle::kRegular,
+                   .valign = VAlign::kTop};
+      if (r.alert) ts.color = rgb(0xB01E1E);
+      list_.text(text_, {area.x0, y}, r.label, ts);
+      TextStyle right_aligned = ts;
+      right_aligned.halign = HAlign::kRight;
+      list_.text(text_, {x_value, y}, r.value, right_aligned);
+      list_.text(text_, {x_time, y}, r.time, right_aligned);
+      y += line_h;
+      if (r.heading) list_.segment({area.x0, y - 0.1 * size}, {area.x1, y - 0.1 * size}, px(1.2), rgb(0x909090));
+    }
+    return {area.x0, area.y0, area.x1, y};
   }
 
   void time_panels(const Rect& force, const Rect& direction) {
@@ -493,11 +596,50 @@ class SheetPainter {
   SceneTrack track_;
   BodySizes sizes_;
   DrawList list_;
+  double grown_until_s_ = -1.0;
+  ResultSheetLayout layout_{};
 };
 
 }  // namespace
 
+std::vector<OutcomeTableRow> outcome_table(const Outcome& o) {
+  std::vector<OutcomeTableRow> rows;
+  if (!o.is_v2()) return rows;
+  rows.push_back({"Least distance, by part", "ft", "at s", true});
+  for (const auto& p : o.parts) rows.push_back({p.part, ft(p.min_ft), at_s(p.t_s)});
+  rows.push_back({"envelope (CG to hull)", ft(o.envelope_ft), at_s(o.envelope_t_s)});
+  rows.push_back({"Misalignment", "deg", "at s", true});
+  rows.push_back({"line to rail, taut", ft(o.misalignment.at_taut_deg, 1), o.misalignment.at_taut_deg && o.snatch ? at_s(o.snatch->t_s) : ""});
+  rows.push_back({"line to rail, emergence", ft(o.misalignment.at_emergence_deg, 1), o.misalignment.at_emergence_deg ? at_s(o.emergence_s) : ""});
+  rows.push_back({"aircraft rotation", ft(o.misalignment.aircraft_rotation_deg, 1), ""});
+  rows.push_back({"Snatch and pull", "", "at s", true});
+  const Outcome::Snatch sn = o.snatch.value_or(Outcome::Snatch{});
+  rows.push_back({"snatch peak GEES", with_unit(sn.peak_g, 1, "g"), at_s(sn.peak_t_s)});
+  rows.push_back({"snatch tension", with_unit(sn.peak_tension_lbf, 0, "lbf"), ""});
+  rows.push_back({"snatch \u0394v to rocket", with_unit(sn.dv_ft_s, 1, "ft/s"), ""});
+  const Outcome::Tow tow = o.tow.value_or(Outcome::Tow{});
+  rows.push_back({"pull, mean GMM2", with_unit(tow.mean_gmm2_g, 1, "g"),
+                  tow.from_s && tow.to_s ? fmt::format("{}\u2013{}", format_number(*tow.from_s, 2), format_number(*tow.to_s, 2)) : ""});
+  rows.push_back({"Recontact after box exit", "", "at s", true});
+  if (o.recontact) {
+    const auto& rc = *o.recontact;
+    rows.push_back({"late strike", rc.late_strike ? (*rc.late_strike ? "YES" : "no") : std::string(kDash), at_s(rc.t_s), false,
+                    rc.late_strike.value_or(false)});
+    rows.push_back({"least" + (rc.part.empty() ? std::string() : " (" + rc.part + ")"), with_unit(rc.min_ft, 2, "ft"), ""});
+  } else {
+    rows.push_back({"late strike", o.has("recontact") ? "no (none)" : std::string(kDash), ""});
+  }
+  return rows;
+}
+
 std::span<const std::string_view> result_sheet_columns() { return kColumns; }
+
+ResultSheetLayout FigureMaker::result_sheet_layout(const RunData& run, const assets::Model* aircraft, const SheetOptions& options) {
+  run.history.require(kColumns, "the result sheet");
+  SheetPainter painter(*text_, run, aircraft, options);
+  painter.paint();
+  return painter.layout();
+}
 
 Figure FigureMaker::result_sheet(const RunData& run, const assets::Model* aircraft, const SheetOptions& options) {
   if (!(options.dpi >= 50.0 && options.dpi <= 600.0)) {

@@ -1,6 +1,7 @@
 #include "tres/render/run_data.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -81,6 +82,126 @@ std::map<std::string, std::string> json_meta(const nlohmann::json& j) {
   return out;
 }
 
+constexpr std::array<std::string_view, 7> kParts = {"fin",       "tailplane_left", "tailplane_right", "wing_left",
+                                                    "wing_right", "fuselage",      "propeller"};
+
+// Reading of summary.json's outcome (MODEL.md §10): an absent key or null is nullopt; a value of
+// the wrong type is the file's mistake, named by its key path.
+class OutcomeReader {
+ public:
+  explicit OutcomeReader(std::string file) : file_(std::move(file)) {}
+
+  [[nodiscard]] std::optional<double> number(const nlohmann::json& j, std::string_view key, const std::string& path) const {
+    const nlohmann::json* v = find(j, key);
+    if (v == nullptr || v->is_null()) return std::nullopt;
+    if (!v->is_number()) fail(path, key, "a number or null", *v);
+    return v->get<double>();
+  }
+  [[nodiscard]] std::optional<bool> boolean(const nlohmann::json& j, std::string_view key, const std::string& path) const {
+    const nlohmann::json* v = find(j, key);
+    if (v == nullptr || v->is_null()) return std::nullopt;
+    if (!v->is_boolean()) fail(path, key, "true, false or null", *v);
+    return v->get<bool>();
+  }
+  [[nodiscard]] std::string text(const nlohmann::json& j, std::string_view key, const std::string& path) const {
+    const nlohmann::json* v = find(j, key);
+    if (v == nullptr || v->is_null()) return "";
+    if (!v->is_string()) fail(path, key, "a string or null", *v);
+    return v->get<std::string>();
+  }
+  /// The object at `key`, or nullptr when it is absent or null.
+  [[nodiscard]] const nlohmann::json* object(const nlohmann::json& j, std::string_view key, const std::string& path) const {
+    const nlohmann::json* v = find(j, key);
+    if (v == nullptr || v->is_null()) return nullptr;
+    if (!v->is_object()) fail(path, key, "an object or null", *v);
+    return v;
+  }
+
+ private:
+  static const nlohmann::json* find(const nlohmann::json& j, std::string_view key) {
+    const auto it = j.find(key);
+    return it == j.end() ? nullptr : &*it;
+  }
+  [[noreturn]] void fail(const std::string& path, std::string_view key, std::string_view expected, const nlohmann::json& v) const {
+    std::string shown = v.dump();
+    if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+    throw InputError(file_, fmt::format("{}.{}", path, key), fmt::format("{} is not {}", shown, expected));
+  }
+  std::string file_;
+};
+
+Outcome read_outcome(const nlohmann::json& j, const std::string& file) {
+  const OutcomeReader in(file);
+  const std::string p = "outcome";
+  Outcome o;
+  for (const auto& [key, value] : j.items()) o.keys.push_back(key);
+  std::sort(o.keys.begin(), o.keys.end());
+  o.text = in.text(j, "text", p);
+  o.extracted = in.boolean(j, "extracted", p);
+  o.clear = in.boolean(j, "clear", p);
+  o.success = in.boolean(j, "success", p);
+  o.emergence_s = in.number(j, "emergence_s", p);
+  o.window_end_s = in.number(j, "window_end_s", p);
+  o.clearance_ft = in.number(j, "clearance_ft", p);
+  o.clearance_t_s = in.number(j, "clearance_t_s", p);
+  o.clearance_part = in.text(j, "clearance_part", p);
+  o.egress_s = in.number(j, "egress_s", p);
+  o.egress_clearance_ft = in.number(j, "egress_clearance_ft", p);
+  o.miss_ft = in.number(j, "miss_ft", p);
+  o.miss_t_s = in.number(j, "miss_t_s", p);
+  o.miss_part = in.text(j, "miss_part", p);
+  o.tail_clearance_ft = in.number(j, "tail_clearance_ft", p);
+  o.envelope_ft = in.number(j, "envelope_ft", p);
+  o.envelope_t_s = in.number(j, "envelope_t_s", p);
+  o.inside_envelope = in.boolean(j, "inside_envelope", p);
+  o.line_fouled = in.boolean(j, "line_fouled", p);
+  if (j.contains("parts")) {
+    const nlohmann::json* parts = in.object(j, "parts", p);
+    for (const auto name : kParts) {
+      PartMinimum m{std::string(name), std::nullopt, std::nullopt};
+      if (parts != nullptr) {
+        if (const nlohmann::json* e = in.object(*parts, name, p + ".parts")) {
+          const std::string ep = fmt::format("{}.parts.{}", p, name);
+          m.min_ft = in.number(*e, "min_ft", ep);
+          m.t_s = in.number(*e, "t_s", ep);
+        }
+      }
+      o.parts.push_back(std::move(m));
+    }
+  }
+  if (const nlohmann::json* e = in.object(j, "snatch", p)) {
+    const std::string ep = p + ".snatch";
+    o.snatch = Outcome::Snatch{in.number(*e, "t_s", ep), in.number(*e, "peak_g", ep), in.number(*e, "peak_t_s", ep),
+                               in.number(*e, "peak_tension_lbf", ep), in.number(*e, "dv_ft_s", ep)};
+  }
+  if (const nlohmann::json* e = in.object(j, "tow", p)) {
+    const std::string ep = p + ".tow";
+    o.tow = Outcome::Tow{in.number(*e, "from_s", ep), in.number(*e, "to_s", ep), in.number(*e, "mean_gmm2_g", ep),
+                         in.number(*e, "max_gmm2_g", ep), in.number(*e, "max_gees", ep)};
+  }
+  if (const nlohmann::json* e = in.object(j, "recontact", p)) {
+    const std::string ep = p + ".recontact";
+    o.recontact = Outcome::Recontact{in.number(*e, "t_s", ep), in.number(*e, "min_ft", ep), in.text(*e, "part", ep),
+                                     in.boolean(*e, "late_strike", ep)};
+  }
+  if (const nlohmann::json* e = in.object(j, "misalignment", p)) {
+    const std::string ep = p + ".misalignment";
+    o.misalignment = {in.number(*e, "at_taut_deg", ep), in.number(*e, "at_emergence_deg", ep),
+                      in.number(*e, "aircraft_rotation_deg", ep)};
+  }
+  return o;
+}
+
+/// format_version of summary.json and history.units.json: 1 (flat outcome) or 2 (MODEL.md §10's
+/// objects) are read; absent reads as 0 (older files); anything else is refused.
+int read_format_version(const nlohmann::json& j, const std::string& file) {
+  if (!j.contains("format_version")) return 0;
+  const nlohmann::json& v = j["format_version"];
+  if (v == 1) return 1;
+  if (v == 2) return 2;
+  throw InputError(file, "format_version", fmt::format("{} is not supported (expected 1 or 2)", v.dump()));
+}
+
 Summary read_summary(const fs::path& file) {
   Summary s;
   nlohmann::json j;
@@ -91,6 +212,7 @@ Summary read_summary(const fs::path& file) {
   }
   if (!j.is_object()) throw InputError(file.string(), "", "expected a JSON object");
   s.present = true;
+  s.format_version = read_format_version(j, file.string());
   const auto text = [&](const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : ""; };
   s.tres_version = text("tres_version");
   s.scenario_hash = text("scenario_hash");
@@ -103,9 +225,9 @@ Summary read_summary(const fs::path& file) {
     }
     std::stable_sort(s.events.begin(), s.events.end(), [](const Event& a, const Event& b) { return a.t_s < b.t_s; });
   }
-  if (j.contains("outcome") && j["outcome"].is_object() && j["outcome"].contains("text") &&
-      j["outcome"]["text"].is_string()) {
-    s.outcome_text = j["outcome"]["text"].get<std::string>();
+  if (j.contains("outcome") && j["outcome"].is_object()) {
+    s.outcome = read_outcome(j["outcome"], file.string());
+    s.outcome_text = s.outcome.text;
   }
   return s;
 }
@@ -184,6 +306,8 @@ void History::require(std::span<const std::string_view> wanted, std::string_view
     throw InputError(file.string(), "", fmt::format("missing column{} {} (needed by {})", n > 1 ? "s" : "", missing, purpose));
   }
 }
+
+bool Outcome::has(std::string_view key) const noexcept { return std::binary_search(keys.begin(), keys.end(), key); }
 
 std::optional<double> Summary::event(std::string_view name) const {
   for (const auto& e : events) {
@@ -273,9 +397,7 @@ RunData read_run(const fs::path& dir) {
     } catch (const nlohmann::json::exception& e) {
       throw InputError(units.string(), "", std::string("not valid JSON: ") + e.what());
     }
-    if (j.contains("format_version") && j["format_version"] != 1) {
-      throw InputError(units.string(), "format_version", fmt::format("{} is not supported (expected 1)", j["format_version"].dump()));
-    }
+    (void)read_format_version(j, units.string());
   } else {
     run.warnings.push_back(fmt::format("{}: missing", units.string()));
   }

@@ -377,7 +377,36 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
   scene.hud.push_back(fmt::format("t = {:.3f} s    phase: {}", state.t_s, phase_name(state.line, state.crew)));
   scene.hud.push_back(fmt::format("GEES {:.1f} g    THRUST {:.0f} lbf", state.gees, state.thrust_lbf));
   scene.hud.push_back(fmt::format("camera: {}", c));
+  for (auto& line : hud_verdict_lines(setup.verdict)) scene.hud.push_back(std::move(line));
   return scene;
+}
+
+std::string hud_verdict(const Outcome& outcome) {
+  if (outcome.text.empty()) return "";
+  if (!outcome.success) return outcome.text;
+  return (*outcome.success ? "SUCCESS: " : "FAILURE: ") + outcome.text;
+}
+
+std::vector<std::string> hud_verdict_lines(std::string_view verdict, std::size_t max_chars) {
+  const auto chars = [](std::string_view s) {
+    return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char ch) { return (static_cast<unsigned char>(ch) & 0xC0) != 0x80; }));
+  };
+  constexpr std::string_view kIndent = "    ";
+  std::vector<std::string> lines;
+  std::string line;
+  while (!verdict.empty()) {
+    const std::size_t cut = verdict.find("; ");
+    const std::string_view clause = verdict.substr(0, cut == std::string_view::npos ? verdict.size() : cut + 1);
+    verdict.remove_prefix(cut == std::string_view::npos ? verdict.size() : cut + 2);
+    if (!line.empty() && chars(line) + 1 + chars(clause) > max_chars) {
+      lines.push_back(std::move(line));
+      line = std::string(kIndent);
+    }
+    if (!line.empty() && line != kIndent) line += ' ';
+    line += clause;
+  }
+  if (!line.empty() && line != kIndent) lines.push_back(std::move(line));
+  return lines;
 }
 
 }  // namespace tres::render

@@ -68,7 +68,9 @@ void header(DrawList& list, TextEngine& text, const PlotStyle& style, double lef
 }
 
 /// A row of colour swatches and line samples.
-void outcome_legend(DrawList& list, TextEngine& text, const PlotStyle& style, double x, double y, bool lines, double max_x) {
+void outcome_legend(DrawList& list, TextEngine& text, const PlotStyle& style, double x, double y, const std::string& contour_label,
+                    double max_x) {
+  const bool lines = !contour_label.empty();
   const double x_start = x;
   const int size = style.label_font_px;
   const double sw = 1.2 * size;
@@ -78,7 +80,7 @@ void outcome_legend(DrawList& list, TextEngine& text, const PlotStyle& style, do
                              {"not extracted", kNotExtracted, false, {}}};
   if (lines) {
     items.push_back({"success boundary", {}, true, {.width_px = 0.9 * style.frame_width_px * 2, .color = kBoundary}});
-    items.push_back({"clearance contour (ft)", {}, true, {.width_px = 1.6 * style.grid_width_px, .color = kContour}});
+    items.push_back({contour_label, {}, true, {.width_px = 1.6 * style.grid_width_px, .color = kContour}});
   }
   for (const auto& it : items) {
     const double w = (it.line ? 2.2 * sw : sw) + 0.4 * size + text.measure(it.label, size) + 1.2 * size;
@@ -100,10 +102,10 @@ void outcome_legend(DrawList& list, TextEngine& text, const PlotStyle& style, do
 }
 
 /// Marching squares on a grid of node values z[j][i] at (xs[i], ys[j]); squares with a NaN
-/// corner are skipped; the saddle case is resolved by the centre's mean.
-std::vector<std::array<Point, 2>> contour_segments(const Axes& axes, const std::vector<double>& xs, const std::vector<double>& ys,
-                                                   const std::vector<std::vector<double>>& z, double level) {
-  std::vector<std::array<Point, 2>> out;
+/// corner are skipped; the saddle case is resolved by the centre's mean. Data coordinates.
+std::vector<std::array<Eigen::Vector2d, 2>> contour_segments(const std::vector<double>& xs, const std::vector<double>& ys,
+                                                             const std::vector<std::vector<double>>& z, double level) {
+  std::vector<std::array<Eigen::Vector2d, 2>> out;
   for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
     for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
       // Corners counter-clockwise from (i, j).
@@ -111,7 +113,7 @@ std::vector<std::array<Point, 2>> contour_segments(const Axes& axes, const std::
       const std::array<double, 4> cx = {xs[i], xs[i + 1], xs[i + 1], xs[i]};
       const std::array<double, 4> cy = {ys[j], ys[j], ys[j + 1], ys[j + 1]};
       if (std::any_of(v.begin(), v.end(), [](double a) { return std::isnan(a); })) continue;
-      std::vector<Point> cross;
+      std::vector<Eigen::Vector2d> cross;
       std::array<int, 4> edge_of{};
       int n_cross = 0;
       for (int e = 0; e < 4; ++e) {
@@ -121,7 +123,7 @@ std::vector<std::array<Point, 2>> contour_segments(const Axes& axes, const std::
         const double t = (level - v[static_cast<std::size_t>(a)]) / (v[static_cast<std::size_t>(b)] - v[static_cast<std::size_t>(a)]);
         const double x = cx[static_cast<std::size_t>(a)] + t * (cx[static_cast<std::size_t>(b)] - cx[static_cast<std::size_t>(a)]);
         const double y = cy[static_cast<std::size_t>(a)] + t * (cy[static_cast<std::size_t>(b)] - cy[static_cast<std::size_t>(a)]);
-        cross.push_back(axes.to_px(x, y));
+        cross.emplace_back(x, y);
         edge_of[static_cast<std::size_t>(n_cross++)] = e;
       }
       if (cross.size() == 2) {
@@ -143,10 +145,26 @@ std::vector<std::array<Point, 2>> contour_segments(const Axes& axes, const std::
   return out;
 }
 
-Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOptions& o) {
-  TextEngine& text = maker.text();
-  const PlotStyle style = PlotStyle::for_dpi(o.dpi);
-  auto px = [&](double pt200) { return pt200 * o.dpi / 200.0; };
+/// A grid sweep laid out as a map: the variables on x, y and panels, sorted axis values, and per
+/// panel and cell the outcome counts and the mean of the contoured figure.
+struct MapGrid {
+  int ix = -1, iy = -1, ip = -1;
+  std::vector<double> xs, ys, ps;
+  struct Cell { int ok = 0, not_clear = 0, not_extracted = 0, value_n = 0, runs = 0; double value_sum = 0.0; };
+  std::vector<std::vector<Cell>> cells;  ///< [panel][b * nx + a]
+  ContourField field = ContourField::kMargin;
+  double vmin = std::numeric_limits<double>::infinity(), vmax = -std::numeric_limits<double>::infinity();
+  std::vector<double> levels;            ///< contour levels strictly inside (vmin, vmax), zero among them when spanned
+
+  /// The cell's mean of the field, NaN unless every run of the cell has a value.
+  [[nodiscard]] double mean(std::size_t p, std::size_t a, std::size_t b) const {
+    const Cell& c = cells[p][b * xs.size() + a];
+    return c.value_n > 0 && c.value_n == c.runs ? c.value_sum / c.value_n : kNaN;
+  }
+};
+
+MapGrid map_grid(const SweepData& d, const SweepPlotOptions& o) {
+  MapGrid g;
   auto find = [&](const std::string& name, const char* role) -> int {
     for (std::size_t i = 0; i < d.variables.size(); ++i)
       if (d.variables[i].name == name) return static_cast<int>(i);
@@ -157,16 +175,16 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
     if (const auto it = d.plot.find(key); it != d.plot.end()) return find(it->second, key);
     return fallback < static_cast<int>(d.variables.size()) ? fallback : -1;
   };
-  const int ix = pick(o.x, "x", 0);
-  int iy = pick(o.y, "y", ix == 1 ? 0 : 1);
-  if (iy == ix) iy = -1;
-  int ip = pick(o.panels, "panels", -1);
-  if (ip < 0 && o.panels.empty() && !d.plot.count("panels")) {
+  g.ix = pick(o.x, "x", 0);
+  g.iy = pick(o.y, "y", g.ix == 1 ? 0 : 1);
+  if (g.iy == g.ix) g.iy = -1;
+  g.ip = pick(o.panels, "panels", -1);
+  if (g.ip < 0 && o.panels.empty() && !d.plot.count("panels")) {
     for (int i = 0; i < static_cast<int>(d.variables.size()); ++i)
-      if (i != ix && i != iy) { ip = i; break; }
+      if (i != g.ix && i != g.iy) { g.ip = i; break; }
   }
-  if (ip == ix || ip == iy) ip = -1;
-  if (ix < 0) throw InputError("plot sweep", "x", "the sweep has no variable to map");
+  if (g.ip == g.ix || g.ip == g.iy) g.ip = -1;
+  if (g.ix < 0) throw InputError("plot sweep", "x", "the sweep has no variable to map");
 
   auto sorted_values = [&](int i) {
     std::vector<double> v = i < 0 ? std::vector<double>{0.0} : d.variables[static_cast<std::size_t>(i)].values;
@@ -174,35 +192,73 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
     v.erase(std::unique(v.begin(), v.end()), v.end());
     return v;
   };
-  const std::vector<double> xs = sorted_values(ix), ys = sorted_values(iy);
+  g.xs = sorted_values(g.ix);
+  g.ys = sorted_values(g.iy);
   // Panels in the file's order (THARV: [77 deg, 63 deg] reads left to right as written).
-  std::vector<double> ps;
-  for (const double v : ip < 0 ? std::vector<double>{0.0} : d.variables[static_cast<std::size_t>(ip)].values)
-    if (std::find(ps.begin(), ps.end(), v) == ps.end()) ps.push_back(v);
-  const std::size_t nx = xs.size(), ny = ys.size(), np = ps.size();
+  for (const double v : g.ip < 0 ? std::vector<double>{0.0} : d.variables[static_cast<std::size_t>(g.ip)].values)
+    if (std::find(g.ps.begin(), g.ps.end(), v) == g.ps.end()) g.ps.push_back(v);
+  const std::size_t nx = g.xs.size(), ny = g.ys.size(), np = g.ps.size();
 
-  // Per panel and cell: outcome counts and the mean clearance (NaN when any run lacks one).
-  struct Cell { int ok = 0, not_clear = 0, not_extracted = 0, clearance_n = 0, runs = 0; double clearance_sum = 0.0; };
-  std::vector<std::vector<Cell>> cells(np, std::vector<Cell>(nx * ny));
+  // The contoured figure: margin_ft, whose zero is the success boundary (MODEL.md §10); a sweep
+  // written before that column has only the clearance.
+  g.field = d.has_column("margin_ft") ? ContourField::kMargin : ContourField::kClearance;
+  const auto value = [&](const SweepRow& r) { return g.field == ContourField::kMargin ? r.margin_ft : r.clearance_ft; };
+  g.cells.assign(np, std::vector<MapGrid::Cell>(nx * ny));
   auto at = [](const SweepRow& r, int i) { return i < 0 ? 0.0 : r.values[static_cast<std::size_t>(i)]; };
   for (const auto& r : d.rows) {
-    const std::size_t a = index_of(xs, at(r, ix)), b = index_of(ys, at(r, iy)), p = static_cast<std::size_t>(std::find(ps.begin(), ps.end(), at(r, ip)) - ps.begin());
+    const std::size_t a = index_of(g.xs, at(r, g.ix)), b = index_of(g.ys, at(r, g.iy)),
+                      p = static_cast<std::size_t>(std::find(g.ps.begin(), g.ps.end(), at(r, g.ip)) - g.ps.begin());
     if (a >= nx || b >= ny || p >= np) continue;
-    Cell& c = cells[p][b * nx + a];
+    MapGrid::Cell& c = g.cells[p][b * nx + a];
     ++c.runs;
     if (r.success) ++c.ok;
     else if (r.extracted) ++c.not_clear;
     else ++c.not_extracted;
-    if (!std::isnan(r.clearance_ft)) { c.clearance_sum += r.clearance_ft; ++c.clearance_n; }
+    if (!std::isnan(value(r))) { c.value_sum += value(r); ++c.value_n; }
   }
-  double cmin = std::numeric_limits<double>::infinity(), cmax = -cmin;
-  for (const auto& panel : cells)
-    for (const auto& c : panel)
-      if (c.clearance_n > 0 && c.clearance_n == c.runs) {
-        const double m = c.clearance_sum / c.clearance_n;
-        cmin = std::min(cmin, m);
-        cmax = std::max(cmax, m);
-      }
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::size_t b = 0; b < ny; ++b)
+      for (std::size_t a = 0; a < nx; ++a)
+        if (const double m = g.mean(p, a, b); !std::isnan(m)) {
+          g.vmin = std::min(g.vmin, m);
+          g.vmax = std::max(g.vmax, m);
+        }
+  if (std::isfinite(g.vmin) && g.vmax > g.vmin) {
+    for (const double l : loose_ticks(g.vmin, g.vmax, 6).values)
+      if (l > g.vmin && l < g.vmax) g.levels.push_back(l);
+    // The success boundary always, even where the nice steps skip zero.
+    if (g.field == ContourField::kMargin && g.vmin < 0.0 && g.vmax > 0.0 &&
+        std::none_of(g.levels.begin(), g.levels.end(), [](double l) { return l == 0.0; })) {
+      g.levels.insert(std::upper_bound(g.levels.begin(), g.levels.end(), 0.0), 0.0);
+    }
+  }
+  return g;
+}
+
+/// The contour lines of panel p, in data coordinates, by level (over the cell centres).
+std::vector<MapContour> panel_contours(const MapGrid& g, std::size_t p) {
+  const std::size_t nx = g.xs.size(), ny = g.ys.size();
+  std::vector<std::vector<double>> z(ny, std::vector<double>(nx, kNaN));
+  for (std::size_t b = 0; b < ny; ++b)
+    for (std::size_t a = 0; a < nx; ++a) z[b][a] = g.mean(p, a, b);
+  std::vector<MapContour> out;
+  for (const double level : g.levels) out.push_back({p, level, contour_segments(g.xs, g.ys, z, level)});
+  return out;
+}
+
+
+Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOptions& o) {
+  TextEngine& text = maker.text();
+  const PlotStyle style = PlotStyle::for_dpi(o.dpi);
+  auto px = [&](double pt200) { return pt200 * o.dpi / 200.0; };
+  const MapGrid g = map_grid(d, o);
+  const int ix = g.ix, iy = g.iy, ip = g.ip;
+  const std::vector<double>& xs = g.xs;
+  const std::vector<double>& ys = g.ys;
+  const std::vector<double>& ps = g.ps;
+  const std::size_t nx = xs.size(), ny = ys.size(), np = ps.size();
+  const double cmin = g.vmin, cmax = g.vmax;
+  const bool margin = g.field == ContourField::kMargin;
 
   // Layout: up to two panels per row.
   const int width = px_round(8.5 * o.dpi);
@@ -219,22 +275,19 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
   for (const auto& r : d.rows) n_ok += r.success ? 1 : 0;
   header(list, text, style, left, px(50), d.title.empty() ? "Sweep" : d.title,
          fmt::format("Success map: {} runs, {} successful; tres {}", d.rows.size(), n_ok, d.tres_version));
-  outcome_legend(list, text, style, left, px(50) + px(110), true, right);
+  outcome_legend(list, text, style, left, px(50) + px(110), margin ? "margin contour (ft), 0 = success boundary" : "clearance contour (ft)", right);
   if (std::isfinite(cmin)) {
+    const std::string what =
+        margin ? "Contours of the margin (MODEL.md §10: the miss distance when clear, else the strike depth, \u2264 0)"
+               : "Contours of the clearance (an older sweep without margin_ft: the cockpit's figure, it ranks little)";
     list.text(text, {left, px(50) + px(200)},
-              fmt::format("Clearance of the crewman from the aircraft (MODEL.md §10): {:.1f} to {:.1f} ft over the map; "
-                          "cell edges bound the runs' values.", cmin, cmax),
+              fmt::format("{}: {:.1f} to {:.1f} ft over the map; cell edges bound the runs' values.", what, cmin, cmax),
               {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
   }
 
   const std::vector<double> xe = edges_of(xs), ye = edges_of(ys);
   const Ticks xt = inner_ticks(xe.front(), xe.back(), 6);
   const Ticks yt = iy < 0 ? Ticks{.lo = 0, .hi = 1, .step = 1, .decimals = 0, .values = {}} : inner_ticks(ye.front(), ye.back(), 6);
-  std::vector<double> levels;
-  if (std::isfinite(cmin) && cmax > cmin) {
-    for (const double l : loose_ticks(cmin, cmax, 6).values)
-      if (l > cmin && l < cmax) levels.push_back(l);
-  }
   for (std::size_t p = 0; p < np; ++p) {
     const std::size_t col = p % cols, row = p / cols;
     const Rect frame{left + static_cast<double>(col) * (pw + gap_x), top + static_cast<double>(row) * (ph + gap_y),
@@ -246,27 +299,24 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
                           .y_label = iy < 0 ? "" : label_of(d.variables[static_cast<std::size_t>(iy)]), .x_ticks = xt, .y_ticks = yt,
                           .grid = false};
     list.set_clip(frame);
-    const auto& pc = cells[p];
+    const auto& pc = g.cells[p];
     for (std::size_t b = 0; b < ny; ++b) {
       for (std::size_t a = 0; a < nx; ++a) {
-        const Cell& c = pc[b * nx + a];
+        const MapGrid::Cell& c = pc[b * nx + a];
         const Point p0 = axes.to_px(xe[a], ye[b]), p1 = axes.to_px(xe[a + 1], ye[b + 1]);
         list.fill_rect({std::min(p0.x, p1.x), std::min(p0.y, p1.y), std::max(p0.x, p1.x), std::max(p0.y, p1.y)},
                        mix(c.ok, c.not_clear, c.not_extracted));
       }
     }
-    // Clearance contours over the cell centres.
-    std::vector<std::vector<double>> z(ny, std::vector<double>(nx, kNaN));
-    for (std::size_t b = 0; b < ny; ++b)
-      for (std::size_t a = 0; a < nx; ++a) {
-        const Cell& c = pc[b * nx + a];
-        if (c.clearance_n > 0 && c.clearance_n == c.runs) z[b][a] = c.clearance_sum / c.clearance_n;
-      }
-    const Stroke contour{.width_px = 1.6 * style.grid_width_px, .color = kContour};
-    for (const double level : levels) {
-      const auto segs = contour_segments(axes, xs, ys, z, level);
-      for (const auto& s : segs) list.segment(s[0], s[1], contour.width_px, contour.color);
+    // Contours of the field over the cell centres; the margin's zero (the success boundary) thicker.
+    for (const auto& c : panel_contours(g, p)) {
+      const bool zero = margin && c.level_ft == 0.0;
+      const double w = (zero ? 3.0 : 1.6) * style.grid_width_px;
+      std::vector<std::array<Point, 2>> segs;
+      for (const auto& e : c.segments) segs.push_back({axes.to_px(e[0].x(), e[0].y()), axes.to_px(e[1].x(), e[1].y())});
+      for (const auto& s : segs) list.segment(s[0], s[1], w, kContour);
       if (!segs.empty()) {
+        const double level = c.level_ft;
         const auto& s = segs[segs.size() / 2];
         const Point mid{0.5 * (s[0].x + s[1].x), 0.5 * (s[0].y + s[1].y)};
         const std::string lab = fmt::format("{} ft", format_number(level, loose_ticks(cmin, cmax, 6).decimals));
@@ -278,7 +328,7 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
     }
     // The boundary: cell edges between a successful and an unsuccessful cell (majority).
     auto good = [&](std::size_t a, std::size_t b) {
-      const Cell& c = pc[b * nx + a];
+      const MapGrid::Cell& c = pc[b * nx + a];
       return c.runs > 0 && 2 * c.ok > c.runs;
     };
     const double bw = 2.0 * style.frame_width_px;
@@ -341,7 +391,7 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
   list.text(text, {left, px(200) + 1.6 * big},
             fmt::format("extracted {} of {} ({:.3f} to {:.3f}); clear {} of {}", k_ext, n, ce.lo, ce.hi, k_clear, n),
             {.size_px = style.label_font_px, .color = rgb(0x404040), .valign = VAlign::kTop});
-  outcome_legend(list, text, style, left, px(200) + 3.0 * big, false, right);
+  outcome_legend(list, text, style, left, px(200) + 3.0 * big, "", right);
 
   const double top = px(470), gap_x = px(170), gap_y = px(190);
   const double pw = (right - left - gap_x) / 2.0;
@@ -386,7 +436,8 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
     const Rect f = frame_at(1, 0);
     const bool two = d.variables.size() >= 2;
     auto xval = [&](const SweepRow& r) { return d.variables.empty() ? static_cast<double>(r.run) : r.values[0]; };
-    auto yval = [&](const SweepRow& r) { return two ? r.values[1] : r.clearance_ft; };
+    const bool margin = d.has_column("margin_ft");
+    auto yval = [&](const SweepRow& r) { return two ? r.values[1] : (margin ? r.margin_ft : r.clearance_ft); };
     double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
     for (const auto& r : d.rows) {
       const double x = xval(r), y = yval(r);
@@ -399,7 +450,8 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
     const Axes axes(f, xt.lo, xt.hi, yt.lo, yt.hi);
     const AxisDecor decor{.title = "Runs by outcome",
                           .x_label = d.variables.empty() ? "run" : label_of(d.variables[0]),
-                          .y_label = two ? label_of(d.variables[1]) : "clearance (ft)", .x_ticks = xt, .y_ticks = yt};
+                          .y_label = two ? label_of(d.variables[1]) : (margin ? "margin (ft)" : "clearance (ft)"),
+                          .x_ticks = xt, .y_ticks = yt};
     draw_grid(list, axes, decor, style);
     list.set_clip(f);
     const double rad = n > 3000 ? px(2.2) : px(3.5);
@@ -413,8 +465,12 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
     draw_frame(list, text, axes, decor, style);
   }
   // 3-5. Histograms split by outcome.
-  struct Hist { const char* title; const char* label; double SweepRow::*field; };
-  const Hist hists[3] = {{"Clearance of the crewman", "clearance (ft)", &SweepRow::clearance_ft},
+  // The miss distance ranks the successes (MODEL.md §10); a sweep written before that column
+  // has only the clearance, and the panel's title says so.
+  const bool miss = d.has_column("miss_ft");
+  struct Hist { std::string title; const char* label; double SweepRow::*field; };
+  const Hist hists[3] = {miss ? Hist{"Miss distance (egress to window end)", "miss_ft (ft)", &SweepRow::miss_ft}
+                              : Hist{"Clearance (older sweep: no miss_ft column)", "clearance_ft (ft)", &SweepRow::clearance_ft},
                          {"Peak acceleration on the crewman", "peak GEES (g)", &SweepRow::peak_gees},
                          {"Dynamic Response Index (foot to head)", "DRI", &SweepRow::dri}};
   for (int h = 0; h < 3; ++h) {
@@ -473,8 +529,12 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
       y += 1.4 * style.label_font_px;
     }
     y += 0.6 * style.label_font_px;
-    for (const auto& line : wrap_text(text, "Histogram bars: successful runs (green) below unsuccessful ones (red). "
-                                            "Wilson score interval at 95 % (z = 1.96).", style.tick_font_px, f.width())) {
+    const std::string note = fmt::format(
+        "Histogram bars: successful runs (green) below unsuccessful ones (red). {} Wilson score interval at 95 % (z = 1.96).",
+        miss ? "The first histogram is of the miss distance (miss_ft), null where he never left the cockpit's chimney."
+             : "This sweep's results.csv has no miss_ft column (written before it existed): the first histogram falls back "
+               "to the clearance (clearance_ft), which ranks little.");
+    for (const auto& line : wrap_text(text, note, style.tick_font_px, f.width())) {
       list.text(text, {f.x0, y}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
       y += 1.4 * style.tick_font_px;
     }
@@ -491,6 +551,15 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
 }
 
 }  // namespace
+
+SuccessMapContours success_map_contours(const SweepData& data, const SweepPlotOptions& options) {
+  const MapGrid g = map_grid(data, options);
+  SuccessMapContours out;
+  out.field = g.field;
+  for (std::size_t p = 0; p < g.ps.size(); ++p)
+    for (auto& c : panel_contours(g, p)) out.contours.push_back(std::move(c));
+  return out;
+}
 
 Figure sweep_figure(FigureMaker& maker, const SweepData& data, const SweepPlotOptions& options) {
   return data.sampling == "grid" ? success_map(maker, data, options) : monte_carlo_page(maker, data, options);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -44,7 +45,38 @@ Eigen::Matrix3d R_EA_of(double psi, double theta, double phi) {
       .toRotationMatrix();
 }
 
+// AIRCRAFT.md's overall dimensions grown by BOX_MARGIN = 10 ft: the grown box, A axes, ft.
+const Eigen::AlignedBox3d kGrownBox(Eigen::Vector3d(-34.85, -17.25, -35.0), Eigen::Vector3d(24.0, 16.5, 35.0));
+
 }  // namespace
+
+std::string synthetic_v2_outcome(double box_exit_s) {
+  return fmt::format(R"({{"extracted": true, "clear": true, "success": true, "emergence_s": {0}, "rail_travel_ft": 4.12,
+    "horizon": "exit", "window_end_s": {1},
+    "clearance_ft": 0.5, "clearance_t_s": 0.3, "clearance_part": "fuselage", "clear_margin_ft": 0,
+    "egress_s": 0.33, "egress_clearance_ft": 0.5,
+    "miss_ft": 8.2, "miss_t_s": 0.36, "miss_part": "wing_left", "tail_clearance_ft": 31.04,
+    "parts": {{"fin": {{"min_ft": 12.46, "t_s": 0.61}}, "tailplane_left": {{"min_ft": 14.25, "t_s": 0.66}},
+      "tailplane_right": {{"min_ft": 14.75, "t_s": 0.665}}, "wing_left": {{"min_ft": 8.2, "t_s": 0.36}},
+      "wing_right": {{"min_ft": 9.05, "t_s": 0.37}}, "fuselage": {{"min_ft": 0.5, "t_s": 0.3}}, "propeller": null}},
+    "envelope_ft": 3.1, "envelope_t_s": 0.4, "inside_envelope": false,
+    "recontact": {{"t_s": 1.05, "min_ft": -1.0, "part": "wing_left", "late_strike": true}},
+    "rocket_clearance_ft": 1.9, "rocket_clearance_t_s": 0.05, "rocket_clearance_part": "fuselage",
+    "line_clearance_ft": 0.8, "line_clearance_t_s": 0.2, "line_clearance_part": "fuselage", "line_fouled": false,
+    "snatch": {{"t_s": 0.0901, "peak_g": 24.7, "peak_t_s": 0.095, "peak_tension_lbf": 5230, "dv_ft_s": 21.4}},
+    "tow": {{"from_s": 0.18, "to_s": 0.59, "mean_gmm2_g": 9.1, "max_gmm2_g": 11.0, "max_gees": 11.4}},
+    "axes": {{"gmm1": {{"max_g": 2.5, "max_t_s": 0.19, "min_g": -3.3, "min_t_s": 0.69}},
+      "gmm2": {{"max_g": 20.0, "max_t_s": 0.19, "min_g": 0.2, "min_t_s": 1.2}},
+      "gmm3": {{"max_g": 0.6, "max_t_s": 0.11, "min_g": -0.6, "min_t_s": 0.4}}}},
+    "peak_gees": 20.1, "peak_gees_t_s": 0.19,
+    "time_above": {{"gees": {{"10": 0.3, "15": 0.1, "20": 0.0}}, "gmm2": {{"10": 0.28, "15": 0.09, "20": 0.0}}}},
+    "onset": {{"gees": {{"g_per_s": 410, "t_s": 0.1}}, "gmm1": {{"g_per_s": 60, "t_s": 0.1}},
+      "gmm2": {{"g_per_s": 400, "t_s": 0.1}}, "gmm3": {{"g_per_s": 7, "t_s": 0.1}}}}, "onset_window_s": 0.01,
+    "dri": 17.1, "dri_t_s": 0.2, "dri_above_18": false, "dri_rail": {{"dri": 16.8, "t_s": 0.2, "above_18": false}},
+    "misalignment": {{"at_taut_deg": 12.3, "at_emergence_deg": 21.75, "aircraft_rotation_deg": null}},
+    "text": "Extracted at 0.29 s; egress 0.33 s; miss 8.2 ft (wing_left at 0.36 s); tail +31 ft; snatch 24.7 g, pull 9.1 g; DRI 17.1; late STRIKE wing_left -1.0 ft at 1.05 s"}})",
+                     kEmerge, box_exit_s);
+}
 
 void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRun& run) {
   std::filesystem::create_directories(dir);
@@ -57,6 +89,7 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRun& r
   const int n = static_cast<int>(std::lround(run.duration_s / run.dt_s));
   const double gamm = 7.0 * kDeg;
   std::vector<double> row;
+  double box_exit_s = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k <= n; ++k) {
     const double t = k * run.dt_s;
     const double theta = run.pitch_deg * kDeg;
@@ -68,6 +101,7 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRun& r
     const double u = std::clamp((t - kDeploy) / (run.duration_s - kDeploy), 0.0, 1.0);
     const double rise = run.climb_ft * (1.0 - (1.0 - u) * (1.0 - u));
     const Eigen::Vector3d p_AM_A(-std::sin(gamm) * rise * 0.3 - run.drift_aft_ft * u * u, rise, 1.5 * u * u);
+    if (std::isnan(box_exit_s) && !kGrownBox.contains(p_AM_A)) box_exit_s = t;
     const double tilt = gamm + 40.0 * kDeg * u;  // head tips aft as he goes
     const Eigen::Matrix3d R_AM = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const Eigen::Quaterniond q_EM(R_EA * R_AM);
@@ -124,33 +158,36 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRun& r
   }
   write_file_atomic(dir / "history.csv", csv);
 
-  std::string units = "{\"format_version\": 1, \"units\": {";
+  std::string units = fmt::format("{{\"format_version\": {}, \"units\": {{", run.format_version);
   for (std::size_t i = 0; i < std::size(kColumns); ++i) {
     units += fmt::format("{}\"{}\": \"{}\"", i ? ", " : "", kColumns[i], kUnits[i]);
   }
   write_file_atomic(dir / "history.units.json", units + "}}\n");
 
-  const std::string outcome =
-      run.with_outcome
-          ? ",\n  \"outcome\": {\"extracted\": true, \"clear\": true, \"success\": true, \"text\": "
-            "\"Extracted at 0.29 s; clear by 3.4 ft (fin at 0.61 s); peak 20.1 g at 0.19 s; DRI 14.2\"}"
-          : "";
+  const std::string box_exit = std::isnan(box_exit_s) ? "null" : shortest(box_exit_s);
+  std::string outcome;
+  if (run.with_outcome && run.format_version >= 2) {
+    outcome = ",\n  \"outcome\": " + synthetic_v2_outcome(std::isnan(box_exit_s) ? run.duration_s : box_exit_s);
+  } else if (run.with_outcome) {
+    outcome = ",\n  \"outcome\": {\"extracted\": true, \"clear\": true, \"success\": true, \"text\": "
+              "\"Extracted at 0.29 s; clear by 3.4 ft (fin at 0.61 s); peak 20.1 g at 0.19 s; DRI 14.2\"}";
+  }
   write_file_atomic(dir / "summary.json",
                     fmt::format(R"({{
-  "format_version": 1,
+  "format_version": {8},
   "tres_version": "0.1.0",
   "scenario_hash": "0123456789abcdef",
   "scenario_file": "condition-{0}.yaml",
   "title": "{1}",
   "meta": {{"condition": "{0}", "reconstruction": "synthetic test history"}},
   "events": {{"launch": 0, "deploy": {2}, "ignition": {2}, "emergence": {3}, "burnout": {4}, "release": {5},
-    "apogee": null, "ground": null, "box_exit": 0.9, "end": {6}, "rail": [], "line": []}},
+    "apogee": null, "ground": null, "box_exit": {9}, "end": {6}, "rail": [], "line": []}},
   "end_reason": "tmax",
   "extracted": true{7}
 }}
 )",
                                 run.condition, run.title, kDeploy, kEmerge, kBurnout, kRelease,
-                                run.duration_s, outcome));
+                                run.duration_s, outcome, run.format_version, box_exit));
   write_file_atomic(dir / "scenario.resolved.yaml",
                     fmt::format(R"(title: "{1}"
 source: condition-{0}.yaml

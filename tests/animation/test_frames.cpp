@@ -294,3 +294,31 @@ TEST(Animate, CommandLineExitCodes) {
             0);
   EXPECT_EQ(count_frames(out), 2);
 }
+
+TEST(Frame, HudDrawsTheVerdictBelowTheOtherLines) {
+  BoxScene box("aircraft");
+  SceneRenderer r(maker().renderer(), maker().text(), box.library);
+  const image::Image without = r.render(build_scene(mid_escape_state(), box.setup), {1280, 720, 1});
+  box.setup.verdict = "SUCCESS: Extracted at 0.26 s; egress 0.33 s; miss 8.2 ft (wing_left at 0.36 s)";
+  const Scene scene = build_scene(mid_escape_state(), box.setup);
+  ASSERT_EQ(scene.hud.size(), 6U);  // title, time, force, camera, two verdict lines
+  const image::Image with = r.render(scene, {1280, 720, 1});
+  // At 720 px the HUD's text is 18 px on 26.1 px lines from y = 21.6 (scene_renderer.cpp): the
+  // verdict's lines 4 and 5 span y = 126 to 170. White text there only with the verdict.
+  const auto white = [](const image::Image& img, int y0, int y1) {
+    std::size_t n = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 10; x < 900; ++x) {
+        const auto* p = img.at(x, y);
+        n += (p[0] >= 245 && p[1] >= 245 && p[2] >= 245) ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  EXPECT_GT(white(with, 126, 144), 300U);
+  EXPECT_GT(white(with, 152, 170), 300U);
+  EXPECT_LT(white(without, 126, 170), 20U);
+  // The lines above are the same in both frames.
+  EXPECT_EQ(white(with, 22, 120), white(without, 22, 120));
+  image::write_png(fs::path(TRES_BINARY_DIR) / "frame-with-verdict.png", with);
+}

@@ -240,3 +240,40 @@ TEST(Sampling, MissingColumnIsAnInputErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find("QM2"), std::string::npos) << e.what();
   }
 }
+
+TEST(Scene, HudCarriesTheVerdictInLinesOfAtMostSixtyCharacters) {
+  Outcome o;
+  o.text = "Extracted at 0.26 s; egress 0.33 s; miss 8.2 ft (wing_left at 0.36 s); tail +31 ft; snatch 24.7 g, "
+           "pull 9.1 g; DRI 17.1";
+  EXPECT_EQ(hud_verdict(o), o.text);  // success unknown: the line alone
+  o.success = true;
+  const std::string verdict = hud_verdict(o);
+  EXPECT_EQ(verdict, "SUCCESS: " + o.text);
+  o.success = false;
+  EXPECT_EQ(hud_verdict(o).substr(0, 9), "FAILURE: ");
+  EXPECT_EQ(hud_verdict(Outcome{}), "");
+
+  const auto lines = hud_verdict_lines(verdict, 60);
+  ASSERT_EQ(lines.size(), 3U);
+  EXPECT_EQ(lines[0], "SUCCESS: Extracted at 0.26 s; egress 0.33 s;");
+  EXPECT_EQ(lines[1], "    miss 8.2 ft (wing_left at 0.36 s); tail +31 ft;");
+  EXPECT_EQ(lines[2], "    snatch 24.7 g, pull 9.1 g; DRI 17.1");
+  // Every clause is kept, in order: the lines joined give the verdict back.
+  std::string joined;
+  for (const auto& l : lines) joined += (joined.empty() ? "" : " ") + l.substr(l.starts_with("    ") ? 4 : 0);
+  EXPECT_EQ(joined, verdict);
+  // A clause longer than the limit gets its own line; UTF-8 counts characters, not bytes.
+  const auto long_clause = hud_verdict_lines("a; " + std::string(70, 'x') + "; b", 60);
+  ASSERT_EQ(long_clause.size(), 3U);
+  EXPECT_EQ(long_clause[1], "    " + std::string(70, 'x') + ";");
+  EXPECT_EQ(hud_verdict_lines("\u2212\u2212\u2212; \u2212\u2212\u2212", 8).size(), 1U);  // 8 characters, 20 bytes
+
+  BoxScene box;
+  box.setup.verdict = verdict;
+  const Scene scene = build_scene(mid_escape_state(), box.setup);
+  ASSERT_EQ(scene.hud.size(), 4U + 3U);
+  EXPECT_EQ(scene.hud[3], "camera: aircraft");
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(scene.hud[4 + i], lines[i]);
+  box.setup.verdict.clear();
+  EXPECT_EQ(build_scene(mid_escape_state(), box.setup).hud.size(), 4U);  // no verdict, no line
+}

@@ -10,7 +10,9 @@
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/error.hpp"
 #include "tres/image/image.hpp"
+#include "tres/render/scene.hpp"
 #include "tres/render/sheets.hpp"
+#include "tres/render/silhouette.hpp"
 
 namespace fs = std::filesystem;
 using namespace tres::render;
@@ -250,4 +252,218 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
   const auto png = tres::image::read_png(out);
   EXPECT_EQ(png.metadata.at("figure"), "10");
   EXPECT_DOUBLE_EQ(png.dpi, 200.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// MODEL.md §10's outcome (format_version 2) on the sheet.
+
+namespace {
+
+/// The row labelled `label`, or one whose cells all read "(no such row)".
+OutcomeTableRow find_row(const std::vector<OutcomeTableRow>& rows, const std::string& label) {
+  for (const auto& r : rows) {
+    if (r.label == label) return r;
+  }
+  return {"(no such row)", "(no such row)", "(no such row)"};
+}
+
+/// Pixels of `img` inside `r` whose three channels are all at most `level` (text and lines).
+std::size_t dark_pixels(const tres::image::Image& img, const Rect& r, int level = 100) {
+  std::size_t n = 0;
+  for (int y = static_cast<int>(r.y0); y < static_cast<int>(r.y1); ++y) {
+    for (int x = static_cast<int>(r.x0); x < static_cast<int>(r.x1); ++x) {
+      const auto* p = img.at(x, y);
+      n += (p[0] <= level && p[1] <= level && p[2] <= level) ? 1 : 0;
+    }
+  }
+  return n;
+}
+
+const fs::path& v2_run() {
+  static const fs::path dir = [] {
+    const fs::path d = test_support::temp_dir("v2") / "c24";
+    write_synthetic_run(d, {.format_version = 2});
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
+TEST(RunData, ReadsTheFormat2Outcome) {
+  const RunData run = read_run(v2_run());
+  EXPECT_TRUE(run.warnings.empty());
+  EXPECT_EQ(run.summary.format_version, 2);
+  const Outcome& o = run.summary.outcome;
+  ASSERT_TRUE(o.is_v2());
+  EXPECT_EQ(o.text, run.summary.outcome_text);
+  EXPECT_EQ(o.success, std::optional<bool>(true));
+  ASSERT_TRUE(o.miss_ft.has_value());
+  EXPECT_DOUBLE_EQ(*o.miss_ft, 8.2);
+  EXPECT_EQ(o.miss_part, "wing_left");
+  EXPECT_DOUBLE_EQ(o.tail_clearance_ft.value_or(0.0), 31.04);
+  EXPECT_EQ(o.inside_envelope, std::optional<bool>(false));
+  // The seven parts in MODEL.md's order; the propeller's entry is null.
+  ASSERT_EQ(o.parts.size(), 7U);
+  EXPECT_EQ(o.parts[0].part, "fin");
+  EXPECT_DOUBLE_EQ(o.parts[0].min_ft.value_or(0.0), 12.46);
+  EXPECT_EQ(o.parts[3].part, "wing_left");
+  EXPECT_DOUBLE_EQ(o.parts[3].t_s.value_or(0.0), 0.36);
+  EXPECT_EQ(o.parts[6].part, "propeller");
+  EXPECT_FALSE(o.parts[6].min_ft.has_value());
+  ASSERT_TRUE(o.snatch.has_value());
+  EXPECT_DOUBLE_EQ(o.snatch->peak_g.value_or(0.0), 24.7);
+  EXPECT_DOUBLE_EQ(o.snatch->peak_tension_lbf.value_or(0.0), 5230.0);
+  ASSERT_TRUE(o.tow.has_value());
+  EXPECT_DOUBLE_EQ(o.tow->mean_gmm2_g.value_or(0.0), 9.1);
+  ASSERT_TRUE(o.recontact.has_value());
+  EXPECT_EQ(o.recontact->late_strike, std::optional<bool>(true));
+  EXPECT_DOUBLE_EQ(o.recontact->min_ft.value_or(0.0), -1.0);
+  EXPECT_DOUBLE_EQ(o.misalignment.at_emergence_deg.value_or(0.0), 21.75);
+  EXPECT_FALSE(o.misalignment.aircraft_rotation_deg.has_value());
+  // A format-1 outcome has the text and nothing of the rest.
+  const RunData old = read_run(runs().root / "c1");
+  EXPECT_EQ(old.summary.format_version, 1);
+  EXPECT_FALSE(old.summary.outcome.is_v2());
+  EXPECT_TRUE(old.summary.outcome.parts.empty());
+  EXPECT_FALSE(old.summary.outcome.miss_ft.has_value());
+  EXPECT_FALSE(old.summary.outcome.text.empty());
+}
+
+TEST(RunData, FormatVersionsOneAndTwoAreReadOthersRefused) {
+  const fs::path dir = test_support::temp_dir("versions");
+  write_synthetic_run(dir / "v2", {.format_version = 2});
+  EXPECT_NO_THROW((void)read_run(dir / "v2"));
+  write_synthetic_run(dir / "v3", {.format_version = 3});
+  const std::string msg = input_error_text([&] { (void)read_run(dir / "v3"); });
+  EXPECT_NE(msg.find("format_version"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("expected 1 or 2"), std::string::npos) << msg;
+  // A figure of the wrong type names its key path.
+  write_synthetic_run(dir / "bad", {.format_version = 2});
+  std::string summary = read_file(dir / "bad" / "summary.json");
+  const std::string from = "\"fin\": {\"min_ft\": 12.46";
+  ASSERT_NE(summary.find(from), std::string::npos);
+  summary.replace(summary.find(from), from.size(), "\"fin\": {\"min_ft\": \"far\"");
+  std::ofstream(dir / "bad" / "summary.json") << summary;
+  const std::string bad = input_error_text([&] { (void)read_run(dir / "bad"); });
+  EXPECT_NE(bad.find("summary.json: outcome.parts.fin.min_ft"), std::string::npos) << bad;
+}
+
+TEST(Sheets, OutcomeTableHoldsTheSummarysFigures) {
+  const auto rows = outcome_table(read_run(v2_run()).summary.outcome);
+  const auto expect = [&](const std::string& label, const std::string& value, const std::string& time) {
+    const OutcomeTableRow r = find_row(rows, label);
+    EXPECT_EQ(r.value, value) << label;
+    EXPECT_EQ(r.time, time) << label;
+  };
+  expect("fin", "12.46", "0.610");
+  expect("tailplane_left", "14.25", "0.660");
+  expect("tailplane_right", "14.75", "0.665");
+  expect("wing_left", "8.20", "0.360");
+  expect("wing_right", "9.05", "0.370");
+  expect("fuselage", "0.50", "0.300");
+  expect("propeller", "\u2014", "");  // null
+  expect("envelope (CG to hull)", "3.10", "0.400");
+  expect("line to rail, taut", "12.3", "0.090");  // at the snatch's t_s, 0.0901
+  expect("line to rail, emergence", "21.8", "0.290");
+  expect("aircraft rotation", "\u2014", "");
+  expect("snatch peak GEES", "24.7 g", "0.095");
+  expect("snatch tension", "5230 lbf", "");
+  expect("snatch \u0394v to rocket", "21.4 ft/s", "");
+  expect("pull, mean GMM2", "9.1 g", "0.18\u20130.59");
+  expect("late strike", "YES", "1.050");
+  expect("least (wing_left)", "\u22121.00 ft", "");
+  EXPECT_TRUE(find_row(rows, "late strike").alert);
+  // Null recontact: none; a format-1 outcome: no table.
+  Outcome none = read_run(v2_run()).summary.outcome;
+  none.recontact.reset();
+  const auto no_rows = outcome_table(none);
+  EXPECT_EQ(find_row(no_rows, "late strike").value, "no (none)");
+  EXPECT_FALSE(find_row(no_rows, "late strike").alert);
+  EXPECT_TRUE(outcome_table(read_run(runs().root / "c1").summary.outcome).empty());
+}
+
+TEST(Sheets, OutcomeTableIsDrawnInItsColumn) {
+  const auto model = test_support::box_aircraft();
+  const RunData v2 = read_run(v2_run());
+  const RunData v1 = read_run(runs().root / "c1");
+  const ResultSheetLayout l2 = maker().result_sheet_layout(v2, &model, {});
+  const ResultSheetLayout l1 = maker().result_sheet_layout(v1, &model, {});
+  // The column stands right of the rear view, inside the page, and is longer with the table.
+  EXPECT_GT(l2.table.x0, l2.rear.x1);
+  EXPECT_LE(l2.table.x1, 1700.0);
+  EXPECT_GT(l2.table.height(), l1.table.height() + 500.0);  // 22 more rows than the events alone
+  const Figure f2 = maker().result_sheet(v2, &model, {});
+  const Figure f1 = maker().result_sheet(v1, &model, {});
+  // Below the events the v2 sheet's column has the table's text; the v1 sheet's column ends
+  // with the events, white paper below.
+  const double events_h = l1.table.height();
+  const Rect below2{l2.table.x0, l2.table.y0 + events_h + 10.0, l2.table.x1, l2.table.y1};
+  const Rect below1{l1.table.x0, l1.table.y1 + 10.0, l1.table.x1, l1.table.y1 + below2.height()};
+  EXPECT_GT(dark_pixels(f2.image, below2), 3000U);
+  EXPECT_EQ(dark_pixels(f1.image, below1), 0U);
+  // The late strike's "YES" is red (0xB01E1E).
+  std::size_t red = 0;
+  for (int y = static_cast<int>(l2.table.y0); y < static_cast<int>(l2.table.y1); ++y) {
+    for (int x = static_cast<int>(l2.table.x0); x < static_cast<int>(l2.table.x1); ++x) {
+      const auto* p = f2.image.at(x, y);
+      red += (p[0] == 0xB0 && p[1] == 0x1E && p[2] == 0x1E) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(red, 20U);
+  tres::image::write_png(fs::path(TRES_BINARY_DIR) / "sheet-synthetic-v2.png", f2.image);
+}
+
+TEST(Sheets, ViewsRiseToShowHimUntilHeLeftTheBoxAndPassedTheFin) {
+  const auto model = test_support::box_aircraft();
+  const RunData run = read_run(v2_run());
+  const ResultSheetLayout l = maker().result_sheet_layout(run, &model, {});
+  // The grown box (model bounds + BOX_MARGIN) on every side but the top.
+  const Eigen::AlignedBox3d bounds = model_bounds_ft(model);
+  EXPECT_NEAR(l.window_A.min().x(), bounds.min().x() - 10.0, 1e-9);
+  EXPECT_NEAR(l.window_A.max().x(), bounds.max().x() + 10.0, 1e-9);
+  EXPECT_NEAR(l.window_A.min().y(), bounds.min().y() - 10.0, 1e-9);
+  EXPECT_NEAR(l.window_A.min().z(), bounds.min().z() - 10.0, 1e-9);
+  EXPECT_NEAR(l.window_A.max().z(), bounds.max().z() + 10.0, 1e-9);
+  // He leaves the grown box through its top, then passes over the fin higher up: the window
+  // holds his head at both instants.
+  const auto box_exit = run.summary.event("box_exit");
+  ASSERT_TRUE(box_exit.has_value());
+  const SceneTrack track(run.history, BodySizes::from(run.scenario));
+  const auto& x = run.history.column("AMA1");
+  std::size_t r_fin = 0;
+  while (r_fin < x.size() && x[r_fin] >= -22.5) ++r_fin;
+  ASSERT_LT(r_fin, x.size()) << "the synthetic track passes aft of the fin tip";
+  const double t_fin = run.history.column("T")[r_fin];
+  EXPECT_GT(t_fin, *box_exit);
+  EXPECT_NEAR(l.grown_until_s, t_fin, 1e-12);
+  for (const std::size_t r : {track.row_at(*box_exit), r_fin}) {
+    const ScenePose p = track.at_row(r);
+    EXPECT_GT(p.head_A.y(), bounds.max().y() + 10.0 - 3.0) << "near or above the grown box's top at t = " << p.t_s;
+    EXPECT_LE(p.head_A.y() + 2.0, l.window_A.max().y() + 1e-9) << "t = " << p.t_s;
+  }
+  EXPECT_GT(l.window_A.max().y(), bounds.max().y() + 10.0 + 10.0);  // raised by more than 10 ft
+  // Side and rear views share the vertical range at the common scale.
+  EXPECT_NEAR(l.side.height(), l.window_A.sizes().y() * l.px_per_ft, 1e-6);
+  EXPECT_NEAR(l.rear.height(), l.side.height(), 1e-9);
+  EXPECT_NEAR(l.top.height(), l.window_A.sizes().z() * l.px_per_ft, 1e-6);
+  // His track is drawn above where the old window ended (10 ft above the aircraft).
+  const Figure fig = maker().result_sheet(run, &model, {});
+  const double y_old_top = l.side.y0 + (l.window_A.max().y() - (bounds.max().y() + 10.0)) * l.px_per_ft;
+  std::size_t crew = 0;
+  for (int y = static_cast<int>(l.side.y0) + 2; y < static_cast<int>(y_old_top) - 2; ++y) {
+    for (int xp = static_cast<int>(l.side.x0) + 2; xp < static_cast<int>(l.side.x1) - 2; ++xp) {
+      const auto* p = fig.image.at(xp, y);
+      crew += (p[0] == 0x1F && p[1] == 0x4F && p[2] == 0xB4) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(crew, 300U);
+  // A run that never leaves the box nor passes the fin keeps the grown box.
+  const fs::path dir = test_support::temp_dir("stays");
+  write_synthetic_run(dir, {.climb_ft = 5.0, .drift_aft_ft = 0.0});
+  const RunData stays = read_run(dir);
+  EXPECT_FALSE(stays.summary.event("box_exit").has_value());
+  const ResultSheetLayout ls = maker().result_sheet_layout(stays, &model, {});
+  EXPECT_NEAR(ls.window_A.max().y(), bounds.max().y() + 10.0, 1e-9);
+  EXPECT_LT(ls.grown_until_s, 0.0);
 }

@@ -16,13 +16,26 @@ struct SweepVariable {
   std::vector<double> values;      ///< grid axis values (empty for sampled variables)
 };
 
+/// One judged run of results.csv. Numbers are NaN where the cell is empty (null) or the
+/// column is absent (a sweep written before it existed); optional flags are nullopt then.
 struct SweepRow {
   std::int64_t run = 0;
   std::vector<double> values;      ///< one per variable, display units
-  bool extracted = false, clear = false, success = false;
-  double clearance_ft = 0.0;       ///< NaN when the file leaves it empty
+  bool extracted = false, clear = false, success = false;  ///< `clear` empty (never extracted) reads false
+  double clearance_ft = 0.0;       ///< the strike test's least distance, ft
   double peak_gees = 0.0, dri = 0.0;
-  double emergence_s = 0.0;        ///< NaN when not extracted
+  double emergence_s = 0.0;        ///< s; NaN when not extracted
+  // MODEL.md §10's figures (results.csv of format 2, docs/sweeps.md):
+  double egress_s = 0.0;           ///< s
+  double miss_ft = 0.0;            ///< the miss distance, the ranking figure, ft
+  std::string miss_part;           ///< "" when null
+  double tail_clearance_ft = 0.0;  ///< ft above the fin tip
+  double envelope_ft = 0.0;        ///< his CG to the aircraft's hull, ft, negative inside
+  std::optional<bool> inside_envelope;
+  double snatch_peak_g = 0.0;      ///< g
+  double tow_mean_gmm2_g = 0.0;    ///< g
+  std::optional<bool> recontact_late_strike, line_fouled;
+  double margin_ft = 0.0;          ///< miss_ft when clear, else clearance_ft (<= 0): its zero is the success boundary
 };
 
 struct SweepData {
@@ -32,6 +45,10 @@ struct SweepData {
   std::vector<SweepVariable> variables;
   std::map<std::string, std::string> plot;  ///< the sweep file's plot: hints (x, y, panels)
   std::vector<SweepRow> rows;                ///< in run order
+  std::vector<std::string> columns;          ///< results.csv's header, in file order
+
+  /// Whether results.csv has the column (older sweeps lack MODEL.md §10's newer figures).
+  [[nodiscard]] bool has_column(const std::string& name) const;
 };
 
 /// Reads DIR/sweep.json and DIR/results.csv. Throws InputError naming the file and line.

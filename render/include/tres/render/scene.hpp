@@ -163,6 +163,7 @@ struct ScenePart {
 struct SceneSetup {
   BodySizes sizes;
   std::string title;                    ///< condition title for the HUD
+  std::string verdict;                  ///< the run's verdict for the HUD (hud_verdict()); "" for none
   std::string camera = "aircraft";      ///< aircraft | chase | side | rear | top
   double rail_length_ft = 3.0;          ///< drawn rail, from the seated CG along u_A
   std::vector<ScenePart> parts;         ///< every part of "aircraft", "rocket" and "crewman" to draw
@@ -172,6 +173,13 @@ struct SceneSetup {
 
   [[nodiscard]] static std::span<const std::string_view> camera_names();
 };
+
+/// The HUD's verdict: "SUCCESS: " or "FAILURE: " (from outcome.success, when known) and the
+/// judge's outcome line; "" when the run has not been judged.
+[[nodiscard]] std::string hud_verdict(const Outcome& outcome);
+/// The verdict broken into HUD lines of at most `max_chars` characters (UTF-8 code points) at
+/// its "; " clauses (a clause longer than that gets a line of its own), the later lines indented.
+[[nodiscard]] std::vector<std::string> hud_verdict_lines(std::string_view verdict, std::size_t max_chars = 60);
 
 /// u_A: the seat-back rail's direction, GAMM aft of the aircraft's up axis.
 [[nodiscard]] Eigen::Vector3d rail_direction_A(double gamm_deg);

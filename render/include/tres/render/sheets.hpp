@@ -13,8 +13,11 @@
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "tres/assets/model.hpp"
 #include "tres/image/image.hpp"
+#include "tres/render/draw_list.hpp"
 #include "tres/render/renderer.hpp"
 #include "tres/render/run_data.hpp"
 
@@ -37,6 +40,28 @@ struct SheetOptions {
   int samples = 1;             ///< 1: analytic antialiasing; 4: MSAA (slower, for comparison)
 };
 
+/// A row of the result sheet's outcome table: a heading (bold, its value and time cells the
+/// column heads) or a figure, its value and its time; "—" where summary.json has null.
+struct OutcomeTableRow {
+  std::string label, value, time;
+  bool heading = false;
+  bool alert = false;  ///< drawn in red: a late strike
+};
+/// The outcome table (MODEL.md §10): the least distance to each of the seven judged parts and
+/// the envelope, the misalignment angles, the snatch and the pull, the recontact and its
+/// late-strike flag. Empty when the outcome has no format-2 figures (older runs).
+[[nodiscard]] std::vector<OutcomeTableRow> outcome_table(const Outcome& outcome);
+
+/// Where the result sheet puts things, and what its trajectory views show.
+struct ResultSheetLayout {
+  Eigen::AlignedBox3d window_A;    ///< the views' extent, A axes, ft (side: x and y; rear: z and y; top: x and z)
+  double px_per_ft = 0.0;          ///< the one scale of the three views
+  Rect side, rear, top;            ///< the views' frames, px
+  Rect info;                       ///< legend and notes (the fourth quadrant)
+  Rect table;                      ///< the right-hand column: event times and the outcome table (zero-sized when empty)
+  double grown_until_s = -1.0;     ///< the window's top holds his figure up to this instant (< 0: not grown)
+};
+
 struct Figure {
   image::Image image;
   image::Metadata metadata;        ///< tres version, scenario hash, figure, fingerprint, ...
@@ -52,6 +77,9 @@ class FigureMaker {
 
   /// `aircraft` may be null: the views are drawn without silhouettes and a warning is added.
   [[nodiscard]] Figure result_sheet(const RunData& run, const assets::Model* aircraft, const SheetOptions& options);
+  /// The result sheet's layout without drawing it (for tests and tools).
+  [[nodiscard]] ResultSheetLayout result_sheet_layout(const RunData& run, const assets::Model* aircraft,
+                                                      const SheetOptions& options);
   [[nodiscard]] Figure conditions_sheet(std::span<const RunData> runs, const SheetOptions& options);
 
   [[nodiscard]] const std::string& fingerprint() const noexcept { return fingerprint_; }
