@@ -280,9 +280,13 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
     const std::string what =
         margin ? "Contours of the margin (MODEL.md §10: the miss distance when clear, else the strike depth, \u2264 0)"
                : "Contours of the clearance (an older sweep without margin_ft: the cockpit's figure, it ranks little)";
-    list.text(text, {left, px(50) + px(200)},
-              fmt::format("{}: {:.1f} to {:.1f} ft over the map; cell edges bound the runs' values.", what, cmin, cmax),
-              {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
+    double ty = px(50) + px(195);
+    for (const auto& line : wrap_text(text, fmt::format("{}: {} to {} ft over the map; cell edges bound the runs' values.", what,
+                                                        format_number(cmin, 1), format_number(cmax, 1)),
+                                      style.tick_font_px, right - left)) {
+      list.text(text, {left, ty}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
+      ty += 1.3 * style.tick_font_px;
+    }
   }
 
   const std::vector<double> xe = edges_of(xs), ye = edges_of(ys);
@@ -469,7 +473,7 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
   // has only the clearance, and the panel's title says so.
   const bool miss = d.has_column("miss_ft");
   struct Hist { std::string title; const char* label; double SweepRow::*field; };
-  const Hist hists[3] = {miss ? Hist{"Miss distance (egress to window end)", "miss_ft (ft)", &SweepRow::miss_ft}
+  const Hist hists[3] = {miss ? Hist{"Miss distance", "miss_ft (ft)", &SweepRow::miss_ft}
                               : Hist{"Clearance (older sweep: no miss_ft column)", "clearance_ft (ft)", &SweepRow::clearance_ft},
                          {"Peak acceleration on the crewman", "peak GEES (g)", &SweepRow::peak_gees},
                          {"Dynamic Response Index (foot to head)", "DRI", &SweepRow::dri}};
