@@ -33,7 +33,7 @@ constexpr Color kOutline = rgb(0x5A626C);
 constexpr double kMarkInterval_s = 0.1;  // the report draws the bodies every 0.1 s
 
 constexpr double kFinTipLeadingEdge_ft = -22.5;  // MODEL.md §10, tail clearance: x of the fin tip's leading edge
-constexpr double kFigureHeadroom_ft = 2.0;       // above his highest head or feet point in a grown window
+constexpr double kFigureHeadroom_ft = 3.0;       // above his highest head or feet point in a grown window
 constexpr std::string_view kDash = "\u2014";      // a null figure
 
 std::string ft(const std::optional<double>& v, int decimals = 2) { return v ? format_number(*v, decimals) : std::string(kDash); }
