@@ -178,10 +178,13 @@ class SheetPainter {
     }
     if (!until) return box;
     grown_until_s_ = *until;
+    // At most to twice the box's height, so that the aircraft stays readable when he passes
+    // the fin very high (the exit arrow then marks where he left the view).
+    const double top_limit = box.max().y() + box.sizes().y();
     for (std::size_t r = 0; r < run_.history.rows() && t[r] <= *until + 1e-9; ++r) {
       const ScenePose p = track_.at_row(r);
       for (const auto& q : {p.head_A, p.feet_A}) {
-        if (q.allFinite()) box.max().y() = std::max(box.max().y(), q.y() + kFigureHeadroom_ft);
+        if (q.allFinite()) box.max().y() = std::max(box.max().y(), std::min(q.y() + kFigureHeadroom_ft, top_limit));
       }
     }
     return box;

@@ -458,6 +458,13 @@ TEST(Sheets, ViewsRiseToShowHimUntilHeLeftTheBoxAndPassedTheFin) {
     }
   }
   EXPECT_GT(crew, 300U);
+  // A very high pass over the fin raises the window to twice the grown box's height at most.
+  const fs::path high = test_support::temp_dir("high");
+  write_synthetic_run(high, {.climb_ft = 150.0, .drift_aft_ft = 30.0});
+  const ResultSheetLayout lh = maker().result_sheet_layout(read_run(high), &model, {});
+  EXPECT_GT(lh.grown_until_s, 0.0);
+  const double grown_h = bounds.sizes().y() + 20.0;
+  EXPECT_NEAR(lh.window_A.sizes().y(), 2.0 * grown_h, 1e-9);
   // A run that never leaves the box nor passes the fin keeps the grown box.
   const fs::path dir = test_support::temp_dir("stays");
   write_synthetic_run(dir, {.climb_ft = 5.0, .drift_aft_ft = 0.0});

@@ -23,9 +23,12 @@
 
 namespace tres::render {
 
-/// The trajectory views' window. kAircraft: the aircraft's bounding box grown by 10 ft on
-/// every side (tracks that leave it are clipped, with an arrow and the time they left).
-/// kAuto: that box grown to hold both tracks. kMargin: the aircraft box grown by margin_ft.
+/// The trajectory views' window. kAircraft: the aircraft's bounding box grown by BOX_MARGIN
+/// (10 ft) on every side, the judge's grown box (MODEL.md §10), raised at the common scale to
+/// hold the crewman's figure until he has left that box (events.box_exit) and passed aft of the
+/// fin tip's leading edge, whichever is later, up to twice its height (tracks that leave it are
+/// clipped, with an arrow and the time they left). kAuto: that box grown to hold both tracks.
+/// kMargin: the aircraft box grown by margin_ft, raised the same way.
 struct ViewWindow {
   enum class Mode { kAircraft, kAuto, kMargin } mode = Mode::kAircraft;
   double margin_ft = 10.0;
