@@ -2,12 +2,15 @@
 // (scenario title, outcome line; changed parameters top right), the three trajectory views
 // arranged as an engineering drawing at one common scale (side view, rear view to its right
 // sharing the vertical axis, top view below sharing the horizontal axis; the fourth quadrant
-// holds the legend and event times; the outcome table of MODEL.md §10 stands to their right),
-// the force panel, the direction panel, the caption.
+// holds the legend and notes; a column at the right holds the event times and the outcome table
+// of MODEL.md §10), the force panel, the direction panel, the caption.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -169,24 +172,29 @@ class SheetPainter {
     }
     const auto& t = run_.history.column("T");
     const auto& x = run_.history.column("AMA1");
-    std::optional<double> until = run_.summary.event("box_exit");
-    for (std::size_t r = 0; r < run_.history.rows(); ++r) {
-      if (x[r] < kFinTipLeadingEdge_ft) {
-        until = std::max(until.value_or(t[r]), t[r]);
-        break;
-      }
+    box_exit_s_ = run_.summary.event("box_exit");
+    for (std::size_t r = 0; r < run_.history.rows() && !over_fin_s_; ++r) {
+      if (x[r] < kFinTipLeadingEdge_ft) over_fin_s_ = t[r];
     }
-    if (!until) return box;
-    grown_until_s_ = *until;
-    // At most to twice the box's height, so that the aircraft stays readable when he passes
-    // the fin very high (the exit arrow then marks where he left the view).
+    // The top that holds his figure (head and feet, with headroom) from launch to t_end.
+    const auto top_until = [&](double t_end) {
+      double top = box.max().y();
+      for (std::size_t r = 0; r < run_.history.rows() && t[r] <= t_end + 1e-9; ++r) {
+        const ScenePose p = track_.at_row(r);
+        for (const auto& q : {p.head_A, p.feet_A}) {
+          if (q.allFinite()) top = std::max(top, q.y() + kFigureHeadroom_ft);
+        }
+      }
+      return top;
+    };
+    // At most twice the box's height, so that the aircraft stays readable: a pass over the fin
+    // higher than that (a slow escape that falls back aft from far above, long after) is left
+    // to the exit arrow, and the box exit is shown as far as the limit allows.
     const double top_limit = box.max().y() + box.sizes().y();
-    for (std::size_t r = 0; r < run_.history.rows() && t[r] <= *until + 1e-9; ++r) {
-      const ScenePose p = track_.at_row(r);
-      for (const auto& q : {p.head_A, p.feet_A}) {
-        if (q.allFinite()) box.max().y() = std::max(box.max().y(), std::min(q.y() + kFigureHeadroom_ft, top_limit));
-      }
-    }
+    if (over_fin_s_ && top_until(*over_fin_s_) > top_limit) over_fin_s_.reset();
+    if (!box_exit_s_ && !over_fin_s_) return box;
+    grown_until_s_ = std::max(box_exit_s_.value_or(0.0), over_fin_s_.value_or(0.0));
+    box.max().y() = std::min(top_until(grown_until_s_), top_limit);
     return box;
   }
 
@@ -440,17 +448,18 @@ class SheetPainter {
     };
     line(fmt::format("Bodies every {:.1f} s, labelled in s.", kMarkInterval_s));
     line(fmt::format("Views at one scale: 1 in = {:.1f} ft.", options_.dpi / px_per_ft));
-    std::string win = fmt::format("Window: aircraft + {} ft", format_number(box_margin_ft(), 0));
-    if (options_.window.mode == ViewWindow::Mode::kMargin) win = fmt::format("Window: aircraft + {} ft", options_.window.margin_ft);
+    std::string win = fmt::format("Window: aircraft + {:g} ft", box_margin_ft());
+    if (options_.window.mode == ViewWindow::Mode::kMargin) win = fmt::format("Window: aircraft + {:g} ft", options_.window.margin_ft);
     if (grown_until_s_ >= 0.0) {
-      win += fmt::format(", raised to show him until he has left that box and passed over the fin ({} s)",
-                         format_number(grown_until_s_, 2));
+      std::vector<std::string> why;
+      if (box_exit_s_) why.push_back(fmt::format("leaving the aircraft + {:g} ft box ({} s)", box_margin_ft(), format_number(*box_exit_s_, 2)));
+      if (over_fin_s_) why.push_back(fmt::format("passing over the fin ({} s)", format_number(*over_fin_s_, 2)));
+      win += ", raised to show him " + why[0] + (why.size() > 1 ? " and " + why[1] : "");
     }
     win += ".";
     if (options_.window.mode == ViewWindow::Mode::kAuto) win = "Window: aircraft and both tracks.";
     line(win);
     line("An arrow marks where a track leaves the window, with the time.");
-    line("Times in s after launch; distances signed, negative for penetration.");
     if (aircraft_ == nullptr) line("No aircraft model: silhouettes not drawn.");
   }
 
@@ -514,6 +523,16 @@ class SheetPainter {
       list_.text(text_, {x_time, y}, r.time, right_aligned);
       y += line_h;
       if (r.heading) list_.segment({area.x0, y - 0.1 * size}, {area.x1, y - 0.1 * size}, px(1.2), rgb(0x909090));
+    }
+    if (run_.summary.outcome.is_v2()) {  // how to read the distances
+      y += 0.4 * size;
+      const TextStyle note{.size_px = std::max(8, size - 2), .color = rgb(0x505050), .valign = VAlign::kTop};
+      for (const auto& l : wrap_text(text_, "Distances signed, negative for penetration; \u2014: null (no egress, or the "
+                                            "instant never came).", note.size_px, area.width())) {
+        if (y + line_h > area.y1) break;
+        list_.text(text_, {area.x0, y}, l, note);
+        y += 1.3 * note.size_px;
+      }
     }
     return {area.x0, area.y0, area.x1, y};
   }
@@ -600,6 +619,7 @@ class SheetPainter {
   BodySizes sizes_;
   DrawList list_;
   double grown_until_s_ = -1.0;
+  std::optional<double> box_exit_s_, over_fin_s_;  ///< what the window was raised for
   ResultSheetLayout layout_{};
 };
 

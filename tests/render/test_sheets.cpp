@@ -458,13 +458,18 @@ TEST(Sheets, ViewsRiseToShowHimUntilHeLeftTheBoxAndPassedTheFin) {
     }
   }
   EXPECT_GT(crew, 300U);
-  // A very high pass over the fin raises the window to twice the grown box's height at most.
+  // A pass over the fin higher than twice the grown box's height is not chased: the window
+  // holds him only until the box exit.
   const fs::path high = test_support::temp_dir("high");
   write_synthetic_run(high, {.climb_ft = 150.0, .drift_aft_ft = 30.0});
-  const ResultSheetLayout lh = maker().result_sheet_layout(read_run(high), &model, {});
-  EXPECT_GT(lh.grown_until_s, 0.0);
+  const RunData hr = read_run(high);
+  const ResultSheetLayout lh = maker().result_sheet_layout(hr, &model, {});
+  ASSERT_TRUE(hr.summary.event("box_exit").has_value());
+  EXPECT_NEAR(lh.grown_until_s, *hr.summary.event("box_exit"), 1e-12);
   const double grown_h = bounds.sizes().y() + 20.0;
-  EXPECT_NEAR(lh.window_A.sizes().y(), 2.0 * grown_h, 1e-9);
+  EXPECT_LT(lh.window_A.sizes().y(), 2.0 * grown_h);
+  const SceneTrack high_track(hr.history, BodySizes::from(hr.scenario));
+  EXPECT_LE(high_track.at_row(high_track.row_at(lh.grown_until_s)).head_A.y(), lh.window_A.max().y());
   // A run that never leaves the box nor passes the fin keeps the grown box.
   const fs::path dir = test_support::temp_dir("stays");
   write_synthetic_run(dir, {.climb_ft = 5.0, .drift_aft_ft = 0.0});
