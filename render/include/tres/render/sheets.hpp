@@ -13,16 +13,22 @@
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "tres/assets/model.hpp"
 #include "tres/image/image.hpp"
+#include "tres/render/draw_list.hpp"
 #include "tres/render/renderer.hpp"
 #include "tres/render/run_data.hpp"
 
 namespace tres::render {
 
-/// The trajectory views' window. kAircraft: the aircraft's bounding box grown by 10 ft on
-/// every side (tracks that leave it are clipped, with an arrow and the time they left).
-/// kAuto: that box grown to hold both tracks. kMargin: the aircraft box grown by margin_ft.
+/// The trajectory views' window. kAircraft: the aircraft's bounding box grown by BOX_MARGIN
+/// (10 ft) on every side, the judge's grown box (MODEL.md §10), raised at the common scale to
+/// hold the crewman's figure until he has left that box (events.box_exit) and passed aft of the
+/// fin tip's leading edge, whichever is later, up to twice its height (tracks that leave it are
+/// clipped, with an arrow and the time they left). kAuto: that box grown to hold both tracks.
+/// kMargin: the aircraft box grown by margin_ft, raised the same way.
 struct ViewWindow {
   enum class Mode { kAircraft, kAuto, kMargin } mode = Mode::kAircraft;
   double margin_ft = 10.0;
@@ -35,6 +41,28 @@ struct SheetOptions {
   std::optional<int> figure{}; ///< the report's figure number, printed in the caption
   ViewWindow window{};
   int samples = 1;             ///< 1: analytic antialiasing; 4: MSAA (slower, for comparison)
+};
+
+/// A row of the result sheet's outcome table: a heading (bold, its value and time cells the
+/// column heads) or a figure, its value and its time; "—" where summary.json has null.
+struct OutcomeTableRow {
+  std::string label, value, time;
+  bool heading = false;
+  bool alert = false;  ///< drawn in red: a late strike
+};
+/// The outcome table (MODEL.md §10): the least distance to each of the seven judged parts and
+/// the envelope, the misalignment angles, the snatch and the pull, the recontact and its
+/// late-strike flag. Empty when the outcome has no format-2 figures (older runs).
+[[nodiscard]] std::vector<OutcomeTableRow> outcome_table(const Outcome& outcome);
+
+/// Where the result sheet puts things, and what its trajectory views show.
+struct ResultSheetLayout {
+  Eigen::AlignedBox3d window_A;    ///< the views' extent, A axes, ft (side: x and y; rear: z and y; top: x and z)
+  double px_per_ft = 0.0;          ///< the one scale of the three views
+  Rect side, rear, top;            ///< the views' frames, px
+  Rect info;                       ///< legend and notes (the fourth quadrant)
+  Rect table;                      ///< the right-hand column: event times and the outcome table (zero-sized when empty)
+  double grown_until_s = -1.0;     ///< the window's top holds his figure up to this instant (< 0: not grown)
 };
 
 struct Figure {
@@ -52,6 +80,9 @@ class FigureMaker {
 
   /// `aircraft` may be null: the views are drawn without silhouettes and a warning is added.
   [[nodiscard]] Figure result_sheet(const RunData& run, const assets::Model* aircraft, const SheetOptions& options);
+  /// The result sheet's layout without drawing it (for tests and tools).
+  [[nodiscard]] ResultSheetLayout result_sheet_layout(const RunData& run, const assets::Model* aircraft,
+                                                      const SheetOptions& options);
   [[nodiscard]] Figure conditions_sheet(std::span<const RunData> runs, const SheetOptions& options);
 
   [[nodiscard]] const std::string& fingerprint() const noexcept { return fingerprint_; }
