@@ -17,3 +17,7 @@ foreach(src IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE ${libs} tres_warnings benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE TRES_SOURCE_DIR="${TRES_SOURCE_DIR}")
 endforeach()
+
+# Not a benchmark: makes the one-pixel-different page pair that bench/commands.sh compares.
+add_executable(bench_change_one_pixel change_one_pixel.cpp)
+target_link_libraries(bench_change_one_pixel PRIVATE tres::image tres_warnings)
