@@ -3,11 +3,11 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cp
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)
   # The frame and sheet benchmarks draw: not in a build without the renderer.
-  if(NOT TARGET tres::render AND name MATCHES "^bench_(animation_frame|render_sheet)$")
+  if(NOT TARGET tres::render AND name MATCHES "^bench_(animation_frame|render_sheet|report_sheet)$")
     continue()
   endif()
   add_executable(${name} ${src})
-  set(libs tres::sim tres::judge)
+  set(libs tres::sim tres::judge tres::report)
   if(TARGET tres::render)
     list(APPEND libs tres::render)
   endif()

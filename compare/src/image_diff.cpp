@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include "tres/common/error.hpp"
 
@@ -41,11 +42,8 @@ std::uint32_t load32(const std::uint8_t* p) noexcept {
   return v;
 }
 
-/// 8-bit luma, BT.601 weights in 8.8 fixed point, alpha over white.
-void luma_plane(const Image& img, std::vector<std::uint8_t>& out) {
-  const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
-  out.resize(n);
-  const std::uint8_t* p = img.rgba.data();
+/// 8-bit luma of one row of `n` pixels, BT.601 weights in 8.8 fixed point, alpha over white.
+void luma_row(const std::uint8_t* p, std::size_t n, std::uint8_t* out) {
   for (std::size_t k = 0; k < n; ++k, p += 4) {
     unsigned r = p[0], g = p[1], b = p[2];
     const unsigned a = p[3];
@@ -142,22 +140,33 @@ SsimResult min_ssim(const Image& a, const Image& b, int window) {
   if (a.empty()) return result;
   const int w = a.width, h = a.height;
   const int wx = std::clamp(window, 1, w), wy = std::clamp(window, 1, h);
-  std::vector<std::uint8_t> la, lb;
-  luma_plane(a, la);
-  luma_plane(b, lb);
   const auto W = static_cast<std::size_t>(w);
-  // Rows whose luma differs anywhere: a band of rows without one has SSIM 1 everywhere.
+  // Rows whose pixels differ anywhere: a band of rows without one has SSIM 1 everywhere. (A
+  // row whose RGBA differs but whose luma does not is counted too; its windows are then found
+  // to hold no differing luma and skipped below, so the result is the same.)
   std::vector<std::uint8_t> row_diff(static_cast<std::size_t>(h));
+  for (int y = 0; y < h; ++y) row_diff[static_cast<std::size_t>(y)] = std::memcmp(a.at(0, y), b.at(0, y), 4 * W) != 0 ? 1 : 0;
+  // Luma only for the rows of the bands that hold a differing row: a page with a few changed
+  // pixels converts a few rows, not 2 x 3.7 Mpx. The planes are left uninitialised elsewhere
+  // (never read there), so their untouched pages cost nothing.
+  std::vector<std::uint8_t> needed(static_cast<std::size_t>(h), 0);
   for (int y = 0; y < h; ++y) {
-    const std::size_t o = static_cast<std::size_t>(y) * W;
-    row_diff[static_cast<std::size_t>(y)] = std::memcmp(la.data() + o, lb.data() + o, W) != 0 ? 1 : 0;
+    if (row_diff[static_cast<std::size_t>(y)] == 0) continue;
+    for (int k = std::max(0, y - wy + 1); k <= std::min(h - 1, y + wy - 1); ++k) needed[static_cast<std::size_t>(k)] = 1;
+  }
+  const std::unique_ptr<std::uint8_t[]> la(new std::uint8_t[W * static_cast<std::size_t>(h)]);
+  const std::unique_ptr<std::uint8_t[]> lb(new std::uint8_t[W * static_cast<std::size_t>(h)]);
+  for (int y = 0; y < h; ++y) {
+    if (needed[static_cast<std::size_t>(y)] == 0) continue;
+    luma_row(a.at(0, y), W, la.get() + static_cast<std::size_t>(y) * W);
+    luma_row(b.at(0, y), W, lb.get() + static_cast<std::size_t>(y) * W);
   }
   // Column sums over the current band of wy rows: x, y, x^2, y^2, xy and "differs" counts.
   // int32 is enough: 64 x 65025 for 8 x 8 (and up to 33000 pixels per column band).
   std::vector<std::int32_t> sx(W), sy(W), sxx(W), syy(W), sxy(W), sd(W);
   auto add_row = [&](int y, int sign) {
-    const std::uint8_t* pa = la.data() + static_cast<std::size_t>(y) * W;
-    const std::uint8_t* pb = lb.data() + static_cast<std::size_t>(y) * W;
+    const std::uint8_t* pa = la.get() + static_cast<std::size_t>(y) * W;
+    const std::uint8_t* pb = lb.get() + static_cast<std::size_t>(y) * W;
     for (std::size_t x = 0; x < W; ++x) {
       const std::int32_t va = pa[x], vb = pb[x];
       sx[x] += sign * va;
@@ -227,7 +236,8 @@ PixelDiff diff_pixels(const Image& base, const Image& next, const PixelDiffOptio
   d.pixels = static_cast<std::int64_t>(w) * h;
   std::vector<std::uint8_t> local;
   std::vector<std::uint8_t>& m = mask != nullptr ? *mask : local;
-  m.assign(static_cast<std::size_t>(d.pixels), 0);
+  m.clear();
+  image::resize_for_overwrite(m, static_cast<std::size_t>(d.pixels));  // zeros
   if (d.pixels == 0) return d;
   const double max_delta2 = kMaxYiqDelta * options.threshold * options.threshold;
   const auto row_bytes = 4 * static_cast<std::size_t>(w);
@@ -261,9 +271,13 @@ PixelDiff diff_pixels(const Image& base, const Image& next, const PixelDiffOptio
 }
 
 image::Image diff_image(const Image& base, std::span<const std::uint8_t> mask, const Box& highlight) {
-  Image out(base.width, base.height);
   const std::size_t n = static_cast<std::size_t>(base.width) * static_cast<std::size_t>(base.height);
-  if (base.empty() || mask.size() != n) return out;
+  if (base.empty() || mask.size() != n) return Image(base.width, base.height);
+  // Every pixel is written below: no white fill first.
+  Image out;
+  out.width = base.width;
+  out.height = base.height;
+  image::resize_for_overwrite(out.rgba, 4 * n);
   const std::uint8_t* p = base.rgba.data();
   std::uint8_t* q = out.rgba.data();
   for (std::size_t k = 0; k < n; ++k, p += 4, q += 4) {

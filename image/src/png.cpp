@@ -2,6 +2,7 @@
 // calls it sets its jump point before any libpng call and keeps the objects it owns outside the
 // region between setjmp and longjmp, so nothing with a destructor is skipped.
 #include <png.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <cmath>
@@ -88,12 +89,31 @@ std::string latin1_to_utf8(std::string_view text) {
 
 }  // namespace
 
+void resize_for_overwrite(std::vector<std::uint8_t>& bytes, std::size_t n) {
+  constexpr std::size_t kHuge = std::size_t{2} << 20;  // x86-64 transparent huge page
+  if (n >= 2 * kHuge && bytes.capacity() < n) {
+    bytes.clear();
+    bytes.shrink_to_fit();
+    bytes.reserve(n);  // untouched yet: the advice applies before the first fault
+    const auto begin = reinterpret_cast<std::uintptr_t>(bytes.data());
+    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+    const std::uintptr_t last = (begin + n) & ~(kHuge - 1);
+    // Advice only: where the kernel says no, the buffer is the same with small pages.
+    if (last > first) (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  }
+  bytes.resize(n);
+}
+
 Image::Image(int width_px, int height_px, std::uint32_t rgba_fill) : width(width_px), height(height_px) {
   if (width_px < 0 || height_px < 0) throw std::invalid_argument("Image: negative size");
   const std::size_t n = static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px);
-  rgba.resize(4 * n);
   const std::uint8_t px[4] = {static_cast<std::uint8_t>(rgba_fill >> 24), static_cast<std::uint8_t>(rgba_fill >> 16),
                               static_cast<std::uint8_t>(rgba_fill >> 8), static_cast<std::uint8_t>(rgba_fill)};
+  resize_for_overwrite(rgba, 4 * n);
+  if (px[0] == px[1] && px[1] == px[2] && px[2] == px[3]) {
+    if (px[0] != 0) std::memset(rgba.data(), px[0], rgba.size());  // white: one memset, not a store per pixel
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i) std::memcpy(rgba.data() + 4 * i, px, 4);
 }
 
@@ -209,7 +229,7 @@ DecodedPng decode_png(std::string_view bytes, const std::string& name) {
   if (png_get_rowbytes(png, info) != 4 * static_cast<std::size_t>(width)) png_error(png, "unexpected row size");
   result.image.width = static_cast<int>(width);
   result.image.height = static_cast<int>(height);
-  result.image.rgba.resize(4 * static_cast<std::size_t>(width) * height);
+  resize_for_overwrite(result.image.rgba, 4 * static_cast<std::size_t>(width) * height);
   rows.resize(height);
   for (png_uint_32 y = 0; y < height; ++y) rows[y] = result.image.rgba.data() + 4 * static_cast<std::size_t>(width) * y;
   png_read_image(png, rows.data());

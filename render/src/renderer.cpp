@@ -131,9 +131,11 @@ struct Renderer::Impl {
   int atlas_height = -1;
   // Framebuffers for the current size: `resolved` is what is read back; `msaa` only when samples > 1.
   int fb_width = 0, fb_height = 0, fb_samples = 0;
-  // Each target has a depth buffer: the 2-D path never enables the depth test, the 3-D path does.
+  // A depth buffer only once a 3-D pass needs one: the 2-D path never enables the depth test,
+  // and llvmpipe zeroes every renderbuffer it allocates (a 1700 x 2200 depth buffer is 15 MB of
+  // fresh pages, a fifth of a cold sheet's page faults).
+  bool fb_depth = false;
   GLuint resolved_fbo = 0, resolved_rb = 0, resolved_depth = 0, msaa_fbo = 0, msaa_rb = 0, msaa_depth = 0;
-  std::vector<std::uint8_t> readback;
 
   [[nodiscard]] const GlFunctions& gl() const { return context->gl(); }
 
@@ -147,9 +149,10 @@ struct Renderer::Impl {
     if (msaa_depth != 0) g.DeleteRenderbuffers(1, &msaa_depth);
     resolved_fbo = resolved_rb = msaa_fbo = msaa_rb = resolved_depth = msaa_depth = 0;
     fb_width = fb_height = fb_samples = 0;
+    fb_depth = false;
   }
 
-  void make_target(GLuint& fbo, GLuint& rb, GLuint& depth, int w, int h, int samples) {
+  void make_target(GLuint& fbo, GLuint& rb, GLuint& depth, int w, int h, int samples, bool with_depth) {
     const GlFunctions& g = gl();
     g.GenFramebuffers(1, &fbo);
     const auto storage = [&](GLuint& buffer, GLenum format) {
@@ -162,23 +165,26 @@ struct Renderer::Impl {
       }
     };
     storage(rb, GL_RGBA8);
-    storage(depth, GL_DEPTH_COMPONENT24);
+    if (with_depth) storage(depth, GL_DEPTH_COMPONENT24);
     g.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
-    g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (with_depth) g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
     if (g.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw InternalError(fmt::format("renderer: {}x{} framebuffer ({} samples) is incomplete", w, h, samples));
     }
   }
 
-  void ensure_framebuffers(int w, int h, int samples) {
-    if (w == fb_width && h == fb_height && samples == fb_samples) return;
+  /// Targets of this size and sample count, with a depth buffer when `depth` (kept once made:
+  /// a depth buffer that is never tested changes no pixel of the 2-D path).
+  void ensure_framebuffers(int w, int h, int samples, bool depth) {
+    if (w == fb_width && h == fb_height && samples == fb_samples && (fb_depth || !depth)) return;
     release_framebuffers();
-    make_target(resolved_fbo, resolved_rb, resolved_depth, w, h, 1);
-    if (samples > 1) make_target(msaa_fbo, msaa_rb, msaa_depth, w, h, samples);
+    make_target(resolved_fbo, resolved_rb, resolved_depth, w, h, 1, depth);
+    if (samples > 1) make_target(msaa_fbo, msaa_rb, msaa_depth, w, h, samples, depth);
     fb_width = w;
     fb_height = h;
     fb_samples = samples;
+    fb_depth = depth;
   }
 
   void upload_atlas(const GlyphAtlas& atlas) {
@@ -209,7 +215,6 @@ Renderer::Renderer(std::unique_ptr<GlContext> context) : impl_(std::make_unique<
   impl_->context = std::move(context);
   const GlFunctions& g = impl_->gl();
   impl_->program = link(g, kVertexShader, kFragmentShader);
-  impl_->mesh_program = link(g, kMeshVertexShader, kMeshFragmentShader);
   impl_->u_size = g.GetUniformLocation(impl_->program, "u_size");
   impl_->u_atlas = g.GetUniformLocation(impl_->program, "u_atlas");
 
@@ -263,7 +268,7 @@ Renderer::~Renderer() {
   g.DeleteProgram(impl_->program);
   g.DeleteBuffers(1, &impl_->mesh_vbo);
   g.DeleteVertexArrays(1, &impl_->mesh_vao);
-  g.DeleteProgram(impl_->mesh_program);
+  if (impl_->mesh_program != 0) g.DeleteProgram(impl_->mesh_program);
 }
 
 image::Image Renderer::render(const DrawList& list, const GlyphAtlas& atlas, const RenderOptions& options) {
@@ -279,18 +284,20 @@ image::Image Renderer::render(std::span<const MeshVertex> background, std::span<
   const int samples = options.samples > 1 ? std::min(options.samples, max_samples()) : 1;
   Impl& m = *impl_;
   const GlFunctions& g = m.gl();
-  m.ensure_framebuffers(w, h, samples);
+  const bool three_d = !background.empty() || !triangles.empty();
+  m.ensure_framebuffers(w, h, samples, three_d);
   m.upload_atlas(atlas);
 
   g.BindFramebuffer(GL_FRAMEBUFFER, samples > 1 ? m.msaa_fbo : m.resolved_fbo);
   g.Viewport(0, 0, w, h);
   g.ClearColor(options.background.r / 255.0F, options.background.g / 255.0F, options.background.b / 255.0F,
                options.background.a / 255.0F);
-  const bool three_d = !background.empty() || !triangles.empty();
   g.Clear(three_d ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
   g.Enable(GL_BLEND);
   g.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   if (three_d) {
+    // Compiled on first use: the sheets never draw in 3-D, and a cold sheet should not pay for it.
+    if (m.mesh_program == 0) m.mesh_program = link(g, kMeshVertexShader, kMeshFragmentShader);
     g.UseProgram(m.mesh_program);
     g.BindVertexArray(m.mesh_vao);
     g.BindBuffer(GL_ARRAY_BUFFER, m.mesh_vbo);
@@ -326,19 +333,24 @@ image::Image Renderer::render(std::span<const MeshVertex> background, std::span<
   g.BindFramebuffer(GL_READ_FRAMEBUFFER, m.resolved_fbo);
   g.ReadBuffer(GL_COLOR_ATTACHMENT0);
   g.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  // Straight into the image (no second page-sized buffer), then GL's bottom-up rows are
+  // turned top-down in place through one row of scratch.
   const std::size_t row = 4 * static_cast<std::size_t>(w);
-  m.readback.resize(row * static_cast<std::size_t>(h));
-  g.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
-  if (const GLenum err = g.GetError(); err != GL_NO_ERROR) {
-    throw InternalError(fmt::format("renderer: GL error 0x{:04x} while drawing", err));
-  }
   image::Image out;
   out.width = w;
   out.height = h;
-  out.rgba.resize(m.readback.size());
-  for (int y = 0; y < h; ++y) {  // GL rows are bottom-up; Image rows are top-down
-    std::memcpy(out.rgba.data() + row * static_cast<std::size_t>(y),
-                m.readback.data() + row * static_cast<std::size_t>(h - 1 - y), row);
+  image::resize_for_overwrite(out.rgba, row * static_cast<std::size_t>(h));
+  g.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+  if (const GLenum err = g.GetError(); err != GL_NO_ERROR) {
+    throw InternalError(fmt::format("renderer: GL error 0x{:04x} while drawing", err));
+  }
+  std::vector<std::uint8_t> scratch(row);
+  for (int y = 0; y < h / 2; ++y) {
+    std::uint8_t* top = out.rgba.data() + row * static_cast<std::size_t>(y);
+    std::uint8_t* bottom = out.rgba.data() + row * static_cast<std::size_t>(h - 1 - y);
+    std::memcpy(scratch.data(), top, row);
+    std::memcpy(top, bottom, row);
+    std::memcpy(bottom, scratch.data(), row);
   }
   return out;
 }

@@ -41,6 +41,14 @@ struct Image {
   }
 };
 
+/// Resizes `bytes` to `n` for contents that are about to be written in full (a decoded or
+/// rendered page, a diff mask). A page-sized buffer is fresh memory, and on this kind of VM
+/// every fresh 4 KiB page costs a fault of about 3.5 us (15 MB: 56 ms, more than drawing the
+/// sheet); so for buffers of 4 MiB and more the kernel is first asked for transparent huge
+/// pages (madvise, which Debian's kernels honour), which cuts that to about 5 ms. Contents are
+/// zero, as with resize().
+void resize_for_overwrite(std::vector<std::uint8_t>& bytes, std::size_t n);
+
 /// keyword -> UTF-8 text.
 using Metadata = std::map<std::string, std::string>;
 
