@@ -13,3 +13,20 @@ target_link_libraries(tres PRIVATE ${cli_libs} tres_warnings)
 if(TARGET tres::render)
   target_compile_definitions(tres PRIVATE TRES_HAVE_RENDER=1)
 endif()
+
+# assimp is opened on first use (assimp_on_demand.cpp defines the entry points tres::assets
+# calls), so a command that loads no model does not pay for loading it: link with
+# --as-needed so that libassimp, still on the link line through tres::assets, is dropped
+# from the executable's DT_NEEDED when nothing resolves to it.
+find_library(TRES_ASSIMP_LIBRARY_FILE NAMES assimp)
+set(tres_assimp_soname "libassimp.so.5")
+if(TRES_ASSIMP_LIBRARY_FILE AND CMAKE_OBJDUMP)
+  execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${TRES_ASSIMP_LIBRARY_FILE} OUTPUT_VARIABLE assimp_dynamic ERROR_QUIET)
+  if(assimp_dynamic MATCHES "SONAME +([^ \n]+)")
+    set(tres_assimp_soname "${CMAKE_MATCH_1}")
+  endif()
+endif()
+set_source_files_properties(assimp_on_demand.cpp PROPERTIES
+  COMPILE_DEFINITIONS "TRES_ASSIMP_SONAME=\"${tres_assimp_soname}\"")
+target_link_options(tres PRIVATE -Wl,--as-needed)
+target_link_libraries(tres PRIVATE ${CMAKE_DL_LIBS})
