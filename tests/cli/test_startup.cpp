@@ -4,7 +4,11 @@
 // loader opens, before main and by dlopen. The timings are bench/commands.sh's, not a test's.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "cli_harness.hpp"
 
@@ -12,10 +16,10 @@ using namespace tres::test;
 
 namespace {
 
-/// `LD_DEBUG=libs tres ARGS`; the loader's log is on stderr.
-Invocation run_tres_logging_libraries(const std::string& args, const TempDir& tmp) {
+/// `ENV LD_DEBUG=libs tres ARGS`; the loader's log is on stderr.
+Invocation run_tres_logging_libraries(const std::string& args, const TempDir& tmp, const std::string& env = "") {
   const auto out = tmp / ".stdout", err = tmp / ".stderr";
-  const std::string cmd = "LD_DEBUG=libs '" + std::string(TRES_EXE) + "' " + args + " >'" + out.string() + "' 2>'" +
+  const std::string cmd = env + " LD_DEBUG=libs '" + std::string(TRES_EXE) + "' " + args + " >'" + out.string() + "' 2>'" +
                           err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   Invocation r;
@@ -49,9 +53,62 @@ TEST(CliStartup, VersionAndValidateOpenNoModelOrGlLibrary) {
 TEST(CliStartup, RunOpensAssimpForTheJudgedModelButNoGl) {
   TempDir tmp("startup_run");
   const auto r = run_tres_logging_libraries(
-      "run '" + source_path("examples/condition-01.yaml") + "' -o '" + (tmp / "run").string() + "' -q", tmp);
+      "run '" + source_path("examples/condition-01.yaml") + "' -o '" + (tmp / "run").string() + "' -q", tmp,
+      "TRES_CACHE_DIR=none");  // the model's copy (below) would spare assimp
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(opens(r.err, "libassimp")) << "the aircraft was judged without assimp?";
   EXPECT_FALSE(opens(r.err, "libOSMesa"));
   EXPECT_FALSE(opens(r.err, "libLLVM"));
+}
+
+namespace {
+
+/// Every file of a run directory, by name.
+std::map<std::string, std::string> run_files(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files[e.path().filename().string()] = slurp(e.path());
+  return files;
+}
+
+}  // namespace
+
+TEST(CliStartup, TheJudgedModelsCopyGivesByteIdenticalRunsWithoutAssimp) {
+  TempDir tmp("startup_model_copy");
+  std::string scenario = source_path("examples/condition-01.yaml");
+  scenario.insert(scenario.begin(), '\'');
+  scenario.push_back('\'');
+  const auto cache = tmp / "cache";
+  const auto run = [&](const std::string& cache_dir, const std::string& out) {
+    std::string args = "run " + scenario;
+    args.append(" -o '").append((tmp / out).string()).append("' -q");
+    std::string env = "TRES_CACHE_DIR='";
+    env.append(cache_dir).append("'");
+    const auto r = run_tres_logging_libraries(args, tmp, env);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return opens(r.err, "libassimp");
+  };
+  EXPECT_TRUE(run("none", "plain")) << "TRES_CACHE_DIR=none loads the glTF";
+  EXPECT_FALSE(std::filesystem::exists(cache));
+  EXPECT_TRUE(run(cache.string(), "cold")) << "the first run loads the glTF and writes the copy";
+  ASSERT_TRUE(std::filesystem::exists(cache));
+  std::vector<std::filesystem::path> copies;
+  for (const auto& e : std::filesystem::directory_iterator(cache)) copies.push_back(e.path());
+  ASSERT_EQ(copies.size(), 1U);
+  EXPECT_FALSE(run(cache.string(), "warm")) << "the second run reads the copy, without assimp";
+
+  // A damaged copy is not used: the run loads the glTF, gives the same bytes, renews the copy.
+  const std::string good = slurp(copies[0]);
+  std::string damaged = good;
+  damaged[damaged.size() / 2] = static_cast<char>(damaged[damaged.size() / 2] ^ 0x01);
+  std::ofstream(copies[0], std::ios::binary) << damaged;
+  EXPECT_TRUE(run(cache.string(), "damaged"));
+  EXPECT_EQ(slurp(copies[0]), good);
+  std::ofstream(copies[0], std::ios::binary) << good.substr(0, good.size() / 3);  // truncated
+  EXPECT_TRUE(run(cache.string(), "truncated"));
+
+  const auto plain = run_files(tmp / "plain");
+  ASSERT_FALSE(plain.empty());
+  for (const char* other : {"cold", "warm", "damaged", "truncated"}) {
+    EXPECT_TRUE(run_files(tmp / other) == plain) << other << " differs from the run without the copy";
+  }
 }

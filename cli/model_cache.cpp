@@ -1,0 +1,217 @@
+#include "model_cache.hpp"
+
+#include <elf.h>
+#include <link.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tres/common/atomic_file.hpp"
+#include "tres/common/hash.hpp"
+
+namespace tres::cli {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr std::string_view kMagic = "tres model cache 1\n";
+
+/// The executable's GNU build ID as hex, or "" when it has none.
+std::string build_id() {
+  std::string id;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* out) -> int {
+        // The first object reported is the executable itself.
+        for (int i = 0; i < info->dlpi_phnum; ++i) {
+          const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+          if (ph.p_type != PT_NOTE) continue;
+          const auto* p = reinterpret_cast<const unsigned char*>(info->dlpi_addr + ph.p_vaddr);
+          const unsigned char* end = p + ph.p_memsz;
+          while (p + sizeof(ElfW(Nhdr)) <= end) {
+            ElfW(Nhdr) note;
+            std::memcpy(&note, p, sizeof(note));
+            const unsigned char* name = p + sizeof(note);
+            const unsigned char* desc = name + ((note.n_namesz + 3U) & ~3U);
+            if (note.n_type == NT_GNU_BUILD_ID && note.n_namesz == 4 && std::memcmp(name, "GNU", 4) == 0 &&
+                desc + note.n_descsz <= end) {
+              auto& s = *static_cast<std::string*>(out);
+              for (std::uint32_t k = 0; k < note.n_descsz; ++k) s += fmt::format("{:02x}", desc[k]);
+              return 1;
+            }
+            p = desc + ((note.n_descsz + 3U) & ~3U);
+          }
+        }
+        return 1;  // only the executable
+      },
+      &id);
+  return id;
+}
+
+std::optional<fs::path> cache_dir() {
+  if (const char* d = std::getenv("TRES_CACHE_DIR"); d != nullptr && *d != '\0') {
+    if (std::string_view(d) == "none") return std::nullopt;
+    return fs::path(d);
+  }
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != '\0') return fs::path(x) / "tres";
+  if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return fs::path(h) / ".cache" / "tres";
+  return std::nullopt;
+}
+
+std::optional<std::string> read_whole(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary | std::ios::ate);
+  if (!in) return std::nullopt;
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in) return std::nullopt;
+  return bytes;
+}
+
+// Little-endian-of-this-machine raw values; the copy never leaves the machine that wrote it.
+struct Writer {
+  std::string out;
+  template <class T>
+  void raw(const T& v) {
+    out.append(reinterpret_cast<const char*>(static_cast<const void*>(&v)), sizeof(T));
+  }
+  void text(const std::string& s) {
+    raw(static_cast<std::uint64_t>(s.size()));
+    out += s;
+  }
+  template <class T>
+  void array(const std::vector<T>& v) {
+    raw(static_cast<std::uint64_t>(v.size()));
+    out.append(reinterpret_cast<const char*>(static_cast<const void*>(v.data())), v.size() * sizeof(T));
+  }
+};
+
+struct Reader {
+  std::string_view in;
+  bool ok = true;
+  template <class T>
+  void raw(T& v) {
+    if (in.size() < sizeof(T)) {
+      ok = false;
+      return;
+    }
+    std::memcpy(static_cast<void*>(&v), in.data(), sizeof(T));
+    in.remove_prefix(sizeof(T));
+  }
+  std::uint64_t count(std::size_t element_size) {
+    std::uint64_t n = 0;
+    raw(n);
+    if (!ok || n > in.size() / element_size) {
+      ok = false;
+      return 0;
+    }
+    return n;
+  }
+  void text(std::string& s) {
+    const std::uint64_t n = count(1);
+    s.assign(in.data(), n);
+    in.remove_prefix(n);
+  }
+  template <class T>
+  void array(std::vector<T>& v) {
+    const std::uint64_t n = count(sizeof(T));
+    v.resize(n);
+    std::memcpy(static_cast<void*>(v.data()), in.data(), n * sizeof(T));
+    in.remove_prefix(n * sizeof(T));
+  }
+};
+
+std::string serialise(const assets::Model& m) {
+  Writer w;
+  w.out = kMagic;
+  w.text(m.name);
+  w.raw(static_cast<std::uint64_t>(m.parts.size()));
+  for (const auto& p : m.parts) {
+    w.text(p.name);
+    w.text(p.parent);
+    w.array(p.positions_ft);
+    w.array(p.normals);
+    w.array(p.triangles);
+    w.raw(p.base_color);
+    w.raw(p.node_to_model.matrix());
+  }
+  w.raw(static_cast<std::uint64_t>(m.markers.size()));
+  for (const auto& k : m.markers) {
+    w.text(k.name);
+    w.text(k.parent);
+    w.raw(k.position_ft);
+  }
+  w.raw(fnv1a64(w.out));
+  return w.out;
+}
+
+std::optional<assets::Model> deserialise(std::string_view bytes) {
+  if (bytes.size() < kMagic.size() + sizeof(std::uint64_t) || !bytes.starts_with(kMagic)) return std::nullopt;
+  std::uint64_t sum = 0;
+  std::memcpy(&sum, bytes.data() + bytes.size() - sizeof(sum), sizeof(sum));
+  bytes.remove_suffix(sizeof(sum));
+  if (fnv1a64(bytes) != sum) return std::nullopt;
+  Reader r{bytes.substr(kMagic.size())};
+  assets::Model m;
+  r.text(m.name);
+  const std::uint64_t parts = r.count(1);
+  for (std::uint64_t i = 0; r.ok && i < parts; ++i) {
+    assets::MeshPart p;
+    r.text(p.name);
+    r.text(p.parent);
+    r.array(p.positions_ft);
+    r.array(p.normals);
+    r.array(p.triangles);
+    r.raw(p.base_color);
+    r.raw(p.node_to_model.matrix());
+    m.parts.push_back(std::move(p));
+  }
+  const std::uint64_t markers = r.count(1);
+  for (std::uint64_t i = 0; r.ok && i < markers; ++i) {
+    assets::Marker k;
+    r.text(k.name);
+    r.text(k.parent);
+    r.raw(k.position_ft);
+    m.markers.push_back(std::move(k));
+  }
+  if (!r.ok || !r.in.empty()) return std::nullopt;
+  return m;
+}
+
+}  // namespace
+
+assets::Model judged_aircraft() {
+  const fs::path gltf = assets::assets_dir() / "models" / "aircraft.gltf";
+  const auto dir = cache_dir();
+  const std::string id = build_id();
+  const auto gltf_bytes = dir && !id.empty() ? read_whole(gltf) : std::nullopt;
+  if (!gltf_bytes) return assets::load_aircraft();  // no copy possible: the usual way
+  const fs::path copy = *dir / fmt::format("aircraft-{}-{:016x}.bin", id.substr(0, 16), fnv1a64(*gltf_bytes));
+  if (const auto bytes = read_whole(copy)) {
+    if (auto m = deserialise(*bytes)) return std::move(*m);
+  }
+  assets::Model m = assets::load_aircraft();
+  try {
+    fs::create_directories(*dir);
+    // One copy at a time: those of other builds or model files go (disk use stays bounded;
+    // two builds sharing the folder only cost each other a reload).
+    for (const auto& e : fs::directory_iterator(*dir)) {
+      const std::string name = e.path().filename().string();
+      if (name.starts_with("aircraft-") && name.ends_with(".bin") && e.path() != copy) fs::remove(e.path());
+    }
+    write_file_atomic(copy, serialise(m));
+  } catch (const std::exception&) {
+    // A read-only or full cache folder: the next run loads the glTF again, nothing else.
+  }
+  return m;
+}
+
+}  // namespace tres::cli
