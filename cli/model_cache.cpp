@@ -188,7 +188,7 @@ std::optional<assets::Model> deserialise(std::string_view bytes) {
 
 }  // namespace
 
-assets::Model judged_aircraft() {
+assets::Model aircraft_model() {
   const fs::path gltf = assets::assets_dir() / "models" / "aircraft.gltf";
   const auto dir = cache_dir();
   const std::string id = build_id();

@@ -1,13 +1,14 @@
 #pragma once
-// The judged aircraft model for `tres run`, kept in a binary copy between processes. Loading
-// aircraft.gltf with assimp (dlopen, parse, post-processing) is 55 M instructions, 40 % of a
-// whole `tres run` of the static case; reading the copy is a few hundred thousand.
+// The aircraft model for `tres run` (judged) and `tres plot sheet` (silhouettes), kept in a
+// binary copy between processes. Loading aircraft.gltf with assimp (dlopen, parse,
+// post-processing) is 55 M instructions, 40 % of a whole `tres run` of the static case;
+// reading the copy is a few hundred thousand.
 //
 // The copy is used only when it was written by this very tres executable (its GNU build ID:
 // any change to the loader's code changes it) from these very glTF bytes; its name carries
 // both, and its contents end with their FNV-1a checksum. Positions, normals and transforms
-// are stored as their bit patterns, so the Model, the judged surfaces and every result are
-// identical to loading the glTF (tests/cli/test_startup.cpp). Any problem with the copy (none,
+// are stored as their bit patterns, so the Model, the judged surfaces, every result and every
+// silhouette pixel are identical to loading the glTF (tests/cli/test_startup.cpp). Any problem with the copy (none,
 // unreadable, truncated, no build ID) falls back to assimp silently; writing it is best effort.
 //
 // Where: $TRES_CACHE_DIR, else $XDG_CACHE_HOME/tres, else $HOME/.cache/tres;
@@ -16,6 +17,6 @@
 
 namespace tres::cli {
 
-[[nodiscard]] assets::Model judged_aircraft();
+[[nodiscard]] assets::Model aircraft_model();
 
 }  // namespace tres::cli

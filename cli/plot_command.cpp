@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "model_cache.hpp"
 #include "tres/assets/model.hpp"
 #include "tres/common/error.hpp"
 #include "tres/image/image.hpp"
@@ -38,7 +39,7 @@ void check_output(const std::string& out) {
 
 void write_figure(const render::Figure& fig, const std::string& out, double dpi) {
   for (const auto& w : fig.warnings) fmt::print(stderr, "warning: {}\n", w);
-  image::write_png(out, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = dpi});
+  image::write_png(out, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kNone, .dpi = dpi});
   fmt::print("{}\n", out);
 }
 
@@ -49,7 +50,7 @@ std::unique_ptr<assets::Model> try_load_aircraft() {
     fmt::print(stderr, "warning: {} not found: the views are drawn without the aircraft's silhouettes\n", file.string());
     return nullptr;
   }
-  return std::make_unique<assets::Model>(assets::load_aircraft());
+  return std::make_unique<assets::Model>(aircraft_model());  // the binary copy when there is one
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ void run(const RunArgs& a) {
   if (!(a.rtol > 0.0 && a.rtol < 1e-2)) throw InputError("--rtol", "", fmt::format("{} is out of range; expected 0 < rtol < 0.01", a.rtol));
   sim::RunOptions options;
   options.rtol = a.rtol;
-  const report::Judge judge(judged_aircraft());
+  const report::Judge judge(aircraft_model());
   const report::JudgedRun jr = report::run_and_judge(judge, s, options);
   sim::write_run_directory(a.out, s, jr.result, jr.outcome.json);
   if (!a.quiet) {

@@ -69,7 +69,7 @@ class RenderFigureDrawer final : public FigureDrawer {
     add_note(fig.image, note);
     fig.metadata["reconstruction_note"] = note;
     image::write_png(out / figure.file_name(), fig.image, fig.metadata,
-                     {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = kDpi});
+                     {.compression_level = 1, .filter = image::PngFilter::kNone, .dpi = kDpi});
     image::write_png(out / "thumbs" / figure.file_name(), shrink(fig.image, kThumbFactor),
                      {{"Title", fmt::format("Fig. {} (thumbnail)", figure.figure)}, {"reconstruction_note", note}},
                      {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kThumbFactor});
