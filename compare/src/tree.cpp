@@ -307,7 +307,9 @@ class TreeComparer {
     r.base_image = rel + "base.png";
     r.new_image = rel + "new.png";
     if (mask != nullptr && base_image != nullptr) {
-      image::write_png(dir / "diff.png", diff_image(*base_image, *mask, cluster));
+      // No row filter: on a faded page it is both faster and smaller (as for the sheets).
+      image::write_png(dir / "diff.png", diff_image(*base_image, *mask, cluster), {},
+                       {.compression_level = 1, .filter = image::PngFilter::kNone});
       r.diff_image = rel + "diff.png";
     }
   }
