@@ -285,6 +285,10 @@ image::Image diff_image(const Image& base, std::span<const std::uint8_t> mask, c
       q[0] = 255; q[1] = 0; q[2] = 0; q[3] = 255;
       continue;
     }
+    if (load32(p) == 0xFFFFFFFFU) {  // opaque white, most of a page: stays white (255 below)
+      std::memset(q, 0xFF, 4);
+      continue;
+    }
     // Luma faded to 10 % over white, as pixelmatch draws the unchanged pixels.
     const unsigned a = p[3];
     const unsigned luma = (77U * p[0] + 150U * p[1] + 29U * p[2] + 128U) >> 8;
