@@ -3,11 +3,11 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cp
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)
   # The frame and sheet benchmarks draw: not in a build without the renderer.
-  if(NOT TARGET tres::render AND name MATCHES "^bench_(animation_frame|render_sheet)$")
+  if(NOT TARGET tres::render AND name MATCHES "^bench_(animation_frame|render_sheet|report_sheet)$")
     continue()
   endif()
   add_executable(${name} ${src})
-  set(libs tres::sim tres::judge)
+  set(libs tres::sim tres::judge tres::report)
   if(TARGET tres::render)
     list(APPEND libs tres::render)
   endif()
@@ -17,3 +17,7 @@ foreach(src IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE ${libs} tres_warnings benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE TRES_SOURCE_DIR="${TRES_SOURCE_DIR}")
 endforeach()
+
+# Not a benchmark: makes the one-pixel-different page pair that bench/commands.sh compares.
+add_executable(bench_change_one_pixel change_one_pixel.cpp)
+target_link_libraries(bench_change_one_pixel PRIVATE tres::image tres_warnings)

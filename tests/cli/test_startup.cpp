@@ -1,0 +1,114 @@
+// What a tres process loads before it does anything: commands that read no 3-D model and draw
+// nothing open neither assimp nor any GL library (cli/assimp_on_demand.cpp, and
+// render/src/gl_context_osmesa.cpp for GL). glibc's LD_DEBUG=libs lists every library the
+// loader opens, before main and by dlopen. The timings are bench/commands.sh's, not a test's.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli_harness.hpp"
+
+using namespace tres::test;
+
+namespace {
+
+/// `ENV LD_DEBUG=libs tres ARGS`; the loader's log is on stderr.
+Invocation run_tres_logging_libraries(const std::string& args, const TempDir& tmp, const std::string& env = "") {
+  const auto out = tmp / ".stdout", err = tmp / ".stderr";
+  const std::string cmd = env + " LD_DEBUG=libs '" + std::string(TRES_EXE) + "' " + args + " >'" + out.string() + "' 2>'" +
+                          err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  Invocation r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+/// "find library=libX.so.N [0]; searching" / "trying file=/lib/.../libX.so.N".
+bool opens(const std::string& loader_log, const std::string& library) {
+  return loader_log.find("library=" + library) != std::string::npos ||
+         loader_log.find("/" + library) != std::string::npos;
+}
+
+}  // namespace
+
+TEST(CliStartup, VersionAndValidateOpenNoModelOrGlLibrary) {
+  TempDir tmp("startup_light");
+  for (const std::string& args : {std::string("--version"), "validate '" + source_path("examples/condition-01.yaml") + "'",
+                                  std::string("params")}) {
+    const auto r = run_tres_logging_libraries(args, tmp);
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    ASSERT_TRUE(opens(r.err, "libc.so")) << "LD_DEBUG=libs printed nothing: the checks below would be vacuous";
+    for (const char* heavy : {"libassimp", "libdraco", "libOSMesa", "libLLVM", "libGL"}) {
+      EXPECT_FALSE(opens(r.err, heavy)) << args << " opens " << heavy;
+    }
+  }
+}
+
+TEST(CliStartup, RunOpensAssimpForTheJudgedModelButNoGl) {
+  TempDir tmp("startup_run");
+  const auto r = run_tres_logging_libraries(
+      "run '" + source_path("examples/condition-01.yaml") + "' -o '" + (tmp / "run").string() + "' -q", tmp,
+      "TRES_CACHE_DIR=none");  // the model's copy (below) would spare assimp
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(opens(r.err, "libassimp")) << "the aircraft was judged without assimp?";
+  EXPECT_FALSE(opens(r.err, "libOSMesa"));
+  EXPECT_FALSE(opens(r.err, "libLLVM"));
+}
+
+namespace {
+
+/// Every file of a run directory, by name.
+std::map<std::string, std::string> run_files(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files[e.path().filename().string()] = slurp(e.path());
+  return files;
+}
+
+}  // namespace
+
+TEST(CliStartup, TheJudgedModelsCopyGivesByteIdenticalRunsWithoutAssimp) {
+  TempDir tmp("startup_model_copy");
+  std::string scenario = source_path("examples/condition-01.yaml");
+  scenario.insert(scenario.begin(), '\'');
+  scenario.push_back('\'');
+  const auto cache = tmp / "cache";
+  const auto run = [&](const std::string& cache_dir, const std::string& out) {
+    std::string args = "run " + scenario;
+    args.append(" -o '").append((tmp / out).string()).append("' -q");
+    std::string env = "TRES_CACHE_DIR='";
+    env.append(cache_dir).append("'");
+    const auto r = run_tres_logging_libraries(args, tmp, env);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return opens(r.err, "libassimp");
+  };
+  EXPECT_TRUE(run("none", "plain")) << "TRES_CACHE_DIR=none loads the glTF";
+  EXPECT_FALSE(std::filesystem::exists(cache));
+  EXPECT_TRUE(run(cache.string(), "cold")) << "the first run loads the glTF and writes the copy";
+  ASSERT_TRUE(std::filesystem::exists(cache));
+  std::vector<std::filesystem::path> copies;
+  for (const auto& e : std::filesystem::directory_iterator(cache)) copies.push_back(e.path());
+  ASSERT_EQ(copies.size(), 1U);
+  EXPECT_FALSE(run(cache.string(), "warm")) << "the second run reads the copy, without assimp";
+
+  // A damaged copy is not used: the run loads the glTF, gives the same bytes, renews the copy.
+  const std::string good = slurp(copies[0]);
+  std::string damaged = good;
+  damaged[damaged.size() / 2] = static_cast<char>(damaged[damaged.size() / 2] ^ 0x01);
+  std::ofstream(copies[0], std::ios::binary) << damaged;
+  EXPECT_TRUE(run(cache.string(), "damaged"));
+  EXPECT_EQ(slurp(copies[0]), good);
+  std::ofstream(copies[0], std::ios::binary) << good.substr(0, good.size() / 3);  // truncated
+  EXPECT_TRUE(run(cache.string(), "truncated"));
+
+  const auto plain = run_files(tmp / "plain");
+  ASSERT_FALSE(plain.empty());
+  for (const char* other : {"cold", "warm", "damaged", "truncated"}) {
+    EXPECT_TRUE(run_files(tmp / other) == plain) << other << " differs from the run without the copy";
+  }
+}
