@@ -14,34 +14,12 @@
 
 using namespace tres::test;
 
-namespace {
-
-/// `ENV LD_DEBUG=libs tres ARGS`; the loader's log is on stderr.
-Invocation run_tres_logging_libraries(const std::string& args, const TempDir& tmp, const std::string& env = "") {
-  const auto out = tmp / ".stdout", err = tmp / ".stderr";
-  const std::string cmd = env + " LD_DEBUG=libs '" + std::string(TRES_EXE) + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  Invocation r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-/// "find library=libX.so.N [0]; searching" / "trying file=/lib/.../libX.so.N".
-bool opens(const std::string& loader_log, const std::string& library) {
-  return loader_log.find("library=" + library) != std::string::npos ||
-         loader_log.find("/" + library) != std::string::npos;
-}
-
-}  // namespace
 
 TEST(CliStartup, VersionAndValidateOpenNoModelOrGlLibrary) {
   TempDir tmp("startup_light");
   for (const std::string& args : {std::string("--version"), "validate '" + source_path("examples/condition-01.yaml") + "'",
                                   std::string("params")}) {
-    const auto r = run_tres_logging_libraries(args, tmp);
+    const auto r = run_tres_with("LD_DEBUG=libs", args, tmp);
     EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
     ASSERT_TRUE(opens(r.err, "libc.so")) << "LD_DEBUG=libs printed nothing: the checks below would be vacuous";
     for (const char* heavy : {"libassimp", "libdraco", "libOSMesa", "libLLVM", "libGL"}) {
@@ -52,9 +30,9 @@ TEST(CliStartup, VersionAndValidateOpenNoModelOrGlLibrary) {
 
 TEST(CliStartup, RunOpensAssimpForTheJudgedModelButNoGl) {
   TempDir tmp("startup_run");
-  const auto r = run_tres_logging_libraries(
-      "run '" + source_path("examples/condition-01.yaml") + "' -o '" + (tmp / "run").string() + "' -q", tmp,
-      "TRES_CACHE_DIR=none");  // the model's copy (below) would spare assimp
+  const auto r = run_tres_with(  // the model's copy (below) would spare assimp
+      "TRES_CACHE_DIR=none LD_DEBUG=libs",
+      "run '" + source_path("examples/condition-01.yaml") + "' -o '" + (tmp / "run").string() + "' -q", tmp);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(opens(r.err, "libassimp")) << "the aircraft was judged without assimp?";
   EXPECT_FALSE(opens(r.err, "libOSMesa"));
@@ -83,7 +61,7 @@ TEST(CliStartup, TheJudgedModelsCopyGivesByteIdenticalRunsWithoutAssimp) {
     args.append(" -o '").append((tmp / out).string()).append("' -q");
     std::string env = "TRES_CACHE_DIR='";
     env.append(cache_dir).append("'");
-    const auto r = run_tres_logging_libraries(args, tmp, env);
+    const auto r = run_tres_with(env + " LD_DEBUG=libs", args, tmp);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return opens(r.err, "libassimp");
   };

@@ -12,29 +12,6 @@
 using namespace tres::test;
 namespace fs = std::filesystem;
 
-namespace {
-
-/// tres with `env` (VAR=value words) in front; stdout and stderr captured as run_tres does.
-Invocation run_tres_with(const std::string& env, const std::string& args, const TempDir& tmp) {
-  const auto out = tmp / ".stdout", err = tmp / ".stderr";
-  const std::string cmd = env + " '" + std::string(TRES_EXE) + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  Invocation r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-/// LD_DEBUG=libs prints "find library=libX.so.N [0]; searching", then "trying file=/lib/.../libX.so.N"
-/// for every library it opens, before main or by dlopen.
-bool opens(const std::string& loader_log, const std::string& library) {
-  return loader_log.find("library=" + library) != std::string::npos ||
-         loader_log.find("/" + library) != std::string::npos;
-}
-
-}  // namespace
 
 TEST(GlLoading, CommandsThatDrawNothingOpenNoGlLibrary) {
   if (!fs::exists(TRES_EXE)) GTEST_SKIP() << "the tres executable is not built (" << TRES_EXE << ")";
