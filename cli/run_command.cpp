@@ -60,6 +60,10 @@ void params() {
   fmt::print("{:<17} {:>9} {:<11} {}\n", "TRF", "-", "s", "timer ignition time, with ignition: timer");
   fmt::print("{:<17} {:>9} {:<11} {}\n", "JUDGE_HORIZON", "exit", "",
              "strikes decide until the first box exit (exit) or to the run's end (end) [choice]");
+  fmt::print("{:<17} {:>9} {:<11} {}\n", "ROCKET_AERO", "cg", "",
+             "rocket lateral drag at the CG (cg) or at four stations along it (distributed) [choice]");
+  fmt::print("{:<17} {:>9} {:<11} {}\n", "CREW_AERO", "cg", "",
+             "crewman frontal and lateral drag at the centre of pressure (cg) or at four stations along his body (distributed) [choice]");
 }
 
 }  // namespace

@@ -113,14 +113,34 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
   // 5. Aerodynamic drag on the CG's air-relative velocity (MODEL.md §4, §6).
   o.rho_R = air_density_slug_ft3(o.p_R_E.y());
   o.rho_M = air_density_slug_ft3(o.p_M_E.y());
-  const Vec3 drag_R_B = body_drag_B(o.rho_R, rocket_areas_, o.R_ER.transpose() * (o.v_R_E - ac_.wind_E));
+  // With ROCKET_AERO / CREW_AERO `distributed`, the lateral (rocket) or frontal and lateral
+  // (crewman) drag is taken at four stations along the body, which also makes a moment.
+  const Vec3 v_air_R_B = o.R_ER.transpose() * (o.v_R_E - ac_.wind_E);
+  Vec3 drag_R_B, aero_moment_R_B = Vec3::Zero();
+  if (p_.ROCKET_AERO == AeroLaw::cg) {
+    drag_R_B = body_drag_B(o.rho_R, rocket_areas_, v_air_R_B);
+  } else {
+    const AeroLoad load = distributed_drag_B(o.rho_R, rocket_areas_, v_air_R_B, o.w_R_B, 0, 0.0, p_.RL);
+    drag_R_B = load.F_B;
+    aero_moment_R_B = load.M_B;
+  }
   const double exposure = free ? 1.0 : exposed_fraction(p_, o.s_ft);
-  const Vec3 drag_M_B = exposure * body_drag_B(o.rho_M, crew_areas_, o.R_EM.transpose() * (o.v_M_E - ac_.wind_E));
+  const Vec3 v_air_M_B = o.R_EM.transpose() * (o.v_M_E - ac_.wind_E);
+  Vec3 drag_M_B, aero_moment_M_B = Vec3::Zero();  // the moment about his CG, used when he is free
+  if (p_.CREW_AERO == AeroLaw::cg) {
+    drag_M_B = exposure * body_drag_B(o.rho_M, crew_areas_, v_air_M_B);
+  } else {
+    const AeroLoad load = distributed_drag_B(o.rho_M, crew_areas_, v_air_M_B, free ? M.w_B : Vec3(o.R_EM.transpose() * o.w_M_E), 1,
+                                             -p_.HMA, p_.HMH + p_.HMF);
+    drag_M_B = exposure * load.F_B;
+    aero_moment_M_B = exposure * load.M_B;
+  }
 
   // 6. Rocket: free 6-DOF; thrust along r1 through the CG; line force at the tie point.
   Wrench WR;
   WR.F_E = o.mass_R_slug * kGravity_E + o.thrust_lbf * o.R_ER.col(0) + o.R_ER * drag_R_B + F_line_R_E;
   WR.M_B = Vec3(-p_.XLR, 0.0, 0.0).cross(o.R_ER.transpose() * F_line_R_E);
+  if (p_.ROCKET_AERO == AeroLaw::distributed) WR.M_B += aero_moment_R_B;
   o.dy.segment<13>(kRocket) = free_body_rate(R, o.mass_R_slug, J_R_, WR);
 
   // 7. Crewman: on the rail (effective force, friction, stick/slip) or free 6-DOF.
@@ -128,7 +148,10 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
   if (free) {
     Wrench WM;
     WM.F_E = F_M_E;
-    WM.M_B = harness_M_.cross(o.R_EM.transpose() * F_line_M_E) + Vec3(0.0, -p_.HMA, 0.0).cross(drag_M_B);
+    if (p_.CREW_AERO == AeroLaw::cg)
+      WM.M_B = harness_M_.cross(o.R_EM.transpose() * F_line_M_E) + Vec3(0.0, -p_.HMA, 0.0).cross(drag_M_B);
+    else
+      WM.M_B = harness_M_.cross(o.R_EM.transpose() * F_line_M_E) + aero_moment_M_B;
     o.dy.segment<13>(kCrew) = free_body_rate(M, o.mass_M_slug, J_M_, WM);
     o.a_M_E = F_M_E / o.mass_M_slug;
     o.sddot_ft_s2 = 0.0;

@@ -88,6 +88,8 @@ const ParameterInfo* find_parameter(std::string_view name) {
   return nullptr;
 }
 
+const char* to_string(AeroLaw law) { return law == AeroLaw::cg ? "cg" : "distributed"; }
+
 double initial_tie_distance_ft(const Parameters& p) {
   const Eigen::Vector3d tie_R = rocket_launch_cg_A(p) - p.XLR * launcher_axis_A(p);
   const Eigen::Vector3d tie_M = seated_harness_A(p);

@@ -45,4 +45,28 @@ double rocket_mass_slug(const Parameters& p, const std::optional<Burn>& burn, do
   return (p.WTR - p.DWTR * burnt) / kG0_ft_s2;
 }
 
+AeroLoad distributed_drag_B(double rho_slug_ft3, const Vec3& drag_areas_ft2, const Vec3& v_air_B, const Vec3& w_B,
+                            int axis, double centre_ft, double length_ft) {
+  const Vec3 e = Vec3::Unit(axis);
+  const Vec3 r_centre_B = centre_ft * e;
+  if (w_B.isZero(0.0)) {
+    // All four stations see the CG's velocity: the one-point law at the centre.
+    const Vec3 F_B = body_drag_B(rho_slug_ft3, drag_areas_ft2, v_air_B);
+    return {F_B, r_centre_B.cross(F_B)};
+  }
+  // The part along the axis, from the CG's velocity, at the centre.
+  Vec3 F_axial_B = Vec3::Zero();
+  F_axial_B(axis) = -0.5 * rho_slug_ft3 * drag_areas_ft2(axis) * v_air_B.norm() * v_air_B(axis);
+  AeroLoad load{F_axial_B, r_centre_B.cross(F_axial_B)};
+  Vec3 quarter_areas = 0.25 * drag_areas_ft2;
+  quarter_areas(axis) = 0.0;
+  for (int k = 1; k <= 4; ++k) {
+    const Vec3 r_k_B = (centre_ft + (k - 2.5) * length_ft / 4.0) * e;
+    const Vec3 F_k_B = body_drag_B(rho_slug_ft3, quarter_areas, v_air_B + w_B.cross(r_k_B));
+    load.F_B += F_k_B;
+    load.M_B += r_k_B.cross(F_k_B);
+  }
+  return load;
+}
+
 }  // namespace tres::sim

@@ -355,6 +355,13 @@ void parse_parameter(Parameters& p, const std::string& name, const std::string& 
     else throw InputError(where, field, fmt::format("'{}' is not a judging horizon; expected exit or end", text));
     return;
   }
+  if (name == "ROCKET_AERO" || name == "CREW_AERO") {
+    AeroLaw& law = name == "ROCKET_AERO" ? p.ROCKET_AERO : p.CREW_AERO;
+    if (text == "cg") law = AeroLaw::cg;
+    else if (text == "distributed") law = AeroLaw::distributed;
+    else throw InputError(where, field, fmt::format("'{}' is not a drag law; expected cg or distributed", text));
+    return;
+  }
   if (name == "TRF") {
     std::string err;
     const auto v = parse_quantity(text, kTime, err);
@@ -365,7 +372,7 @@ void parse_parameter(Parameters& p, const std::string& name, const std::string& 
   }
   const ParameterInfo* info = find_parameter(name);
   if (!info) {
-    std::vector<std::string_view> names{"ignition", "TRF", "JUDGE_HORIZON"};
+    std::vector<std::string_view> names{"ignition", "TRF", "JUDGE_HORIZON", "ROCKET_AERO", "CREW_AERO"};
     for (const auto& i : parameter_table()) names.push_back(i.name);
     const std::string hint = nearest_name(name, names);
     throw InputError(where, field, hint.empty() ? "unknown parameter; `tres params` lists them"
@@ -642,6 +649,10 @@ std::string resolved_yaml(const Scenario& s) {
   out << YAML::Key << "JUDGE_HORIZON" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
       << (s.params.JUDGE_HORIZON == JudgeHorizon::exit ? "exit" : "end") << YAML::Key << "default" << YAML::Value << "exit"
       << YAML::Key << "changed" << YAML::Value << (s.params.JUDGE_HORIZON != JudgeHorizon::exit) << YAML::EndMap;
+  for (const auto& [key, law] : {std::pair{"ROCKET_AERO", s.params.ROCKET_AERO}, std::pair{"CREW_AERO", s.params.CREW_AERO}})
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
+        << to_string(law) << YAML::Key << "default" << YAML::Value << "cg" << YAML::Key << "changed" << YAML::Value
+        << (law != AeroLaw::cg) << YAML::Key << "choice" << YAML::Value << true << YAML::EndMap;
   if (s.params.TRF)
     out << YAML::Key << "TRF" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
         << num(*s.params.TRF) << YAML::Key << "unit" << YAML::Value << "s" << YAML::Key << "changed" << YAML::Value << true

@@ -135,8 +135,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"snatch_window_zero", replace(kGood, "THARV: 63 deg", "SNATCH_WINDOW: 0"),
                 "s.yaml:17: parameters.SNATCH_WINDOW: 0 s is out of range"},
         BadCase{"bad_horizon", replace(kGood, "THARV: 63 deg", "JUDGE_HORIZON: later"),
-                "s.yaml:17: parameters.JUDGE_HORIZON: 'later' is not a judging horizon; expected exit or end"}),
+                "s.yaml:17: parameters.JUDGE_HORIZON: 'later' is not a judging horizon; expected exit or end"},
+        BadCase{"bad_rocket_aero", replace(kGood, "THARV: 63 deg", "ROCKET_AERO: strips"),
+                "s.yaml:17: parameters.ROCKET_AERO: 'strips' is not a drag law; expected cg or distributed"},
+        BadCase{"bad_crew_aero", replace(kGood, "THARV: 63 deg", "CREW_AERO: Distributed"),
+                "s.yaml:17: parameters.CREW_AERO: 'Distributed' is not a drag law; expected cg or distributed"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(Scenario, DragLawsAreReadAndResolved) {
+  Scenario s = parse_scenario(replace(kGood, "THARV: 63 deg", "ROCKET_AERO: distributed"), "s.yaml", ".");
+  EXPECT_EQ(s.params.ROCKET_AERO, AeroLaw::distributed);
+  EXPECT_EQ(s.params.CREW_AERO, AeroLaw::cg);
+  const std::string yaml = resolved_yaml(s);
+  EXPECT_NE(yaml.find("ROCKET_AERO: {value: distributed, default: cg, changed: true, choice: true}"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("CREW_AERO: {value: cg, default: cg, changed: false, choice: true}"), std::string::npos) << yaml;
+  apply_set_option(s, "CREW_AERO=distributed");
+  EXPECT_EQ(s.params.CREW_AERO, AeroLaw::distributed);
+}
 
 TEST(Scenario, TableFromCsvWithLineNumbers) {
   const auto dir = std::filesystem::temp_directory_path() / "tres_test_csv";

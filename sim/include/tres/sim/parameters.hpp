@@ -13,6 +13,9 @@ namespace tres::sim {
 enum class Ignition { deploy, timer };
 /// Until when a strike decides a run (MODEL.md §10): the first box exit, or the run's end.
 enum class JudgeHorizon { exit, end };
+/// Where a body's drag acts (MODEL.md §4, §6): `cg`, the report's law at one point (no
+/// aerodynamic damping of rotation), or `distributed`, four stations along the body [choice].
+enum class AeroLaw { cg, distributed };
 
 struct Parameters {
   // Towline (MODEL.md §5)
@@ -43,6 +46,7 @@ struct Parameters {
   double TTD = 0.03;         ///< s, thrust tail-off time constant [choice]
   double LJTMAX = 2000.0;    ///< lbf, maximum thrust
   double RELEASE_FRACTION = 0.01;  ///< line released at this fraction of LJTMAX in tail-off [choice]
+  AeroLaw ROCKET_AERO = AeroLaw::cg;  ///< lateral drag at the CG, or at four stations along RL [choice]
   // Crewman (MODEL.md §6)
   double WTM = 200.0;        ///< lbf, crewman with equipment
   double XJM1 = 8.0;         ///< slug ft^2, about m1 (perpendicular)
@@ -56,6 +60,7 @@ struct Parameters {
   double HMA = 0.5;          ///< ft, CG to centre of pressure, toward the feet [choice of direction]
   double XLM1 = 0.0;         ///< ft, harness forward of the CG [choice]
   double XLM2 = 1.5;         ///< ft, harness above the CG [choice]
+  AeroLaw CREW_AERO = AeroLaw::cg;  ///< frontal and lateral drag at the centre of pressure, or at four stations along his body [choice]
   // Seat, rail and launcher
   double GAMM = 7.0 * 0.017453292519943295;    ///< rad, seat-back rail aft of vertical
   double THARV = 77.0 * 0.017453292519943295;  ///< rad, launcher elevation
@@ -88,10 +93,13 @@ struct ParameterInfo {
   bool min_exclusive;              ///< min itself is not allowed
 };
 
-/// Every numeric parameter of MODEL.md §9 in the table's order (TRF, ignition and JUDGE_HORIZON
-/// excluded: they are handled by name).
+/// Every numeric parameter of MODEL.md §9 in the table's order (TRF, ignition, JUDGE_HORIZON,
+/// ROCKET_AERO and CREW_AERO excluded: they are handled by name).
 [[nodiscard]] std::span<const ParameterInfo> parameter_table();
 [[nodiscard]] const ParameterInfo* find_parameter(std::string_view name);
+
+/// `cg` or `distributed`, as written in files and shown by `tres params`.
+[[nodiscard]] const char* to_string(AeroLaw law);
 
 /// Cross-field checks (mass stays positive through the burn, TL beyond the initial tie-point
 /// distance, timer ignition given its time). Returns an empty string or the problem, naming

@@ -33,4 +33,18 @@ struct Burn {
   return -0.5 * rho_slug_ft3 * v_air_B.norm() * drag_areas_ft2.cwiseProduct(v_air_B);
 }
 
+/// An aerodynamic force and its moment about the body's CG, both in body axes.
+struct AeroLoad {
+  Vec3 F_B;
+  Vec3 M_B;
+};
+
+/// Drag by the `distributed` law (MODEL.md §4 `ROCKET_AERO`, §6 `CREW_AERO`): the part along
+/// body axis `axis` from the CG's air-relative velocity v_air_B, applied at `centre_ft` along
+/// that axis; the two other parts at four stations centre + (k - 5/2) length/4 (k = 1..4), each
+/// with a quarter of their drag areas and its own velocity v_k = v + w x (x_k e_axis). With w = 0
+/// every station sees v and the result is the one-point law's, computed as it is (so exactly).
+[[nodiscard]] AeroLoad distributed_drag_B(double rho_slug_ft3, const Vec3& drag_areas_ft2, const Vec3& v_air_B,
+                                          const Vec3& w_B, int axis, double centre_ft, double length_ft);
+
 }  // namespace tres::sim
