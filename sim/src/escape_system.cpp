@@ -18,7 +18,8 @@ EscapeSystem::EscapeSystem(const Parameters& p, const AircraftMotion& aircraft)
 
 State EscapeSystem::initial_state() const {
   State y = State::Zero();
-  const Mat3 R_EA = R_EA_from_angles(ac_.heading_rad, ac_.pitch_rad, ac_.bank_rad);
+  // Entered at aircraft.start > 0, the attitude is the one carried there (MODEL.md §3).
+  const Mat3 R_EA = ac_.launch_R_EA ? *ac_.launch_R_EA : R_EA_from_angles(ac_.heading_rad, ac_.pitch_rad, ac_.bank_rad);
   const Quat q_EA(R_EA);
   const Vec3 w_EA_E = R_EA * ac_.w_EA_A(0, 0.0);
   y.segment<3>(kAircraft + 3) = ac_.v_EA_E;

@@ -5,6 +5,7 @@
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/numfmt.hpp"
 #include "tres/common/version.hpp"
+#include "tres/sim/constants.hpp"
 
 namespace tres::sim {
 
@@ -48,6 +49,34 @@ nlohmann::ordered_json timed_list(const std::vector<TimedEvent>& events) {
   for (const auto& e : events) a.push_back({{"t", e.t_s}, {"event", e.event}});
   return a;
 }
+// The aircraft's state at launch (MODEL.md §3, carried to aircraft.start): the history's row at
+// T = 0 when there is one, so the two agree to the bit; else the same numbers from the motion.
+nlohmann::ordered_json aircraft_at_launch(const Scenario& s, const RunResult& r) {
+  HistoryRow row{};
+  if (!r.history.rows.empty()) {
+    row = r.history.rows.front();
+  } else {
+    const AircraftMotion m = s.motion();
+    const AttitudeAngles a = angles_from_R_EA(m.launch_R_EA ? *m.launch_R_EA : R_EA_from_angles(m.heading_rad, m.pitch_rad, m.bank_rad));
+    row[PA2] = m.altitude_ft;
+    for (int i = 0; i < 3; ++i) {
+      row[static_cast<std::size_t>(DPA1 + i)] = m.v_EA_E(i);
+      row[static_cast<std::size_t>(WA1 + i)] = m.table.front().w_EA_A(i) * kRadToDeg;
+    }
+    row[THAV] = a.pitch_rad * kRadToDeg;
+    row[THAB] = a.heading_rad * kRadToDeg;
+    row[THAR] = a.bank_rad * kRadToDeg;
+  }
+  nlohmann::ordered_json j;
+  j["PA2_ft"] = row[PA2];
+  j["DPA_ft_s"] = {row[DPA1], row[DPA2], row[DPA3]};
+  j["THAV_deg"] = row[THAV];
+  j["THAB_deg"] = row[THAB];
+  j["THAR_deg"] = row[THAR];
+  j["WA_deg_s"] = {row[WA1], row[WA2], row[WA3]};
+  return j;
+}
+
 nlohmann::ordered_json summary_ordered(const Scenario& s, const RunResult& r) {
   nlohmann::ordered_json j;
   j["format_version"] = format_version();
@@ -56,6 +85,8 @@ nlohmann::ordered_json summary_ordered(const Scenario& s, const RunResult& r) {
   j["scenario_file"] = s.source;
   j["title"] = s.title;
   j["meta"] = nlohmann::ordered_json::parse(s.meta.dump());
+  j["start_s"] = s.aircraft.start_s;
+  j["aircraft_at_launch"] = aircraft_at_launch(s, r);
   const Events& e = r.events;
   nlohmann::ordered_json ev;
   ev["launch"] = 0.0;

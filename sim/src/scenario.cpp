@@ -32,7 +32,7 @@ constexpr double kMaxOutputIntervals = 1'000'000;
 
 constexpr std::string_view kTopKeys[] = {"title", "meta", "aircraft", "parameters", "output"};
 constexpr std::string_view kAircraftKeys[] = {"PA2", "airspeed", "flight_path_angle", "DPA", "THAV", "THAB", "THAR",
-                                              "interpolation", "columns", "table", "table_csv", "wind"};
+                                              "interpolation", "columns", "table", "table_csv", "wind", "start"};
 constexpr std::string_view kOutputKeys[] = {"dt"};
 constexpr std::string_view kTableColumns[] = {"T", "DVA1", "DVA2", "DVA3", "WA1", "WA2", "WA3"};
 
@@ -291,6 +291,11 @@ void parse_aircraft(const Ctx& c, const YAML::Node& a, AircraftInput& ac, const 
     else c.fail(n, "aircraft.interpolation", fmt::format("'{}' is not an interpolation; expected hold or linear", v));
   }
   if (a["wind"]) ac.wind_E_ft_s = read_vec3(c, a["wind"], "aircraft.wind", kSpeed);
+  if (a["start"]) {
+    // Checked against the table once it is read (check_start).
+    ac.start_s = read_value(c, a["start"], "aircraft.start", kTime);
+    ac.start_where = c.at(a["start"]);
+  }
 
   // The table: inline (columns + table) or from a CSV file.
   if (a["table_csv"] && (a["table"] || a["columns"]))
@@ -408,6 +413,30 @@ void check_history_rows(const Scenario& s, const std::string& where, const std::
                                  s.params.TMAX, s.output_dt_s, std::floor(intervals) + 1, kMaxOutputIntervals));
 }
 
+// aircraft.start (MODEL.md §3): 0 <= T0 < the last row's time, T0 = 0 on a one-row table, and
+// an aircraft that is still in the air at T0, at most 60,000 ft up.
+void check_start(const Scenario& s, const std::string& where) {
+  const AircraftInput& a = s.aircraft;
+  const double T0 = a.start_s;
+  const std::string field = "aircraft.start";
+  if (!std::isfinite(T0)) throw InputError(where, field, "not a finite time; expected a time in s");
+  if (T0 < 0.0) throw InputError(where, field, fmt::format("{} s is negative; expected a start at or after table time 0", shortest(T0)));
+  if (T0 == 0.0) return;
+  if (a.table.size() < 2)
+    throw InputError(where, field, fmt::format("a start of {} s on a one-row table; a one-row table admits only start 0 s", shortest(T0)));
+  const double last = a.table.back().t_s;
+  if (T0 >= last - kStartRowTolerance_s)
+    throw InputError(where, field, fmt::format("{} s is at or beyond the table's last row ({} s); expected a start before it",
+                                               shortest(T0), shortest(last)));
+  const CarriedAircraft c = carry_aircraft(s.motion_at_table_zero(), T0);
+  if (c.ground_t_s)
+    throw InputError(where, field, fmt::format("the aircraft reaches the ground (altitude 0) at table time {:.4g} s, before the "
+                                               "start {} s; expected a start before it reaches the ground", *c.ground_t_s, shortest(T0)));
+  if (c.p_EA_E.y() > 60000.0)
+    throw InputError(where, field, fmt::format("the aircraft is {:.1f} ft up at the start {} s; expected at most 60000 ft (the atmosphere model's range)",
+                                               c.p_EA_E.y(), shortest(T0)));
+}
+
 }  // namespace
 
 std::string nearest_name(std::string_view word, std::span<const std::string_view> candidates) {
@@ -434,6 +463,11 @@ std::string nearest_name(std::string_view word, std::span<const std::string_view
 }
 
 AircraftMotion Scenario::motion() const {
+  if (aircraft.start_s == 0.0) return motion_at_table_zero();
+  return enter_at(motion_at_table_zero(), aircraft.start_s);
+}
+
+AircraftMotion Scenario::motion_at_table_zero() const {
   const AircraftInput& a = aircraft;
   AircraftMotion m;
   m.altitude_ft = a.PA2_ft;
@@ -501,6 +535,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
     }
   }
   check_scenario(s, c.at(root["parameters"] ? root["parameters"] : root));
+  check_start(s, s.aircraft.start_where.empty() ? c.at(root["aircraft"]) : s.aircraft.start_where);
   if (root["output"] && root["output"]["dt"]) check_history_rows(s, c.at(root["output"]["dt"]), "output.dt");
   else if (root["parameters"] && root["parameters"]["TMAX"]) check_history_rows(s, c.at(root["parameters"]["TMAX"]), "parameters.TMAX");
   else check_history_rows(s, c.at(root), "output.dt");
@@ -549,6 +584,11 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     if (value == "hold") a.interpolation = Interpolation::hold;
     else if (value == "linear") a.interpolation = Interpolation::linear;
     else throw InputError(where, name, fmt::format("'{}' is not an interpolation; expected hold or linear", value));
+  } else if (name == "start") {
+    const auto v = parse_quantity(value, kTime, err);
+    if (!v) throw InputError(where, "aircraft.start", err);
+    a.start_s = *v;
+    a.start_where = where;
   } else if (name == "dt") {
     s.output_dt_s = read(kTime);
     range(s.output_dt_s, kMinOutputDt_s, kMaxOutputDt_s, false, "s");
@@ -564,6 +604,7 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     parse_parameter(s.params, name, value, where, name);
   }
   check_scenario(s, where);
+  check_start(s, where);
   check_history_rows(s, where, name);
 }
 
@@ -605,7 +646,7 @@ std::string resolved_yaml(const Scenario& s) {
         << YAML::EndMap;
   };
   const AircraftInput& a = s.aircraft;
-  const AircraftMotion m = s.motion();
+  const AircraftMotion m = s.motion_at_table_zero();  // the file's aircraft, before any carry to start
   out << YAML::Key << "aircraft" << YAML::Value << YAML::BeginMap;
   quantity("PA2", a.PA2_ft, "ft");
   if (a.airspeed_ft_s) quantity("airspeed", *a.airspeed_ft_s, "ft/s");
@@ -616,6 +657,7 @@ std::string resolved_yaml(const Scenario& s) {
   quantity("THAR", a.THAR_rad * kRadToDeg, "deg");
   vector("wind", a.wind_E_ft_s, "ft/s");
   out << YAML::Key << "interpolation" << YAML::Value << (a.interpolation == Interpolation::hold ? "hold" : "linear");
+  quantity("start", a.start_s, "s");
   if (!a.table_csv.empty()) out << YAML::Key << "table_csv" << YAML::Value << a.table_csv;
   out << YAML::Key << "columns" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const char* col : {"T", "DVA1", "DVA2", "DVA3", "WA1", "WA2", "WA3"}) out << col;

@@ -65,14 +65,14 @@ std::optional<sim::FieldUnit> variable_unit(std::string_view name) {
   if (name == "flight_path_angle" || name == "THAV" || name == "THAB" || name == "THAR") return FieldUnit{dim::angle, "deg"};
   if (name == "WA1" || name == "WA2" || name == "WA3") return FieldUnit{dim::angular_rate, "deg/s"};
   if (name == "DVA1" || name == "DVA2" || name == "DVA3") return FieldUnit{dim::acceleration, "ft/s^2"};
-  if (name == "TRF") return FieldUnit{dim::time, "s"};
+  if (name == "TRF" || name == "start") return FieldUnit{dim::time, "s"};
   if (const ParameterInfo* p = find_parameter(name)) return p->unit;
   return std::nullopt;
 }
 
 std::vector<std::string_view> variable_names() {
   std::vector<std::string_view> names{"PA2", "airspeed", "flight_path_angle", "THAV", "THAB", "THAR",
-                                      "WA1", "WA2", "WA3", "DVA1", "DVA2", "DVA3", "TRF"};
+                                      "WA1", "WA2", "WA3", "DVA1", "DVA2", "DVA3", "TRF", "start"};
   for (const auto& p : sim::parameter_table()) names.push_back(p.name);
   return names;
 }
@@ -139,7 +139,7 @@ Variable start_variable(const Ctx& c, const YAML::Node& key, const std::string& 
       c.fail(key, prefix + v.name, "not a numeric variable; set it in the base scenario or under set:");
     c.fail(key, prefix + v.name,
            hint.empty() ? "unknown variable; expected a MODEL.md §9 parameter (tres params), PA2, airspeed, "
-                          "flight_path_angle, THAV, THAB, THAR, WA1..WA3 or DVA1..DVA3"
+                          "flight_path_angle, THAV, THAB, THAR, start, WA1..WA3 or DVA1..DVA3"
                         : fmt::format("unknown variable; did you mean '{}'?", hint));
   }
   return v;

@@ -139,18 +139,53 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_rocket_aero", replace(kGood, "THARV: 63 deg", "ROCKET_AERO: strips"),
                 "s.yaml:17: parameters.ROCKET_AERO: 'strips' is not a drag law; expected cg or distributed"},
         BadCase{"bad_crew_aero", replace(kGood, "THARV: 63 deg", "CREW_AERO: Distributed"),
-                "s.yaml:17: parameters.CREW_AERO: 'Distributed' is not a drag law; expected cg or distributed"}),
+                "s.yaml:17: parameters.CREW_AERO: 'Distributed' is not a drag law; expected cg or distributed"},
+        // aircraft.start (MODEL.md §3): the line of `start:` and the field, whatever is wrong.
+        BadCase{"start_negative", replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: -0.05 s\n"),
+                "s.yaml:12: aircraft.start: -0.05 s is negative; expected a start at or after table time 0"},
+        BadCase{"start_at_last_row", replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: 0.1 s\n"),
+                "s.yaml:12: aircraft.start: 0.1 s is at or beyond the table's last row (0.1 s); expected a start before it"},
+        BadCase{"start_within_1ns_of_last_row", replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: 0.0999999999995\n"),
+                "s.yaml:12: aircraft.start: 0.0999999999995 s is at or beyond the table's last row (0.1 s)"},
+        BadCase{"start_beyond", replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: 2 min\n"),
+                "s.yaml:12: aircraft.start: 120 s is at or beyond the table's last row (0.1 s)"},
+        BadCase{"start_not_a_time", replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: 1.3 ft\n"),
+                "s.yaml:12: aircraft.start: unit 'ft' is a length, expected a time"},
+        BadCase{"start_not_a_number", replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: soon\n"),
+                "s.yaml:12: aircraft.start: 'soon' is not a number"},
+        BadCase{"start_one_row", replace(replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: 0.05 s\n"),
+                                         "    - [0.1, 0, 0, 0, 10, 0, 0]\n", ""),
+                "s.yaml:12: aircraft.start: a start of 0.05 s on a one-row table; a one-row table admits only start 0 s"},
+        BadCase{"start_after_ground", replace(replace(replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: 0.09 s\n"),
+                                                      "PA2: 10000 ft", "PA2: 10 ft"), "flight_path_angle: 0 deg", "flight_path_angle: -60 deg"),
+                "s.yaml:12: aircraft.start: the aircraft reaches the ground (altitude 0) at table time 0.06219 s, before the start 0.09 s"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
-TEST(Scenario, DragLawsAreReadAndResolved) {
-  Scenario s = parse_scenario(replace(kGood, "THARV: 63 deg", "ROCKET_AERO: distributed"), "s.yaml", ".");
+TEST(Scenario, StartAndDragLawsAreReadAndResolved) {
+  Scenario s = parse_scenario(replace(replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: 50 ms\n"),
+                                      "THARV: 63 deg", "ROCKET_AERO: distributed"),
+                              "s.yaml", ".");
+  EXPECT_DOUBLE_EQ(s.aircraft.start_s, 0.05);
   EXPECT_EQ(s.params.ROCKET_AERO, AeroLaw::distributed);
   EXPECT_EQ(s.params.CREW_AERO, AeroLaw::cg);
   const std::string yaml = resolved_yaml(s);
+  EXPECT_NE(yaml.find("start: {value: 0.05, unit: s}"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("ROCKET_AERO: {value: distributed, default: cg, changed: true, choice: true}"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("CREW_AERO: {value: cg, default: cg, changed: false, choice: true}"), std::string::npos) << yaml;
+  // The resolved file gives the aircraft as the file does, at table time 0 (the carry is the run's).
+  EXPECT_NE(yaml.find("PA2: {value: 10000, unit: ft}"), std::string::npos) << yaml;
+  const std::string before = scenario_hash(s);
+  apply_set_option(s, "start=0");
+  EXPECT_NE(scenario_hash(s), before);
   apply_set_option(s, "CREW_AERO=distributed");
   EXPECT_EQ(s.params.CREW_AERO, AeroLaw::distributed);
+  auto msg = [&](const char* set) {
+    try { apply_set_option(s, set); } catch (const tres::InputError& e) { return std::string(e.what()); }
+    return std::string();
+  };
+  EXPECT_EQ(msg("start=0.2s"), "--set: aircraft.start: 0.2 s is at or beyond the table's last row (0.1 s); expected a start before it");
+  EXPECT_EQ(msg("start=-1s"), "--set: aircraft.start: -1 s is negative; expected a start at or after table time 0");
+  EXPECT_EQ(msg("start=3deg"), "--set: aircraft.start: unit 'deg' is a angle, expected a time such as s");
 }
 
 TEST(Scenario, TableFromCsvWithLineNumbers) {

@@ -2,6 +2,7 @@
 // The aircraft: prescribed motion (MODEL.md §3). Not acted on by the escape system. Its state
 // is integrated with the rest so that one tolerance governs everything; within a table
 // interval the derivative is smooth, and table rows are integrator breakpoints.
+#include <optional>
 #include <vector>
 
 #include "tres/sim/rotation.hpp"
@@ -28,6 +29,9 @@ struct AircraftMotion {
   Interpolation interpolation = Interpolation::hold;
   std::vector<AircraftRow> table;        ///< increasing times, first at 0
   Vec3 wind_E = Vec3::Zero();            ///< constant wind, E axes, ft/s
+  /// The attitude at t = 0 when it was carried there (enter_at); the angles above then only
+  /// describe it. Without it the attitude is R_EA_from_angles(heading, pitch, bank).
+  std::optional<Mat3> launch_R_EA;
 
   /// Index of the table interval containing t: rows[k].t <= t < rows[k+1].t (last row holds).
   [[nodiscard]] std::size_t segment_at(double t_s) const;
@@ -49,5 +53,29 @@ struct AircraftState {
   Vec3 a_EA_E;     ///< kinematic acceleration, ft/s^2
   Vec3 alpha_EA_E; ///< angular acceleration, rad/s^2
 };
+
+/// The aircraft carried along its table from table time 0 (MODEL.md §3, `aircraft.start`).
+struct CarriedAircraft {
+  Vec3 p_EA_E;  ///< ft, position; table time 0 at (0, PA2, 0)
+  Vec3 v_EA_E;  ///< ft/s, ground velocity
+  Mat3 R_EA;
+  std::optional<double> ground_t_s;  ///< the first table time at which the altitude reached 0, if it did
+};
+
+/// A row within this of the start counts as at the start (MODEL.md §3).
+inline constexpr double kStartRowTolerance_s = 1e-9;
+
+/// Carries the aircraft from table time 0 to T0 by Rdot = R [w]x, vdot = R a_A, pdot = v with
+/// the table's interpolation: under `hold` in closed form (constant w_A and a_A per interval),
+/// under `linear` by classical Runge-Kutta with steps of at most 1 ms and 1 mrad, to about 1e-13
+/// relative. Stops where the altitude first reaches 0 (ground_t_s).
+[[nodiscard]] CarriedAircraft carry_aircraft(const AircraftMotion& m, double T0_s);
+
+/// The motion entered at T0 (0 < T0 < the last row's time): the carried state as the launch
+/// state (horizontal position re-zeroed) and the table read at T0 + T: its first row is the row
+/// in effect just after T0 (interpolated at T0 under `linear`), the rows after T0 follow with
+/// their times less T0. Throws InputError (field aircraft.start) if the aircraft reaches the
+/// ground first.
+[[nodiscard]] AircraftMotion enter_at(const AircraftMotion& m, double T0_s);
 
 }  // namespace tres::sim

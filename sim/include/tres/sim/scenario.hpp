@@ -27,6 +27,8 @@ struct AircraftInput {
   std::vector<AircraftRow> table;
   std::string table_csv;                        ///< the file, when the table came from one
   Vec3 wind_E_ft_s = Vec3::Zero();
+  double start_s = 0.0;                         ///< aircraft.start: the ejection instant in table time
+  std::string start_where;                      ///< FILE:LINE of `start:` in the file, for messages
 };
 
 struct Scenario {
@@ -37,8 +39,11 @@ struct Scenario {
   Parameters params;
   double output_dt_s = 0.005;
 
-  /// The aircraft's prescribed motion for the model (initial velocity resolved).
+  /// The aircraft's prescribed motion for the model (initial velocity resolved), entered at
+  /// aircraft.start (MODEL.md §3): the state carried there and the table read from there on.
   [[nodiscard]] AircraftMotion motion() const;
+  /// The same at table time 0, as the file gives it (no carry).
+  [[nodiscard]] AircraftMotion motion_at_table_zero() const;
 };
 
 /// Reads a scenario file and applies `--set NAME=VALUE` overrides in order.
@@ -49,7 +54,7 @@ struct Scenario {
 
 /// Sets one parameter or aircraft field from text, checked as in a file. `where` names the
 /// source in messages ("--set", "sweep.yaml:12"). Names: any MODEL.md §9 parameter, ignition,
-/// TRF, PA2, airspeed, flight_path_angle, THAV, THAB, THAR, interpolation, dt.
+/// TRF, PA2, airspeed, flight_path_angle, THAV, THAB, THAR, interpolation, start, dt.
 void apply_setting(Scenario& s, const std::string& name, const std::string& value, const std::string& where);
 /// "NAME=VALUE" form of apply_setting, for --set.
 void apply_set_option(Scenario& s, const std::string& name_equals_value);
