@@ -145,7 +145,10 @@ def scenario_yaml(row, run, figure, tharv_deg):
         "  columns: [T, DVA1, DVA2, DVA3, WA1, WA2, WA3]  # s, ft/s^2 (A axes), deg/s (A axes)",
         "  table:",
     ]
-    n_rows = int(round(T_END_S / T_STEP_S))
+    # To TMAX + P (CONDITIONS.md): an ejection entered anywhere in the first period (MODEL.md
+    # section 3, aircraft.start) still has a full TMAX of manoeuvre. At start 0 the rows after
+    # TMAX are never read.
+    n_rows = int(round((T_END_S + float(row["P_s"])) / T_STEP_S))
     for k in range(n_rows + 1):
         t_s = k * T_STEP_S
         wa = rates(row, t_s)

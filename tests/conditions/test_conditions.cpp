@@ -194,7 +194,9 @@ TEST(Conditions, ScenariosAreBuiltAsConditionsMdSays) {
     const std::array<double, 3> phase = {0.0, 90.0 * deg, 180.0 * deg};
 
     const YAML::Node table = ac["table"];
-    ASSERT_EQ(table.size(), 61u) << "0 to 6.0 s at 0.1 s";
+    // 0 to TMAX + P at 0.1 s (CONDITIONS.md: a start anywhere in the first period still has TMAX).
+    ASSERT_EQ(table.size(), static_cast<std::size_t>(std::lround((6.0 + period_s) / 0.1)) + 1) << "0 to 6.0 s + P at 0.1 s";
+    EXPECT_NEAR(table[table.size() - 1][0].as<double>(), 6.0 + period_s, 1e-12);
     for (std::size_t k = 0; k < table.size(); ++k) {
       const auto row = table[k].as<std::vector<double>>();
       ASSERT_EQ(row.size(), 7u);
