@@ -109,23 +109,46 @@ constexpr double kMaxTurn_rad = 1e-3;
 
 }  // namespace
 
+namespace {
+// The carry's piece length within table interval `seg` (ending at t_b) and their number.
+struct Pieces {
+  long n;
+  double h;
+  bool hold;
+};
+Pieces pieces_of(const AircraftMotion& m, std::size_t seg, double t_b) {
+  const double t_a = m.table[seg].t_s;
+  const bool hold = m.interpolation == Interpolation::hold || seg + 1 >= m.table.size();
+  double max_rate = 0.0;
+  if (!hold) max_rate = std::max(m.table[seg].w_EA_A.norm(), m.table[seg + 1].w_EA_A.norm());
+  const double step = hold ? kHoldPiece_s : std::min(kLinearStep_s, max_rate > 0.0 ? kMaxTurn_rad / max_rate : kLinearStep_s);
+  const double n = std::max(1.0, std::ceil((t_b - t_a) / step));
+  const long count = n > 1e15 ? static_cast<long>(1e15) : static_cast<long>(n);
+  return {count, (t_b - t_a) / static_cast<double>(count), hold};
+}
+double interval_end(const AircraftMotion& m, std::size_t seg, double T0_s) {
+  return seg + 1 < m.table.size() ? std::min(m.table[seg + 1].t_s, T0_s) : T0_s;
+}
+}  // namespace
+
+double carry_pieces(const AircraftMotion& m, double T0_s) {
+  double total = 0.0;
+  for (std::size_t seg = 0; seg < m.table.size() && m.table[seg].t_s < T0_s; ++seg)
+    total += static_cast<double>(pieces_of(m, seg, interval_end(m, seg, T0_s)).n);
+  return total;
+}
+
 CarriedAircraft carry_aircraft(const AircraftMotion& m, double T0_s) {
   Kinematic k{Vec3(0.0, m.altitude_ft, 0.0), m.v_EA_E,
               m.launch_R_EA ? *m.launch_R_EA : R_EA_from_angles(m.heading_rad, m.pitch_rad, m.bank_rad)};
   CarriedAircraft out;
   for (std::size_t seg = 0; seg < m.table.size() && m.table[seg].t_s < T0_s && !out.ground_t_s; ++seg) {
     const double t_a = m.table[seg].t_s;
-    const double t_b = seg + 1 < m.table.size() ? std::min(m.table[seg + 1].t_s, T0_s) : T0_s;
-    const bool hold = m.interpolation == Interpolation::hold || seg + 1 >= m.table.size();
-    double max_rate = 0.0;
-    if (!hold) max_rate = std::max(m.table[seg].w_EA_A.norm(), m.table[seg + 1].w_EA_A.norm());
-    const double step = hold ? kHoldPiece_s : std::min(kLinearStep_s, max_rate > 0.0 ? kMaxTurn_rad / max_rate : kLinearStep_s);
-    const auto n = static_cast<long>(std::ceil((t_b - t_a) / step));
-    const double h = (t_b - t_a) / static_cast<double>(std::max(n, 1L));
+    const auto [n, h, hold] = pieces_of(m, seg, interval_end(m, seg, T0_s));
     auto piece = [&](const Kinematic& from, double t, double tau) {
       return hold ? hold_piece(from, m.table[seg].w_EA_A, m.table[seg].DVA_A, tau) : rk4_step(m, seg, from, t, tau);
     };
-    for (long i = 0; i < std::max(n, 1L); ++i) {
+    for (long i = 0; i < n; ++i) {
       const double t = t_a + static_cast<double>(i) * h;
       const Kinematic next = piece(k, t, h);
       if (next.p_E.y() <= 0.0) {

@@ -428,7 +428,12 @@ void check_start(const Scenario& s, const std::string& where) {
   if (T0 >= last - kStartRowTolerance_s)
     throw InputError(where, field, fmt::format("{} s is at or beyond the table's last row ({} s); expected a start before it",
                                                shortest(T0), shortest(last)));
-  const CarriedAircraft c = carry_aircraft(s.motion_at_table_zero(), T0);
+  const AircraftMotion m0 = s.motion_at_table_zero();
+  if (const double pieces = carry_pieces(m0, T0); pieces > kMaxCarryPieces)
+    throw InputError(where, field, fmt::format("carrying the aircraft to {} s takes {:.3g} steps (10 ms each under hold; 1 ms or 1 mrad "
+                                               "of turn under linear); expected at most {:.0f} (an earlier start; README \"Limits\")",
+                                               shortest(T0), pieces, kMaxCarryPieces));
+  const CarriedAircraft c = carry_aircraft(m0, T0);
   if (c.ground_t_s)
     throw InputError(where, field, fmt::format("the aircraft reaches the ground (altitude 0) at table time {:.4g} s, before the "
                                                "start {} s; expected a start before it reaches the ground", *c.ground_t_s, shortest(T0)));

@@ -70,6 +70,10 @@ inline constexpr double kStartRowTolerance_s = 1e-9;
 /// under `linear` by classical Runge-Kutta with steps of at most 1 ms and 1 mrad, to about 1e-13
 /// relative. Stops where the altitude first reaches 0 (ground_t_s).
 [[nodiscard]] CarriedAircraft carry_aircraft(const AircraftMotion& m, double T0_s);
+/// How many pieces (closed forms or Runge-Kutta steps) carry_aircraft takes to T0: its work.
+[[nodiscard]] double carry_pieces(const AircraftMotion& m, double T0_s);
+/// At most this many (README "Limits"): about a second of carry.
+inline constexpr double kMaxCarryPieces = 10'000'000;
 
 /// The motion entered at T0 (0 < T0 < the last row's time): the carried state as the launch
 /// state (horizontal position re-zeroed) and the table read at T0 + T: its first row is the row
