@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "run_check.hpp"
 #include "tres/common/error.hpp"
 #include "tres/render/animation.hpp"
 
@@ -24,6 +25,7 @@ struct AnimateArgs {
   render::AnimationOptions options;
   bool no_frames = false;
   bool no_video = false;
+  bool accept_damaged = false;
 };
 
 void parse_size(const std::string& text, int& width, int& height) {
@@ -55,7 +57,10 @@ void add_animate_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--gif", args->options.write_gif, "Also write animation.gif (640 px wide, 20 fps)");
   cmd->add_option("--start", args->options.t_start_s, "First simulated instant, s")->capture_default_str();
   cmd->add_option("--end", args->options.t_end_s, "Last simulated instant, s (default: the run's end)");
+  cmd->add_flag("--accept-damaged", args->accept_damaged, kAcceptDamagedHelp);
   cmd->callback([args, &exit_code] {
+    // Checked before anything is drawn: a damaged directory is refused (exit 2) unless accepted.
+    for (const auto& w : check_run_for_use(args->run_dir, args->accept_damaged)) fmt::print(stderr, "warning: {}\n", w);
     render::AnimationOptions o = args->options;
     parse_size(args->size, o.width, o.height);
     o.write_frames = !args->no_frames;

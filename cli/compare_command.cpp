@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "run_check.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
 #include "tres/compare/compare.hpp"
@@ -22,7 +23,7 @@ struct CompareArgs {
   std::string base, next, out, limits, fingerprint_of;
   double threshold = 0.1;
   int ssim_window = 8;
-  bool perceptual = false, quiet = false;
+  bool perceptual = false, quiet = false, accept_damaged = false;
   std::vector<std::string> tolerances;
 };
 
@@ -53,6 +54,24 @@ void parse_tolerance(const std::string& text, compare::Tolerances& out) {
   out[name] = t;
 }
 
+/// Checks every run directory (a folder holding summary.json and history.csv) under `root`
+/// (itself included) before it is compared; warnings on stderr.
+void check_runs_under(const std::filesystem::path& root, bool accept_damaged) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto check = [&](const fs::path& dir) {
+    if (fs::exists(dir / "summary.json", ec) && fs::exists(dir / "history.csv", ec)) {
+      for (const auto& w : check_run_for_use(dir, accept_damaged)) fmt::print(stderr, "warning: {}\n", w);
+    }
+  };
+  if (!fs::is_directory(root, ec)) return;  // compare says what is wrong with it
+  check(root);
+  for (fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    if (it->is_directory(ec)) check(it->path());
+  }
+}
+
 }  // namespace
 
 void add_compare_command(CLI::App& app, int& exit_code) {
@@ -72,6 +91,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("-q,--quiet", args->quiet, "Print only the totals");
   cmd->add_option("--fingerprint-of", args->fingerprint_of,
                   "Print the golden-store key and stack fingerprint of this PNG and exit (for scripts)");
+  cmd->add_flag("--accept-damaged", args->accept_damaged,
+                "Compare run directories whose files do not match their summary.json anyway (a warning each)");
   cmd->callback([args, &exit_code] {
     if (!args->fingerprint_of.empty()) {
       const auto png = image::read_png(args->fingerprint_of);
@@ -85,6 +106,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
     }
     if (args->base.empty() || args->next.empty()) throw InputError("compare", "", "expected BASE and NEW folders");
     if (args->out.empty()) throw InputError("--out", "", "expected -o DIFF_DIR");
+    check_runs_under(args->base, args->accept_damaged);
+    check_runs_under(args->next, args->accept_damaged);
     compare::CompareOptions options;
     options.threshold = args->threshold;
     options.ssim_window = args->ssim_window;

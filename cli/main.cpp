@@ -1,5 +1,8 @@
 // tres: the tractor-rocket escape simulator's command line.
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <string>
 #include <exception>
 
 #include <fmt/core.h>
@@ -8,7 +11,19 @@
 #include "tres/common/error.hpp"
 #include "tres/common/version.hpp"
 
+namespace {
+/// Appends the exit codes to the footer of `app` and of every subcommand below it.
+void add_exit_code_footers(CLI::App& app) {
+  const std::string old = app.get_footer();
+  app.footer(old.empty() ? std::string(tres::kExitCodesFooter) : old + "\n" + tres::kExitCodesFooter);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) add_exit_code_footers(*sub);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) write() then fails with EFBIG, which names the file and
+  // exits 4, instead of the signal killing tres without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"tres: six-degree-of-freedom simulation of a tractor-rocket escape system,\n"
                "its judgement, and the report's figures.",
                "tres"};
@@ -24,6 +39,7 @@ int main(int argc, char** argv) {
   tres::cli::add_report_command(app, exit_code);
   tres::cli::add_compare_command(app, exit_code);
   tres::cli::add_sweep_commands(app, exit_code);
+  add_exit_code_footers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -32,6 +48,15 @@ int main(int argc, char** argv) {
   } catch (const tres::InputError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return tres::kExitBadInput;
+  } catch (const tres::EnvironmentError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return tres::kExitEnvironment;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Creating, renaming or removing a folder failed: the machine's reason, with the paths.
+    std::string paths = e.path1().string();
+    if (!e.path2().empty()) paths += " -> " + e.path2().string();
+    fmt::print(stderr, "{}: {}\n", paths, e.code().message());
+    return tres::kExitEnvironment;
   } catch (const tres::InternalError& e) {
     fmt::print(stderr, "internal error (a bug in tres, please report it): {}\n", e.what());
     return tres::kExitInternal;

@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "run_check.hpp"
 #include "tres/assets/model.hpp"
 #include "tres/common/error.hpp"
 #include "tres/image/image.hpp"
@@ -25,6 +26,7 @@ struct PlotArgs {
   double dpi = 200.0;
   int figure = 0;
   std::string window = "aircraft";
+  bool accept_damaged = false;
 };
 
 void check_output(const std::string& out) {
@@ -36,8 +38,19 @@ void check_output(const std::string& out) {
   }
 }
 
-void write_figure(const render::Figure& fig, const std::string& out, double dpi) {
+/// Reads a run directory once it has been checked; the check's warnings join the run's own.
+render::RunData read_checked_run(const std::string& dir, bool accept_damaged, std::vector<std::string>& stamped) {
+  const std::vector<std::string> warnings = check_run_for_use(dir, accept_damaged);
+  render::RunData run = render::read_run(dir);
+  run.warnings.insert(run.warnings.begin(), warnings.begin(), warnings.end());
+  stamped.insert(stamped.end(), warnings.begin(), warnings.end());
+  return run;
+}
+
+void write_figure(render::FigureMaker& maker, render::Figure fig, const std::vector<std::string>& stamped,
+                  const std::string& out, double dpi) {
   for (const auto& w : fig.warnings) fmt::print(stderr, "warning: {}\n", w);
+  maker.stamp_warning(fig, stamped);
   image::write_png(out, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = dpi});
   fmt::print("{}\n", out);
 }
@@ -67,16 +80,18 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   sheet->add_option("--window", args->window,
                     "Trajectory views: aircraft (its box + 10 ft, tracks clipped), auto (fit the tracks) "
                     "or LENGTH (the aircraft's box + LENGTH ft)");
+  sheet->add_flag("--accept-damaged", args->accept_damaged, kAcceptDamagedHelp);
   sheet->callback([args, &exit_code] {
     check_output(args->out);
     render::SheetOptions options;
     options.dpi = args->dpi;
     if (args->figure > 0) options.figure = args->figure;
     options.window = render::parse_window(args->window);
-    const render::RunData run = render::read_run(args->runs.at(0));
+    std::vector<std::string> stamped;
+    const render::RunData run = read_checked_run(args->runs.at(0), args->accept_damaged, stamped);
     const auto aircraft = try_load_aircraft();
     render::FigureMaker maker;
-    write_figure(maker.result_sheet(run, aircraft.get(), options), args->out, args->dpi);
+    write_figure(maker, maker.result_sheet(run, aircraft.get(), options), stamped, args->out, args->dpi);
     exit_code = kExitOk;
   });
 
@@ -85,15 +100,17 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   conditions->add_option("-o,--out", args->out, "Output PNG file")->required();
   conditions->add_option("--dpi", args->dpi, "Resolution; the page is 8.5 x 11 in");
   conditions->add_option("--figure", args->figure, "The report's figure number, for the caption");
+  conditions->add_flag("--accept-damaged", args->accept_damaged, kAcceptDamagedHelp);
   conditions->callback([args, &exit_code] {
     check_output(args->out);
     render::SheetOptions options;
     options.dpi = args->dpi;
     if (args->figure > 0) options.figure = args->figure;
+    std::vector<std::string> stamped;
     std::vector<render::RunData> runs;
-    for (const auto& dir : args->runs) runs.push_back(render::read_run(dir));
+    for (const auto& dir : args->runs) runs.push_back(read_checked_run(dir, args->accept_damaged, stamped));
     render::FigureMaker maker;
-    write_figure(maker.conditions_sheet(runs, options), args->out, args->dpi);
+    write_figure(maker, maker.conditions_sheet(runs, options), stamped, args->out, args->dpi);
     exit_code = kExitOk;
   });
 }

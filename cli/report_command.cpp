@@ -49,7 +49,9 @@ class LibrarySweep final : public report::AppendixSweep {
     sweep::RunOptions o;
     o.jobs = jobs;
     if (progress) o.progress = [&progress](const sweep::Progress& p) { progress(p.done, p.total); };
-    return sweep::run_sweep(sweep_, dir, judge, o).computed;
+    const sweep::RunReport rep = sweep::run_sweep(sweep_, dir, judge, o);
+    for (const auto& why : rep.redone) fmt::print(stderr, "note: {}/{}\n", dir.string(), why);  // what its resume redid
+    return rep.computed;
   }
 
  private:
@@ -78,10 +80,10 @@ void add_report_command(CLI::App& app, int& exit_code) {
       ->group("");  // for measurement (docs/performance.md); the output does not depend on it
   cmd->footer("Only what changed is redone (each run's resolved scenario and the tres version, each figure's runs\n"
               "and the stack fingerprint, each sweep's file, base scenario and tres version are hashed into\n"
-              "OUT/manifest.json). Every file is written atomically; an interrupted report (or sweep) is completed\n"
+              "OUT/manifest.json with each item's file hashes: a damaged or edited output is redone, saying why).\n"
+              "Every file is written atomically; an interrupted report (or sweep) is completed\n"
               "by the next one. Progress on a terminal; a summary line always.\n"
-              "The flight conditions are representative reconstructions, not the report's test data.\n"
-              "Exit codes: 0 success, 2 bad input, 3 internal error.");
+              "The flight conditions are representative reconstructions, not the report's test data.");
   cmd->callback([args, &exit_code] {
     report::ReportOptions options;
     options.out = args->out;

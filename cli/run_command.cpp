@@ -72,8 +72,7 @@ void add_run_commands(CLI::App& app, int& exit_code) {
   run_cmd->add_option("--set", args->sets, "Override a parameter or aircraft field: NAME=VALUE (repeatable), e.g. THARV=63deg");
   run_cmd->add_option("--rtol", args->rtol, "Integrator relative tolerance (default 1e-8: every event time within 1e-7 s, apogee the least accurate)");
   run_cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
-  run_cmd->footer("Writes DIR atomically: a temporary folder renamed into place when complete.\n"
-                  "Exit codes: 0 success, 2 bad input, 3 internal error.");
+  run_cmd->footer("Writes DIR atomically: a temporary folder renamed into place when complete.");
   run_cmd->callback([args, &exit_code] { run(*args); exit_code = kExitOk; });
 
   auto files = std::make_shared<std::vector<std::string>>();

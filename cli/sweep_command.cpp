@@ -85,6 +85,7 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
       };
     }
     const sweep::RunReport rep = sweep::run_sweep(sw, args->out, judge, o);
+    for (const auto& why : rep.redone) fmt::print(stderr, "note: {}/{}\n", args->out, why);
     if (tty) fmt::print(stderr, "\n");
     fmt::print("{}: {} runs ({} resumed, {} run now) in {:.1f} s\n",
                (std::filesystem::path(args->out) / "results.csv").string(), rep.runs, rep.resumed, rep.computed, rep.elapsed_s);

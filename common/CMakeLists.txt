@@ -1,6 +1,6 @@
 # tres::common: what every module shares and nothing physical: input errors with file and line,
 # bounded reading of input files and their UTF-8 check, atomic file writing, content hashing,
-# shortest round-trip number formatting, a sweep folder's results, the version.
+# self-checking run directories (XXH3-64, libxxhash-dev), shortest round-trip number formatting, a sweep folder's results, the version.
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(tres_common
   src/error.cpp
@@ -10,7 +10,13 @@ add_library(tres_common
   src/input_file.cpp
   src/numfmt.cpp
   src/sweep_results.cpp
+  src/verify.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 add_library(tres::common ALIAS tres_common)
 target_include_directories(tres_common PUBLIC include)
 target_link_libraries(tres_common PRIVATE tres_warnings nlohmann_json::nlohmann_json PUBLIC fmt::fmt)
+# XXH3-64 from the system's xxHash (Debian: libxxhash-dev, scripts/setup.sh).
+find_path(TRES_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
+find_library(TRES_XXHASH_LIBRARY xxhash REQUIRED)
+target_include_directories(tres_common PRIVATE ${TRES_XXHASH_INCLUDE_DIR})
+target_link_libraries(tres_common PRIVATE ${TRES_XXHASH_LIBRARY})

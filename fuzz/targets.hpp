@@ -12,7 +12,8 @@
 //             sweep::parse_sweep; on success results_header and sweep.json are made.
 //   history:  the bytes are a run directory: history.csv, then optionally summary.json,
 //             scenario.resolved.yaml and history.units.json, each part after a line
-//             "--8<--" (kSeparator); read with render::read_run.
+//             "--8<--" (kSeparator); checked with tres::check_run_directory (which must
+//             never throw: damage is a list of problems) and read with render::read_run.
 //
 // No input is skipped: a table_csv: or base: that is a device or a pipe (/dev/zero,
 // /dev/stdin) is refused as not a regular file, and YAML aliases are expanded within a budget
@@ -31,6 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tres/common/error.hpp"
+#include "tres/common/verify.hpp"
 #include "tres/render/run_data.hpp"
 #include "tres/sim/scenario.hpp"
 #include "tres/sweep/sweep.hpp"
@@ -115,6 +117,8 @@ inline void history(std::string_view data) {
   }
   std::error_code ec;
   for (; part < std::size(kParts); ++part) std::filesystem::remove(run / kParts[part], ec);
+  const RunCheck check = check_run_directory(run);
+  (void)check.text();
   try {
     const render::RunData r = render::read_run(run);
     (void)r.condition();

@@ -1,5 +1,7 @@
 #include "tres/common/error.hpp"
 
+#include <cstring>
+
 #include <fmt/format.h>
 
 namespace tres {
@@ -17,6 +19,12 @@ InputError::InputError(std::string where, std::string field, std::string message
       where_(std::move(where)), field_(std::move(field)), message_(std::move(message)) {}
 
 InputError::InputError(std::string message) : std::runtime_error(message), message_(std::move(message)) {}
+
+EnvironmentError::EnvironmentError(const std::string& path, const std::string& doing, int errno_value)
+    : EnvironmentError(path, doing, std::string(std::strerror(errno_value))) {}
+
+EnvironmentError::EnvironmentError(const std::string& path, const std::string& doing, const std::string& reason)
+    : std::runtime_error(fmt::format("{}: {}: {}", path, doing, reason)), path_(path), doing_(doing), reason_(reason) {}
 
 std::string location(const std::string& file, int line) {
   return line > 0 ? fmt::format("{}:{}", file, line) : file;

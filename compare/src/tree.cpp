@@ -455,11 +455,19 @@ CompareResult compare_to_directory(const fs::path& base, const fs::path& next, c
   options.exclude_dir = diff_dir;  // a previous DIFF_DIR inside a tree is not part of it
   options.assets_dir = staged.path() / "figures";
   fs::create_directories(options.assets_dir);
-  CompareResult result = compare_trees(base, next, options);
-  write_file_atomic(staged.path() / "report.json", report_json(result).dump(2) + "\n");
-  write_file_atomic(staged.path() / "index.html", report_html(result));
-  staged.commit();
-  return result;
+  try {
+    CompareResult result = compare_trees(base, next, options);
+    write_file_atomic(staged.path() / "report.json", report_json(result).dump(2) + "\n");
+    write_file_atomic(staged.path() / "index.html", report_html(result));
+    staged.commit();
+    return result;
+  } catch (const EnvironmentError& e) {
+    // A failed write is named by its final place in DIFF_DIR, not by the staging folder's.
+    const std::string staging = staged.path().string();
+    std::string path = e.path();
+    if (path.starts_with(staging)) path = diff_dir.string() + path.substr(staging.size());
+    throw e.renamed(path);
+  }
 }
 
 }  // namespace tres::compare

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -16,6 +18,28 @@ FigureMaker::FigureMaker(std::unique_ptr<Renderer> renderer, std::unique_ptr<Tex
     : renderer_(std::move(renderer)), text_(std::move(text)), fingerprint_(stack_fingerprint(*renderer_, *text_)) {}
 
 FigureMaker::~FigureMaker() = default;
+
+void FigureMaker::stamp_warning(Figure& fig, std::span<const std::string> lines) {
+  if (lines.empty() || fig.image.empty()) return;
+  const int size_px = std::max(12, fig.image.width / 70);
+  std::vector<std::string> wrapped;
+  for (const auto& l : lines) {
+    for (auto& w : wrap_text(*text_, l, size_px, 0.96 * fig.image.width, FontStyle::kBold)) wrapped.push_back(std::move(w));
+  }
+  const double line_px = 1.4 * size_px;
+  const int band = std::min(fig.image.height, static_cast<int>(std::ceil(line_px * (static_cast<double>(wrapped.size()) + 0.6))));
+  DrawList list;
+  list.fill_rect({0.0, 0.0, static_cast<double>(fig.image.width), static_cast<double>(band)}, rgb(0xB00000));
+  for (std::size_t i = 0; i < wrapped.size(); ++i) {
+    list.text(*text_, {0.02 * fig.image.width, line_px * (static_cast<double>(i) + 1.0)}, wrapped[i],
+              {.size_px = size_px, .color = rgb(0xFFFFFF), .font = FontStyle::kBold});
+  }
+  const image::Image strip = renderer_->render(list, text_->atlas(), {.width_px = fig.image.width, .height_px = band});
+  std::copy(strip.rgba.begin(), strip.rgba.end(), fig.image.rgba.begin());  // the top `band` rows
+  std::string all;
+  for (const auto& l : lines) all += (all.empty() ? "" : "\n") + l;
+  fig.metadata["warning"] = all;
+}
 
 ViewWindow parse_window(std::string_view text) {
   if (text == "aircraft") return {};

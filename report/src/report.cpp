@@ -15,6 +15,7 @@
 #include <exception>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -27,6 +28,7 @@
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
+#include "tres/common/verify.hpp"
 #include "tres/common/version.hpp"
 #include "tres/report/run_and_judge.hpp"
 #include "tres/sim/run_directory.hpp"
@@ -55,42 +57,109 @@ bool write_if_changed(const fs::path& p, const std::string& content) {
   return true;
 }
 
-/// The input hash of every finished item. An item is entered only after its files are under
-/// their final names; the file is rewritten atomically after each entry, so a killed report
-/// loses at most the items in flight.
+/// The input hash and the file hashes (XXH3-64, tres/common/verify.hpp) of every finished item.
+/// An item is entered only after its files are under their final names; the file is rewritten
+/// atomically after each entry, so a killed report loses at most the items in flight. A rerun
+/// trusts an item only when its inputs match and its files still have the recorded hashes; a
+/// manifest that cannot be read is rebuilt from the run directories that verify (their
+/// summary.json says which inputs made them), and the rest is redone.
 class Manifest {
  public:
-  explicit Manifest(fs::path file) : file_(std::move(file)) {
+  struct Entry {
+    std::string input;
+    std::map<std::string, std::string> files;  ///< path (relative to the report folder) -> hash
+  };
+
+  Manifest(fs::path file, std::vector<std::string>& notes) : file_(std::move(file)) {
+    std::string damage;
     if (const auto text = read_text(file_)) {
       try {
         j_ = nlohmann::json::parse(*text);
+        if (!j_.is_object()) damage = "not a JSON object";
+        else if (j_.value("format", 0) == 1) j_ = nlohmann::json::object();  // an older tres: rebuilt quietly
+        else if (j_.value("format", 0) != kFormat) damage = "no \"format\": 2";
       } catch (const nlohmann::json::exception&) {
-        j_ = nlohmann::json::object();  // unreadable: everything is redone
+        damage = fmt::format("not valid JSON ({} bytes)", text->size());
       }
+    } else if (fs::exists(file_)) {
+      damage = "cannot be read";
     }
-    if (!j_.is_object() || j_.value("format", 0) != kFormat) j_ = nlohmann::json::object();
+    if (!damage.empty()) {
+      notes.push_back(fmt::format("{}: damaged ({}): rebuilt from the run directories that verify; the rest is redone",
+                                  file_.string(), damage));
+      j_ = nlohmann::json::object();
+    }
+    if (!j_.is_object()) j_ = nlohmann::json::object();
     j_["format"] = kFormat;
     for (const char* k : {"runs", "figures", "animations", "sweeps", "sweep_figures"}) {
       if (!j_.contains(k) || !j_[k].is_object()) j_[k] = nlohmann::json::object();
     }
   }
-  [[nodiscard]] bool matches(const char* kind, const std::string& key, const std::string& hash) const {
+  /// The entry of `key`, if it is well formed.
+  [[nodiscard]] std::optional<Entry> entry(const char* kind, const std::string& key) const {
     const std::lock_guard lock(mutex_);
     const auto& m = j_.at(kind);
-    return m.contains(key) && m[key].is_string() && m[key].get<std::string>() == hash;
+    if (!m.contains(key) || !m[key].is_object()) return std::nullopt;
+    const auto& e = m[key];
+    if (!e.contains("input") || !e["input"].is_string() || !e.contains("files") || !e["files"].is_object()) return std::nullopt;
+    Entry out{e["input"].get<std::string>(), {}};
+    for (const auto& [name, h] : e["files"].items()) {
+      if (!h.is_string()) return std::nullopt;
+      out.files[name] = h.get<std::string>();
+    }
+    return out;
   }
-  void set(const char* kind, const std::string& key, const std::string& hash) {
+  void set(const char* kind, const std::string& key, const std::string& input, const std::map<std::string, std::string>& files) {
     const std::lock_guard lock(mutex_);
-    j_[kind][key] = hash;
+    j_[kind][key] = {{"input", input}, {"files", files}};
     write_file_atomic(file_, j_.dump(2) + "\n");  // sorted keys: the bytes do not depend on the order of completion
   }
 
  private:
-  static constexpr int kFormat = 1;
+  static constexpr int kFormat = 2;
   fs::path file_;
   nlohmann::json j_;
   mutable std::mutex mutex_;
 };
+
+/// The hashes of `files` (relative to `root`); a file that cannot be read is left out.
+std::map<std::string, std::string> hash_files(const fs::path& root, const std::vector<std::string>& files) {
+  std::map<std::string, std::string> out;
+  for (const auto& f : files) {
+    if (const auto bytes = read_bytes_if_any(root / f)) out[f] = xxh3_hex(*bytes);
+  }
+  return out;
+}
+
+/// Why the files recorded in `e` are not to be trusted ("thumbs/fig-10.png: missing"), or "".
+std::string files_problem(const fs::path& root, const Manifest::Entry& e) {
+  for (const auto& [f, h] : e.files) {
+    const auto bytes = read_bytes_if_any(root / f);
+    if (!bytes) return fmt::format("{}: missing", f);
+    if (const std::string found = xxh3_hex(*bytes); found != h) {
+      return fmt::format("{}: does not match its hash in manifest.json ({} vs {}, {} bytes): damaged or edited", f, found, h,
+                         bytes->size());
+    }
+  }
+  return "";
+}
+
+/// The hashes a run directory's entry records: each file's as found by its check.
+std::map<std::string, std::string> run_files(const RunCheck& c) { return c.hashes; }
+
+/// The input hash of the run that wrote `dir`, from its summary.json (scenario_hash,
+/// tres_version, format_version): how a lost manifest is rebuilt. "" when it cannot be told.
+std::string input_hash_of_run(const fs::path& dir) {
+  const auto text = read_text(dir / "summary.json");
+  if (!text) return "";
+  try {
+    const auto j = nlohmann::json::parse(*text);
+    return hash_hex(fmt::format("run\n{}\n{}\n{}\n", j.at("scenario_hash").get<std::string>(),
+                                j.at("tres_version").get<std::string>(), j.at("format_version").get<int>()));
+  } catch (const nlohmann::json::exception&) {
+    return "";
+  }
+}
 
 /// Live progress on stderr (only when enabled): items done per stage and the time left.
 class Progress {
@@ -299,7 +368,32 @@ ReportSummary make_report(const ReportOptions& options) {
     remove_dead_temporaries(out / "sweeps" / s.name);
     remove_dead_temporaries(out / "sweeps" / s.name / "parts");
   }
-  Manifest manifest(out / "manifest.json");
+  Manifest manifest(out / "manifest.json", summary.notes);
+  // A run is fresh when its inputs match the manifest's and its directory verifies with the
+  // files the manifest recorded; without an entry (a lost manifest), when its directory
+  // verifies and its summary.json names the same inputs. Anything else is redone, saying why.
+  auto run_is_fresh = [&](const std::string& label, const std::string& input) {
+    const fs::path dir = out / "runs" / label;
+    const auto e = manifest.entry("runs", label);
+    std::error_code ec;
+    if (!fs::exists(dir, ec)) {
+      if (e) summary.notes.push_back(fmt::format("run {}: redone: {} is missing", label, dir.string()));
+      return false;
+    }
+    if (e && e->input != input) return false;  // its scenario or tres changed: an ordinary redo
+    const RunCheck c = check_run_directory(dir);
+    std::string why;
+    if (!c.ok()) why = c.text();
+    else if (c.status == RunCheck::Status::kUnverified) why = c.text() + ": not written by this tres";
+    else if (e && run_files(c) != e->files) why = "its files are not those manifest.json recorded: replaced or edited";
+    else if (!e && input_hash_of_run(dir) != input) return false;  // another scenario's run
+    if (!why.empty()) {
+      summary.notes.push_back(fmt::format("run {}: redone: {}", label, why));
+      return false;
+    }
+    if (!e) manifest.set("runs", label, input, run_files(c));  // rebuilt from what verifies
+    return true;
+  };
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   Progress progress(options.progress.value_or(tty), jobs);
 
@@ -315,8 +409,7 @@ ReportSummary make_report(const ReportOptions& options) {
     const PlannedRun* p = plan.find(label);
     RunItem item{p, sim::load_scenario(plan.conditions_dir / p->file), "", false};
     item.hash = hash_hex(fmt::format("run\n{}\n{}\n{}\n", sim::scenario_hash(item.scenario), version(), format_version()));
-    item.stale = options.force || !manifest.matches("runs", label, item.hash) ||
-                 !fs::exists(out / "runs" / label / "summary.json") || !fs::exists(out / "runs" / label / "history.csv");
+    item.stale = options.force || !run_is_fresh(label, item.hash);
     runs.push_back(std::move(item));
   }
   std::map<std::string, std::string> run_hash;
@@ -351,7 +444,7 @@ ReportSummary make_report(const ReportOptions& options) {
       const RunItem& r = *todo[static_cast<std::size_t>(i)];
       const JudgedRun jr = run_and_judge(judge, r.scenario, sim::RunOptions{});
       sim::write_run_directory(out / "runs" / r.plan->run, r.scenario, jr.result, jr.outcome.json);
-      manifest.set("runs", r.plan->run, r.hash);
+      manifest.set("runs", r.plan->run, r.hash, run_files(check_run_directory(out / "runs" / r.plan->run)));
       progress.run_done(seconds_since(t0));
     });
   }
@@ -366,14 +459,27 @@ ReportSummary make_report(const ReportOptions& options) {
     std::string hash;
   };
   std::vector<FigureItem> figure_todo;
+  // An item other than a run is fresh when its inputs match and its files have the hashes the
+  // manifest recorded (`files`: what it must have; a missing entry is redone quietly).
+  auto item_is_fresh = [&](const char* kind, const std::string& key, const std::string& input,
+                           const std::vector<std::string>& files) {
+    const auto e = manifest.entry(kind, key);
+    if (!e || e->input != input) return false;
+    std::string why = files_problem(out, *e);
+    for (const auto& f : files) {
+      if (why.empty() && !e->files.contains(f)) why = fmt::format("{}: not in manifest.json", f);
+    }
+    if (!why.empty()) summary.notes.push_back(fmt::format("{} {}: redone: {}", kind, key, why));
+    return why.empty();
+  };
   if (drawer) {
     for (const auto& f : figures) {
       std::string inputs = fmt::format("figure\n{}\n{}\n{}\n{}\n{}\n", f.figure, f.conditions_sheet, fingerprint, kCaptionNote, version());
       for (const auto& r : f.runs) inputs += r + "=" + run_hash.at(r) + "\n";
       const std::string h = hash_hex(inputs);
-      const bool stale = options.force || !manifest.matches("figures", f.file_name(), h) || !fs::exists(out / f.file_name()) ||
-                         !fs::exists(out / "thumbs" / f.file_name());
-      if (stale) figure_todo.push_back({&f, h});
+      if (options.force || !item_is_fresh("figures", f.file_name(), h, {f.file_name(), "thumbs/" + f.file_name()})) {
+        figure_todo.push_back({&f, h});
+      }
     }
     fs::create_directories(out / "thumbs");
   }
@@ -384,7 +490,8 @@ ReportSummary make_report(const ReportOptions& options) {
     std::vector<fs::path> dirs;
     for (const auto& r : item.figure->runs) dirs.push_back(out / "runs" / r);
     d.draw(*item.figure, dirs, out, note);
-    manifest.set("figures", item.figure->file_name(), item.hash);
+    manifest.set("figures", item.figure->file_name(), item.hash,
+                 hash_files(out, {item.figure->file_name(), "thumbs/" + item.figure->file_name()}));
     progress.figure_done(seconds_since(t0));
   };
   const int figure_threads = std::max(1, options.figure_threads);
@@ -427,16 +534,21 @@ ReportSummary make_report(const ReportOptions& options) {
   std::int64_t sweep_todo_runs = 0;
   for (auto& s : sweeps) {
     const fs::path dir = out / "sweeps" / s.name;
-    if (options.force || !manifest.matches("sweeps", s.name, s.hash) || !fs::exists(dir / "results.csv") ||
-        !fs::exists(dir / "sweep.json")) {
+    const std::string rel = "sweeps/" + s.name + "/";
+    if (options.force || !item_is_fresh("sweeps", s.name, s.hash, {rel + "results.csv", rel + "sweep.json"})) {
+      // A damaged results.csv is not resumed from: the sweep (tres sweep) redoes it.
+      if (const auto e = manifest.entry("sweeps", s.name); e && e->files.contains(rel + "results.csv") &&
+                                                            !files_problem(out, {e->input, {{rel + "results.csv", e->files.at(rel + "results.csv")}}}).empty()) {
+        std::error_code ec;
+        fs::remove(dir / "results.csv", ec);
+      }
       sweep_todo.push_back(&s);
       sweep_todo_runs += s.sweep->info().runs;
     }
     if (!drawer) continue;
     const std::string file = detail::sweep_figure_file(s.name);
     s.figure_hash = hash_hex(fmt::format("sweep figure\n{}\n{}\n{}\n{}\n", s.hash, fingerprint, kSweepNote, version()));
-    if (options.force || !manifest.matches("sweep_figures", file, s.figure_hash) || !fs::exists(out / file) ||
-        !fs::exists(out / "thumbs" / file)) {
+    if (options.force || !item_is_fresh("sweep_figures", file, s.figure_hash, {file, "thumbs/" + file})) {
       sweep_figure_todo.push_back(&s);
     }
   }
@@ -451,7 +563,8 @@ ReportSummary make_report(const ReportOptions& options) {
     });
     sweep_runs_before += s->sweep->info().runs;
     if (!fs::exists(dir / "results.csv")) throw std::runtime_error(fmt::format("{}: no results.csv after its sweep", dir.string()));
-    manifest.set("sweeps", s->name, s->hash);
+    const std::string rel = "sweeps/" + s->name + "/";
+    manifest.set("sweeps", s->name, s->hash, hash_files(out, {rel + "results.csv", rel + "sweep.json"}));
   }
   summary.sweeps_done = static_cast<int>(sweep_todo.size());
   if (!sweep_figure_todo.empty()) fs::create_directories(out / "thumbs");
@@ -459,7 +572,7 @@ ReportSummary make_report(const ReportOptions& options) {
     const auto t0 = Clock::now();
     const std::string file = detail::sweep_figure_file(s->name);
     drawer->draw_sweep(out / "sweeps" / s->name, out, file, std::string(kSweepNote));
-    manifest.set("sweep_figures", file, s->figure_hash);
+    manifest.set("sweep_figures", file, s->figure_hash, hash_files(out, {file, "thumbs/" + file}));
     progress.sweep_figure_done(seconds_since(t0));
   }
   summary.sweep_figures_drawn = static_cast<int>(sweep_figure_todo.size());
@@ -472,8 +585,7 @@ ReportSummary make_report(const ReportOptions& options) {
     std::vector<std::string> anim_hash;
     for (const auto& r : runs) {
       const std::string h = hash_hex(fmt::format("animation\n{}\n{}\n{}\n", r.hash, fingerprint, version()));
-      const bool stale = options.force || !manifest.matches("animations", r.plan->run, h) ||
-                         !fs::exists(out / "animations" / r.plan->run / "poster.png");
+      const bool stale = options.force || !item_is_fresh("animations", r.plan->run, h, {"animations/" + r.plan->run + "/poster.png"});
       if (stale) {
         anim_todo.push_back(&r);
         anim_hash.push_back(h);
@@ -486,7 +598,8 @@ ReportSummary make_report(const ReportOptions& options) {
       const auto& r = *anim_todo[i];
       const AnimationOutcome a = write_animation(out / "runs" / r.plan->run, out / "animations" / r.plan->run);
       if (!a.note.empty()) summary.notes.push_back(fmt::format("run {}: {}", r.plan->run, a.note));
-      manifest.set("animations", r.plan->run, anim_hash[i]);
+      const std::string rel = "animations/" + r.plan->run + "/";
+      manifest.set("animations", r.plan->run, anim_hash[i], hash_files(out, {rel + "poster.png", rel + "animation.mp4", rel + "animation.gif"}));
       progress.animation_done(seconds_since(t0));
     }
     summary.animations_done = static_cast<int>(anim_todo.size());

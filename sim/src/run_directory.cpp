@@ -1,9 +1,13 @@
 #include "tres/sim/run_directory.hpp"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "tres/common/atomic_file.hpp"
+#include "tres/common/error.hpp"
 #include "tres/common/numfmt.hpp"
+#include "tres/common/verify.hpp"
 #include "tres/common/version.hpp"
 
 namespace tres::sim {
@@ -83,21 +87,44 @@ nlohmann::ordered_json summary_ordered(const Scenario& s, const RunResult& r) {
 nlohmann::json summary_json(const Scenario& s, const RunResult& r) { return nlohmann::json::parse(summary_ordered(s, r).dump()); }
 
 void write_run_directory(const std::filesystem::path& dir, const Scenario& s, const RunResult& r, const nlohmann::json& outcome) {
-  StagedDirectory staged(dir);
-  const auto& p = staged.path();
-  write_file_atomic(p / "history.csv", history_csv(r.history));
-  {
-    nlohmann::ordered_json u;
-    u["format_version"] = format_version();
-    nlohmann::ordered_json cols = nlohmann::ordered_json::object();
-    for (std::size_t c = 0; c < kColumnCount; ++c) cols[std::string(kHistoryColumns[c])] = std::string(kHistoryUnits[c]);
-    u["units"] = cols;
-    write_file_atomic(p / "history.units.json", u.dump(2) + "\n");
-  }
+  // Every file's text first: summary.json lists the others' sizes, rows and hashes, then its own
+  // hash over its bytes with that hash zeroed (docs/file-format.md, "files" and "self_hash").
+  nlohmann::ordered_json u;
+  u["format_version"] = format_version();
+  nlohmann::ordered_json cols = nlohmann::ordered_json::object();
+  for (std::size_t c = 0; c < kColumnCount; ++c) cols[std::string(kHistoryColumns[c])] = std::string(kHistoryUnits[c]);
+  u["units"] = cols;
+  const std::vector<std::pair<std::string, std::string>> others = {
+      {"history.csv", history_csv(r.history)},
+      {"history.units.json", u.dump(2) + "\n"},
+      {"scenario.resolved.yaml", resolved_yaml(s)},
+  };
   nlohmann::ordered_json summary = summary_ordered(s, r);
   if (!outcome.is_null()) summary["outcome"] = nlohmann::ordered_json::parse(outcome.dump());
-  write_file_atomic(p / "summary.json", summary.dump(2) + "\n");
-  write_file_atomic(p / "scenario.resolved.yaml", resolved_yaml(s));
+  nlohmann::ordered_json files = nlohmann::ordered_json::object();
+  for (const auto& [name, text] : others) {
+    const FileRecord rec = file_record(name, text);
+    nlohmann::ordered_json f;
+    f["bytes"] = rec.bytes;
+    if (rec.rows) f["rows"] = *rec.rows;
+    f["hash"] = rec.hash;
+    files[name] = f;
+  }
+  summary["files"] = files;
+  summary["self_hash"] = std::string(kZeroHash);
+  const std::string summary_text = seal_self_hash(summary.dump(2) + "\n");
+
+  StagedDirectory staged(dir);
+  const auto& p = staged.path();
+  const auto write = [&](const std::string& name, const std::string& text) {
+    try {
+      write_file_atomic(p / name, text);
+    } catch (const EnvironmentError& e) {
+      throw e.renamed((dir / name).string());  // the name the user knows, not the staging folder's
+    }
+  };
+  for (const auto& [name, text] : others) write(name, text);
+  write("summary.json", summary_text);
   staged.commit();
 }
 

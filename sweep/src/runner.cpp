@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -16,6 +17,7 @@
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/numfmt.hpp"
+#include "tres/common/verify.hpp"
 #include "tres/sim/run_directory.hpp"
 
 namespace fs = std::filesystem;
@@ -51,19 +53,80 @@ std::vector<Chunk> chunks_of(std::int64_t first, std::int64_t last) {
   return out;
 }
 
-/// A record is complete when it holds one row per run, in order (it was written atomically,
-/// so anything else is someone else's file).
-bool record_complete(const fs::path& p, const Chunk& c) {
+// A part (parts/FIRST-END.csv) is its rows followed by one line "#xxh3 HASH", the XXH3-64 of
+// the sweep's fingerprint, a newline and the rows: a part cut short, edited or left by another
+// sweep does not verify and is run again. results.csv is checked against results.check.json
+// ({"results.csv": {"bytes", "rows", "hash"}}, as summary.json's `files`), written after it.
+constexpr std::string_view kPartTrailer = "#xxh3 ";
+
+std::string sealed_part(const std::string& fingerprint, const std::string& rows) {
+  return rows + std::string(kPartTrailer) + xxh3_hex(fingerprint + "\n" + rows) + "\n";
+}
+
+/// The rows of the part at `p` when it verifies (one row per run of `c`, in order, and its
+/// hash); otherwise nullopt and, for a part that exists, why in `why`.
+std::optional<std::string> verified_part(const fs::path& p, const Chunk& c, const std::string& fingerprint, std::string& why) {
   std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) return false;
-  std::ifstream in(p, std::ios::binary);
-  std::string line;
-  std::int64_t expect = c.first;
-  while (std::getline(in, line)) {
-    if (!line.starts_with(std::to_string(expect) + ",")) return false;
-    ++expect;
+  if (!fs::exists(p, ec)) return std::nullopt;
+  const auto text = read_bytes_if_any(p);
+  const std::string name = "parts/" + p.filename().string();
+  if (!text) {
+    why = name + ": cannot be read";
+    return std::nullopt;
   }
-  return expect == c.end;
+  const std::size_t at = text->rfind(kPartTrailer);
+  if (at == std::string::npos || (at > 0 && (*text)[at - 1] != '\n')) {
+    why = fmt::format("{}: no hash line ({} bytes): truncated or damaged", name, text->size());
+    return std::nullopt;
+  }
+  std::string rows = text->substr(0, at);
+  if (*text != sealed_part(fingerprint, rows)) {
+    why = name + ": does not match its hash: damaged, edited or another sweep's";
+    return std::nullopt;
+  }
+  std::int64_t expect = c.first;
+  for (std::size_t start = 0; start < rows.size();) {
+    const std::size_t end = rows.find('\n', start);
+    if (rows.compare(start, std::to_string(expect).size() + 1, std::to_string(expect) + ",") != 0) break;
+    ++expect;
+    start = end == std::string::npos ? rows.size() : end + 1;
+  }
+  if (expect != c.end) {
+    why = fmt::format("{}: {} rows, expected {}", name, expect - c.first, c.end - c.first);
+    return std::nullopt;
+  }
+  return rows;
+}
+
+/// What is wrong with DIR/results.csv against DIR/results.check.json, or "".
+std::string results_problem(const fs::path& dir) {
+  const auto csv = read_bytes_if_any(dir / "results.csv");
+  if (!csv) return "results.csv: cannot be read";
+  const auto check = read_bytes_if_any(dir / "results.check.json");
+  if (!check) return "results.check.json: missing: results.csv cannot be checked";
+  try {
+    const auto j = nlohmann::json::parse(*check).at("results.csv");
+    const FileRecord found = file_record("results.csv", *csv);
+    const auto rows = j.at("rows").get<std::uint64_t>(), bytes = j.at("bytes").get<std::uint64_t>();
+    if (found.rows != rows) return fmt::format("results.csv: {} rows, results.check.json says {}: truncated or edited", *found.rows, rows);
+    if (found.bytes != bytes) return fmt::format("results.csv: {} bytes, results.check.json says {}: truncated or edited", found.bytes, bytes);
+    if (found.hash != j.at("hash").get<std::string>()) {
+      return fmt::format("results.csv: content does not match its hash in results.check.json ({} vs {}): damaged or edited", found.hash,
+                         j.at("hash").get<std::string>());
+    }
+  } catch (const nlohmann::json::exception&) {
+    return "results.check.json: damaged (not the JSON tres writes)";
+  }
+  return "";
+}
+
+/// Writes results.csv and then its check file.
+void write_results(const fs::path& dir, const std::string& csv) {
+  write_file_atomic(dir / "results.csv", csv);
+  const FileRecord r = file_record("results.csv", csv);
+  nlohmann::ordered_json j;
+  j["results.csv"] = {{"bytes", r.bytes}, {"rows", *r.rows}, {"hash", r.hash}};
+  write_file_atomic(dir / "results.check.json", j.dump(2) + "\n");
 }
 
 using Json = nlohmann::ordered_json;
@@ -134,6 +197,8 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const report::Judge& j
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   fs::create_directories(dir / "parts");
+  std::vector<std::string> redone_early;
+  const std::string fingerprint = sweep_fingerprint(sw);
 
   // sweep.json: the record of what this folder holds. A rerun must be the same sweep and shard.
   const std::string meta = json_text(sweep_json(sw, options.shard));
@@ -141,13 +206,26 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const report::Judge& j
   if (fs::exists(meta_file)) {
     const std::string old = read_text(meta_file);
     if (old != meta) {
+      // Damage (unreadable, or this very sweep and shard with other bytes) is rewritten: the
+      // parts carry the sweep's fingerprint in their hashes and results.csv its check file.
       std::string why = "holds a different sweep";
+      bool damaged = true;
       try {
         const auto j = nlohmann::ordered_json::parse(old);
-        if (j.value("fingerprint", "") == sweep_fingerprint(sw)) why = "holds another shard of this sweep";
+        const auto mine = nlohmann::ordered_json::parse(meta);
+        if (j.is_object() && j.value("fingerprint", "") == sweep_fingerprint(sw)) {
+          damaged = j.value("shard", nlohmann::ordered_json()) == mine.value("shard", nlohmann::ordered_json());
+          why = "holds another shard of this sweep";
+        } else {
+          damaged = !j.is_object() || !j.contains("fingerprint");
+        }
       } catch (const nlohmann::json::exception&) {
       }
-      throw InputError(dir.string(), "--out", why + "; give another --out or remove the folder");
+      if (!damaged) throw InputError(dir.string(), "--out", why + "; give another --out or remove the folder");
+      redone_early.push_back("sweep.json: damaged or edited: rewritten");
+      std::error_code ec;
+      fs::remove(dir / "results.csv", ec);  // not to be trusted beside a damaged record
+      write_file_atomic(meta_file, meta);
     }
   } else {
     write_file_atomic(meta_file, meta);
@@ -156,19 +234,31 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const report::Judge& j
   const auto [first, last] = shard_range(sw.runs, options.shard);
   RunReport rep;
   rep.runs = last - first;
+  rep.redone = std::move(redone_early);
   const fs::path results = dir / "results.csv";
-  if (fs::exists(results)) {
-    rep.resumed = rep.runs;
-    rep.complete = true;
-    if (options.progress) options.progress({rep.runs, rep.runs, rep.runs, seconds()});
-    return rep;
+  std::error_code results_ec;
+  if (fs::exists(results, results_ec)) {
+    if (const std::string why = results_problem(dir); why.empty()) {
+      rep.resumed = rep.runs;
+      rep.complete = true;
+      if (options.progress) options.progress({rep.runs, rep.runs, rep.runs, seconds()});
+      return rep;
+    } else {
+      rep.redone.push_back(why + ": the sweep is run again");
+      fs::remove(results, results_ec);
+    }
   }
 
   std::vector<Chunk> pending;
   const std::vector<Chunk> all = chunks_of(first, last);
   for (const auto& c : all) {
-    if (record_complete(c.record(dir), c)) rep.resumed += c.end - c.first;
-    else pending.push_back(c);
+    std::string why;
+    if (verified_part(c.record(dir), c, fingerprint, why)) {
+      rep.resumed += c.end - c.first;
+    } else {
+      if (!why.empty()) rep.redone.push_back(why + ": run again");
+      pending.push_back(c);
+    }
   }
   if (options.histories) fs::create_directories(dir / "runs");
 
@@ -200,7 +290,7 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const report::Judge& j
           done.fetch_add(1);
         }
         if (stop.load()) break;
-        write_file_atomic(c.record(dir), rows);
+        write_file_atomic(c.record(dir), sealed_part(fingerprint, rows));
         finished_chunks.fetch_add(1);
       }
     } catch (...) {
@@ -236,11 +326,13 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const report::Judge& j
   // Every chunk is recorded: join them in run order into results.csv, atomically.
   std::string csv = results_header(sw) + "\n";
   for (const auto& c : all) {
-    const std::string part = read_text(c.record(dir));
-    if (!record_complete(c.record(dir), c)) throw InternalError(fmt::format("{}: incomplete record", c.record(dir).string()));
-    csv += part;
+    std::string why;
+    const auto part = verified_part(c.record(dir), c, fingerprint, why);
+    // Damaged between its writing and now (someone else's hand): say so; a rerun redoes it.
+    if (!part) throw InputError(c.record(dir).string(), "", (why.empty() ? "missing" : why) + " after its run; run the sweep again");
+    csv += *part;
   }
-  write_file_atomic(results, csv);
+  write_results(dir, csv);
   std::error_code ec;
   fs::remove_all(dir / "parts", ec);  // redundant once results.csv exists
   rep.complete = true;
@@ -276,6 +368,8 @@ void merge_shards(const std::vector<fs::path>& dirs, const fs::path& out) {
     if (j.value("format", "") != "tres-sweep") throw InputError(mf.string(), "format", "not a tres sweep");
     if (!fs::exists(d / "results.csv"))
       throw InputError(d.string(), "results.csv", "not found: the shard is not finished (rerun it to resume)");
+    if (const std::string why = results_problem(d); !why.empty())
+      throw InputError(fmt::format("{}/{} (rerun the shard: tres sweep redoes it)", d.string(), why));
     j.erase("shard");
     if (!whole) {
       whole = j;
@@ -317,7 +411,7 @@ void merge_shards(const std::vector<fs::path>& dirs, const fs::path& out) {
   for (const auto& [i, line] : rows) csv += line + "\n";
   fs::create_directories(out);
   write_file_atomic(out / "sweep.json", json_text(*whole));
-  write_file_atomic(out / "results.csv", csv);
+  write_results(out, csv);
 }
 
 }  // namespace tres::sweep

@@ -26,7 +26,7 @@ struct JsonDiffOptions {
   Tolerance default_tolerance{1e-9, 1e-9};
   Tolerances overrides;
   /// Keys whose values are not compared anywhere in the document (e.g. tres_version).
-  std::vector<std::string> ignored_keys{"tres_version", "scenario_file"};
+  std::vector<std::string> ignored_keys{"tres_version", "scenario_file", "files", "self_hash"};  // files, self_hash: the run directory's own check, not its content
 };
 
 struct JsonDiff {

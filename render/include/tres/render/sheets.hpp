@@ -54,6 +54,10 @@ class FigureMaker {
   [[nodiscard]] Figure result_sheet(const RunData& run, const assets::Model* aircraft, const SheetOptions& options);
   [[nodiscard]] Figure conditions_sheet(std::span<const RunData> runs, const SheetOptions& options);
 
+  /// Draws `lines` in a red band across the top of `fig` (a damaged or unverified run directory,
+  /// docs/reliability.md) and records them in its metadata ("warning").
+  void stamp_warning(Figure& fig, std::span<const std::string> lines);
+
   [[nodiscard]] const std::string& fingerprint() const noexcept { return fingerprint_; }
   [[nodiscard]] Renderer& renderer() noexcept { return *renderer_; }
   [[nodiscard]] TextEngine& text() noexcept { return *text_; }

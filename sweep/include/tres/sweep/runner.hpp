@@ -42,6 +42,7 @@ struct RunReport {
   std::int64_t runs = 0, resumed = 0, computed = 0;
   bool complete = false;              ///< results.csv written
   double elapsed_s = 0.0;
+  std::vector<std::string> redone;    ///< what a resume found damaged and redid, and why
 };
 
 /// One results.csv row (no newline) of run `index`.

@@ -1,0 +1,24 @@
+#include "run_check.hpp"
+
+#include <fmt/format.h>
+
+#include "tres/common/error.hpp"
+#include "tres/common/verify.hpp"
+
+namespace tres::cli {
+
+std::vector<std::string> check_run_for_use(const std::filesystem::path& dir, bool accept_damaged) {
+  const RunCheck c = check_run_directory(dir);
+  if (c.status == RunCheck::Status::kVerified) return {};
+  if (c.status == RunCheck::Status::kUnverified) return {fmt::format("{}: {}", dir.string(), c.text())};
+  if (!accept_damaged) {
+    std::string text;
+    for (const auto& p : c.problems) text += fmt::format("{}{}/{}", text.empty() ? "" : "\n", dir.string(), p);
+    throw InputError(text + "\n(the run directory is damaged: run it again, or give --accept-damaged to draw it anyway)");
+  }
+  std::vector<std::string> out;
+  for (const auto& p : c.problems) out.push_back(fmt::format("DAMAGED, drawn anyway: {}/{}", dir.string(), p));
+  return out;
+}
+
+}  // namespace tres::cli
