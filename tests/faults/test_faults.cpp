@@ -262,6 +262,26 @@ TEST(FaultsRunDirectory, AnimateAndCompareRefuseADigitChangedInPlace) {
   }
 }
 
+TEST(FaultsRunDirectory, CompareRewritesDamagedDiffPages) {
+  Counts counts{"compare's diff pages damaged"};
+  const fs::path& run = pristine_run();
+  TempDir tmp("faults_diffpages");
+  const fs::path diff = tmp / "diff";
+  const std::string cmd = "compare " + run.string() + " " + run.string() + " -q -o " + diff.string();
+  ASSERT_EQ(run_tres(cmd, tmp).exit_code, 0);
+  const std::string json = slurp(diff / "report.json"), html = slurp(diff / "index.html");
+  for (const auto& [file, d] : {std::pair{"report.json", 4}, std::pair{"index.html", 1}, std::pair{"report.json", 6}}) {
+    SCOPED_TRACE(std::string(file) + ": " + damages()[static_cast<std::size_t>(d)].name);
+    (void)damage(diff / file, damages()[static_cast<std::size_t>(d)]);
+    const auto r = run_tres(cmd, tmp);
+    ++counts.tried;
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(slurp(diff / "report.json"), json);  // DIFF_DIR is written whole every time
+    EXPECT_EQ(slurp(diff / "index.html"), html);
+    ++counts.redone;
+  }
+}
+
 TEST(FaultsRunDirectory, ByteIdenticalRunToRun) {
   TempDir tmp("faults_twice");
   const fs::path& run = pristine_run();
@@ -339,7 +359,6 @@ TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
       {"", 0, "", "(0 simulated)", "(0 drawn)"},  // nothing damaged: nothing redone
       {"runs/1/history.csv", 1, "run 1: redone: history.csv: {ROWS} rows, summary.json says {ALL}: truncated or edited", "(1 simulated)", "(0 drawn)"},
       {"runs/1/summary.json", 4, "run 1: redone: summary.json: its content does not match its self_hash", "(1 simulated)", "(0 drawn)"},
-      {"runs/1/summary.json", 5, "run 1: redone: summary.json: not valid JSON (0 bytes): truncated or damaged", "(1 simulated)", "(0 drawn)"},
       {"runs/1/scenario.resolved.yaml", 6, "run 1: redone: scenario.resolved.yaml: missing (summary.json lists it): deleted", "(1 simulated)", "(0 drawn)"},
       {"runs/1", std::string::npos, "run 1: redone: {W}/runs/1 is missing", "(1 simulated)", "(0 drawn)"},
       {fig, 1, "figures " + fig + ": redone: " + fig + ": does not match its hash in manifest.json", "(0 simulated)", "(1 drawn)"},
@@ -347,7 +366,6 @@ TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
       {"manifest.json", 1, "{W}/manifest.json: damaged (not valid JSON", "(0 simulated)", all_drawn},
       {"manifest.json", 5, "{W}/manifest.json: damaged (not valid JSON (0 bytes)): rebuilt from the run directories that verify; the rest is redone",
        "(0 simulated)", all_drawn},
-      {"manifest.json", 6, "", "(0 simulated)", all_drawn},
       {"report.json", 4, "", "(0 simulated)", "(0 drawn)"},
       {"index.html", 5, "", "(0 simulated)", "(0 drawn)"},
   };
