@@ -479,7 +479,7 @@ TEST(FaultsSweep, AResumeRedoesDamagedResultsAndParts) {
 // --- Failed writes: exit 4, the file and the reason, nothing under a final name, a rerun -----
 
 TEST(FaultsWrites, FileSizeLimitEndsWithExitFourAndARerunCompletes) {
-  set_environment();
+  set_environment();  // animate's GL shader cache
   Counts counts{"writes past a file-size limit (RLIMIT_FSIZE)"};
   TempDir tmp("faults_fsize");
   const std::string exe = TRES_EXE;
@@ -501,6 +501,10 @@ TEST(FaultsWrites, FileSizeLimitEndsWithExitFourAndARerunCompletes) {
       {"sweep", "sweep " + sweep_file.string() + " --out " + o.string() + " -j 1", o, 100, o.string() + "/sweep.json: cannot write: File too large\n",
        false},
       {"compare", "compare " + run.string() + " " + run.string() + " -o " + o.string() + " -q", o, 1000, o.string() + "/", true},
+#ifdef TRES_TEST_HAVE_RENDER
+      {"animate", "animate " + run.string() + " -o " + o.string() + " --size 64x36 --fps 2 --slowmo 1 --no-video", o, 1000,
+       o.string() + "/frame-00000.png: cannot write: File too large\n", false},
+#endif
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.what);
@@ -515,7 +519,9 @@ TEST(FaultsWrites, FileSizeLimitEndsWithExitFourAndARerunCompletes) {
       EXPECT_EQ(r.err, c.expected_err);
     }
     if (r.exit_code == 4) ++counts.failed_writes;
-    if (c.what != "report" && c.what != "sweep") {
+    if (c.what == "animate") {
+      EXPECT_EQ(names_in(c.out), std::vector<std::string>{});  // OUT is made first; no frame in it
+    } else if (c.what != "report" && c.what != "sweep") {
       EXPECT_FALSE(fs::exists(c.out));  // a report or sweep folder is resumed in place
     }
     for (const auto& n : names_in(tmp.path)) EXPECT_EQ(n.find(".tmp-"), std::string::npos) << n;  // no temporaries left
