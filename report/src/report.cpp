@@ -536,12 +536,8 @@ ReportSummary make_report(const ReportOptions& options) {
     const fs::path dir = out / "sweeps" / s.name;
     const std::string rel = "sweeps/" + s.name + "/";
     if (options.force || !item_is_fresh("sweeps", s.name, s.hash, {rel + "results.csv", rel + "sweep.json"})) {
-      // A damaged results.csv is not resumed from: the sweep (tres sweep) redoes it.
-      if (const auto e = manifest.entry("sweeps", s.name); e && e->files.contains(rel + "results.csv") &&
-                                                            !files_problem(out, {e->input, {{rel + "results.csv", e->files.at(rel + "results.csv")}}}).empty()) {
-        std::error_code ec;
-        fs::remove(dir / "results.csv", ec);
-      }
+      // A damaged results.csv is not resumed from: the sweep checks it against
+      // results.check.json and runs again what does not verify (sweep/src/runner.cpp).
       sweep_todo.push_back(&s);
       sweep_todo_runs += s.sweep->info().runs;
     }
