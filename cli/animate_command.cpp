@@ -60,8 +60,9 @@ void add_animate_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--accept-damaged", args->accept_damaged, kAcceptDamagedHelp);
   cmd->callback([args, &exit_code] {
     // Checked before anything is drawn: a damaged directory is refused (exit 2) unless accepted.
-    for (const auto& w : check_run_for_use(args->run_dir, args->accept_damaged)) fmt::print(stderr, "warning: {}\n", w);
     render::AnimationOptions o = args->options;
+    o.warnings = check_run_for_use(args->run_dir, args->accept_damaged);  // also drawn on every frame
+    for (const auto& w : o.warnings) fmt::print(stderr, "warning: {}\n", w);
     parse_size(args->size, o.width, o.height);
     o.write_frames = !args->no_frames;
     o.write_video = !args->no_video;

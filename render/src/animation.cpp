@@ -154,6 +154,7 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
   setup.sizes = BodySizes::from(run.scenario);
   setup.title = run.title();
   setup.verdict = hud_verdict(run.summary.outcome);
+  setup.warnings = options.warnings;
   setup.camera = options.camera;
   setup.rail_length_ft = std::max(2.0, track.max_rail_travel_ft());
 

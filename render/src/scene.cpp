@@ -378,6 +378,9 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
   scene.hud.push_back(fmt::format("GEES {:.1f} g    THRUST {:.0f} lbf", state.gees, state.thrust_lbf));
   scene.hud.push_back(fmt::format("camera: {}", c));
   for (auto& line : hud_verdict_lines(setup.verdict)) scene.hud.push_back(std::move(line));
+  for (const auto& w : setup.warnings) {
+    for (auto& line : hud_verdict_lines("WARNING: " + w)) scene.hud.push_back(std::move(line));
+  }
   return scene;
 }
 

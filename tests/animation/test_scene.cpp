@@ -91,6 +91,19 @@ TEST(Scene, HandCheckedRowInAircraftAxes) {
   EXPECT_EQ(scene.hud[2], "GEES 8.0 g    THRUST 1000 lbf");
 }
 
+TEST(Scene, WarningsOfADamagedRunCloseTheHud) {
+  // `tres animate --accept-damaged` passes the run check's warnings: every frame shows them.
+  const History h = hand_checked_row();
+  BoxScene box("aircraft");
+  box.setup.warnings = {"history.csv: 311 rows, summary.json says 725: truncated or edited"};
+  const Scene scene = build_scene(StateTrack(h).at_row(0), box.setup);
+  ASSERT_GE(scene.hud.size(), 1U);
+  // A warning is one clause (no "; " to break at): one HUD line, however long.
+  EXPECT_EQ(scene.hud.back(), "WARNING: history.csv: 311 rows, summary.json says 725: truncated or edited");
+  box.setup.warnings.clear();
+  EXPECT_EQ(build_scene(StateTrack(h).at_row(0), box.setup).hud.size(), scene.hud.size() - 1);
+}
+
 TEST(Scene, ChaseWorldIsEarthAxesAtTheCrewman) {
   const History h = hand_checked_row();
   BoxScene box("chase");

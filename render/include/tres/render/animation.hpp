@@ -21,6 +21,7 @@ struct AnimationOptions {
   bool progress = false;            ///< frames done, rate, time left on stderr
   int samples = 4;                  ///< MSAA samples per pixel (1: none)
   std::string ffmpeg = "ffmpeg";    ///< the encoder: a name looked up on PATH, or a path
+  std::vector<std::string> warnings;  ///< drawn on every frame (a damaged run drawn with --accept-damaged)
 };
 
 struct AnimationResult {

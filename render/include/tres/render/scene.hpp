@@ -164,6 +164,7 @@ struct SceneSetup {
   BodySizes sizes;
   std::string title;                    ///< condition title for the HUD
   std::string verdict;                  ///< the run's verdict for the HUD (hud_verdict()); "" for none
+  std::vector<std::string> warnings;    ///< each drawn as "WARNING: ..." lines at the HUD's end (a damaged run)
   std::string camera = "aircraft";      ///< aircraft | chase | side | rear | top
   double rail_length_ft = 3.0;          ///< drawn rail, from the seated CG along u_A
   std::vector<ScenePart> parts;         ///< every part of "aircraft", "rocket" and "crewman" to draw
