@@ -144,7 +144,8 @@ CarriedAircraft carry_aircraft(const AircraftMotion& m, double T0_s) {
   CarriedAircraft out;
   for (std::size_t seg = 0; seg < m.table.size() && m.table[seg].t_s < T0_s && !out.ground_t_s; ++seg) {
     const double t_a = m.table[seg].t_s;
-    const auto [n, h, hold] = pieces_of(m, seg, interval_end(m, seg, T0_s));
+    const auto [n, h, hold_binding] = pieces_of(m, seg, interval_end(m, seg, T0_s));
+    const bool hold = hold_binding;  // a plain copy: clang 14 cannot capture a structured binding
     auto piece = [&](const Kinematic& from, double t, double tau) {
       return hold ? hold_piece(from, m.table[seg].w_EA_A, m.table[seg].DVA_A, tau) : rk4_step(m, seg, from, t, tau);
     };
