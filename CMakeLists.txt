@@ -38,6 +38,19 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 
+# tres_soname_of(VAR LIBRARY_FILE DEFAULT): the SONAME of a shared library file (objdump -p),
+# for the libraries tres opens with dlopen instead of linking; DEFAULT when it cannot be read.
+function(tres_soname_of var library_file default)
+  set(soname "${default}")
+  if(library_file AND CMAKE_OBJDUMP)
+    execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${library_file} OUTPUT_VARIABLE dynamic ERROR_QUIET)
+    if(dynamic MATCHES "SONAME +([^ \n]+)")
+      set(soname "${CMAKE_MATCH_1}")
+    endif()
+  endif()
+  set(${var} "${soname}" PARENT_SCOPE)
+endfunction()
+
 # Where the committed data lives; tests and the CLI find assets and conditions through these.
 set(TRES_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 

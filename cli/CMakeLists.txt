@@ -19,13 +19,7 @@ endif()
 # --as-needed so that libassimp, still on the link line through tres::assets, is dropped
 # from the executable's DT_NEEDED when nothing resolves to it.
 find_library(TRES_ASSIMP_LIBRARY_FILE NAMES assimp)
-set(tres_assimp_soname "libassimp.so.5")
-if(TRES_ASSIMP_LIBRARY_FILE AND CMAKE_OBJDUMP)
-  execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${TRES_ASSIMP_LIBRARY_FILE} OUTPUT_VARIABLE assimp_dynamic ERROR_QUIET)
-  if(assimp_dynamic MATCHES "SONAME +([^ \n]+)")
-    set(tres_assimp_soname "${CMAKE_MATCH_1}")
-  endif()
-endif()
+tres_soname_of(tres_assimp_soname "${TRES_ASSIMP_LIBRARY_FILE}" "libassimp.so.5")
 set_source_files_properties(assimp_on_demand.cpp PROPERTIES
   COMPILE_DEFINITIONS "TRES_ASSIMP_SONAME=\"${tres_assimp_soname}\"")
 target_link_options(tres PRIVATE -Wl,--as-needed)

@@ -618,9 +618,8 @@ ClearanceResult judge_clearance(const AircraftSurfaces& aircraft, const Track& t
                          },
                          sizes.rocket_radius_ft, &path.rocket_rate()};
   const Primitive line{[&](const TrackPath::Pose& p) {
-                         const Vector3d tie = p.p_AR_A - sizes.rocket_tie_ft * (p.q_AR * Vector3d::UnitX());
-                         const Vector3d harness = p.p_AM_A + p.q_AM * Vector3d(sizes.harness_m1_ft, sizes.harness_m2_ft, 0.0);
-                         return std::pair<Vector3d, Vector3d>{tie, harness};
+                         return std::pair<Vector3d, Vector3d>{tie_point_A(p.p_AR_A, p.q_AR, sizes),
+                                                              harness_point_A(p.p_AM_A, p.q_AM, sizes)};
                        },
                        0.0, &path.line_rate()};
 

@@ -212,9 +212,7 @@ PoseAt pose_right(const std::vector<PoseSample>& s, double t) {
 
 /// The line from the harness to the rocket's tie point, A axes.
 Eigen::Vector3d harness_to_tie_A(const PoseAt& p, const BodySizes& sizes) {
-  const Eigen::Vector3d tie = p.p_AR_A - sizes.rocket_tie_ft * (p.q_AR * Eigen::Vector3d::UnitX());
-  const Eigen::Vector3d harness = p.p_AM_A + p.q_AM * Eigen::Vector3d(sizes.harness_m1_ft, sizes.harness_m2_ft, 0.0);
-  return tie - harness;
+  return tie_point_A(p.p_AR_A, p.q_AR, sizes) - harness_point_A(p.p_AM_A, p.q_AM, sizes);
 }
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {

@@ -42,6 +42,17 @@ struct BodySizes {
   double rail_aft_rad = 0.12217304763960307;  ///< GAMM, the rail aft of the aircraft's up axis (7 deg)
 };
 
+/// The line's end points in A axes (MODEL.md §5): the rocket's tie point XLR behind its CG
+/// along r1, and the harness XLM1 forward of and XLM2 above the crewman's CG.
+[[nodiscard]] inline Eigen::Vector3d tie_point_A(const Eigen::Vector3d& p_AR_A, const Eigen::Quaterniond& q_AR,
+                                                 const BodySizes& sizes) {
+  return p_AR_A - sizes.rocket_tie_ft * (q_AR * Eigen::Vector3d::UnitX());
+}
+[[nodiscard]] inline Eigen::Vector3d harness_point_A(const Eigen::Vector3d& p_AM_A, const Eigen::Quaterniond& q_AM,
+                                                     const BodySizes& sizes) {
+  return p_AM_A + q_AM * Eigen::Vector3d(sizes.harness_m1_ft, sizes.harness_m2_ft, 0.0);
+}
+
 /// Until when a strike decides the run (MODEL.md §10 "Window"; JUDGE_HORIZON).
 enum class Horizon { exit, end };
 
