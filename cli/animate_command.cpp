@@ -21,7 +21,7 @@ namespace {
 
 struct AnimateArgs {
   std::string run_dir, out_dir;
-  std::string size = "1280x720";
+  std::string size = "960x540";
   render::AnimationOptions options;
   bool no_frames = false;
   bool no_video = false;
@@ -43,24 +43,35 @@ void parse_size(const std::string& text, int& width, int& height) {
 }  // namespace
 
 void add_animate_command(CLI::App& app, int& exit_code) {
+  // The frames show the story of the run: trails of the crewman and the rocket in the
+  // aircraft's axes, the event timeline, the verdict, and the part at the strike (or nearest
+  // approach) tinted with a ring at its closest point (render/story.hpp).
   auto args = std::make_shared<AnimateArgs>();
   auto* cmd = app.add_subcommand("animate", "Render a run as a 3-D animation: PNG frames and animation.mp4");
   cmd->add_option("RUN_DIR", args->run_dir, "Run directory written by tres run")->required();
   cmd->add_option("-o,--out", args->out_dir, "Output folder (created)")->required();
   cmd->add_option("--fps", args->options.fps, "Video frames per second")->capture_default_str();
-  cmd->add_option("--slowmo", args->options.slowmo, "One simulated second lasts SLOWMO seconds of video")
-      ->capture_default_str();
+  auto* slowmo = cmd->add_option("--slowmo", args->options.slowmo,
+                                 "A constant pace: one simulated second lasts SLOWMO seconds of video (default: the review "
+                                 "pace, 4x to the box exit + 0.5 s then 1x, 16x around the strike or nearest approach, held 1 s)");
   cmd->add_option("--size", args->size, "Frame size WIDTHxHEIGHT, both even")->capture_default_str();
-  cmd->add_option("--camera", args->options.camera, "aircraft | chase | side | rear | top")->capture_default_str();
+  cmd->add_option("--camera", args->options.camera,
+                  "follow (his path relative to the aircraft, the aircraft in view) | aircraft (fixed aft and above) | "
+                  "chase (earth axes) | side | rear | top")
+      ->capture_default_str();
+  cmd->add_option("--layout", args->options.layout,
+                  "single (one 3-D view) | review (the 3-D view beside side and top insets drawn as the sheet's views)")
+      ->capture_default_str();
   cmd->add_flag("--no-frames", args->no_frames, "Do not write the numbered PNG frames (video only)");
   cmd->add_flag("--no-video", args->no_video, "Do not write animation.mp4");
   cmd->add_flag("--gif", args->options.write_gif, "Also write animation.gif (640 px wide, 20 fps)");
   cmd->add_option("--start", args->options.t_start_s, "First simulated instant, s")->capture_default_str();
   cmd->add_option("--end", args->options.t_end_s, "Last simulated instant, s (default: the run's end)");
   cmd->add_flag("--accept-damaged", args->accept_damaged, kAcceptDamagedHelp);
-  cmd->callback([args, &exit_code] {
+  cmd->callback([args, slowmo, &exit_code] {
     // Checked before anything is drawn: a damaged directory is refused (exit 2) unless accepted.
     render::AnimationOptions o = args->options;
+    if (slowmo->count() > 0) o.pace = "constant";
     o.warnings = check_run_for_use(args->run_dir, args->accept_damaged);  // also drawn on every frame
     for (const auto& w : o.warnings) fmt::print(stderr, "warning: {}\n", w);
     parse_size(args->size, o.width, o.height);

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,7 +22,9 @@
 #include "tres/render/run_data.hpp"
 #include "tres/render/scene.hpp"
 #include "tres/render/scene_renderer.hpp"
+#include "tres/render/schedule.hpp"
 #include "tres/render/sheets.hpp"
+#include "tres/render/story.hpp"
 #include "video_pipe.hpp"
 
 namespace fs = std::filesystem;
@@ -41,10 +44,16 @@ void check_options(const AnimationOptions& o) {
   }
   bool known = false;
   for (const auto name : SceneSetup::camera_names()) known = known || name == o.camera;
-  if (!known) throw InputError("--camera", "", fmt::format("'{}' is not one of aircraft, chase, side, rear, top", o.camera));
+  if (!known) throw InputError("--camera", "", fmt::format("'{}' is not one of follow, aircraft, chase, side, rear, top", o.camera));
   if (!std::isfinite(o.t_start_s) || o.t_start_s < 0.0) throw InputError("--start", "", "must be a time >= 0 s");
   if (o.samples < 1 || o.samples > 16) throw InputError("samples", "", "MSAA samples must be 1 to 16");
+  if (o.layout != "single" && o.layout != "review") {
+    throw InputError("--layout", "", fmt::format("'{}' is not one of single, review", o.layout));
+  }
+  if (o.pace != "review" && o.pace != "constant") throw InputError("pace", "", fmt::format("'{}' is not review or constant", o.pace));
 }
+
+constexpr std::array<std::string_view, 2> kLayouts = {"single", "review"};
 
 // One encoder: ffmpeg writing to a temporary sibling of `final_path`, renamed on success.
 struct Encoder {
@@ -117,6 +126,8 @@ void remove_old_frames(const fs::path& dir) {
 
 }  // namespace
 
+std::span<const std::string_view> layout_names() { return kLayouts; }
+
 std::vector<double> frame_times(double t_start_s, double t_end_s, int fps, double slowmo) {
   // One simulated second lasts `slowmo` seconds of video, so frames are 1 / (fps slowmo)
   // simulated seconds apart; each instant is computed from k (no accumulated rounding).
@@ -138,7 +149,6 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
     throw InputError("--end", "", fmt::format("the span {:.3f} s to {:.3f} s is empty (the run lasts {:.3f} s to {:.3f} s)",
                                               options.t_start_s, options.t_end_s, track.t_first(), track.t_last()));
   }
-  const std::vector<double> times = frame_times(t0, t1, options.fps, options.slowmo);
 
   // The scene's constants: the run's sizes and title, the models (one aircraft description
   // for sheets, judgement and animation).
@@ -157,6 +167,14 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
   setup.warnings = options.warnings;
   setup.camera = options.camera;
   setup.rail_length_ft = std::max(2.0, track.max_rail_travel_ft());
+  const Layout layout = options.layout == "review" ? Layout::kReview : Layout::kSingle;
+  Story story = make_story(run, track, setup.sizes, &aircraft, t0, t1, layout, options.width, options.height);
+  const std::vector<FrameTime> times =
+      options.pace == "constant"
+          ? constant_schedule(t0, t1, options.fps, options.slowmo)
+          : review_schedule(t0, t1, options.fps,
+                            {run.summary.event("box_exit"), story.key ? std::optional<double>(story.key->t_s) : std::nullopt});
+  pace_timeline(story, times);
 
   fs::create_directories(out_dir);
   if (options.write_frames) remove_old_frames(out_dir);
@@ -197,7 +215,9 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
   // the renderer; an exception from it surfaces at the next get().
   std::future<void> png_pending;
   for (std::size_t k = 0; k < times.size(); ++k) {
-    const Scene scene = build_scene(track.at(times[k]), setup);
+    const SceneState state = track.at(times[k].t_s);
+    Scene scene = build_scene(state, setup);
+    tell_story(scene, state, story, times[k], options.camera);
     auto img = std::make_shared<const image::Image>(scene_renderer.render(scene, frame));
     for (Encoder* e : {mp4.get(), gif.get()}) {
       if (e != nullptr && !e->failed) e->failed = !e->pipe->write(img->rgba.data(), img->rgba.size());
@@ -207,7 +227,7 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
       image::Metadata meta = {{"camera", options.camera},
                               {"frame", std::to_string(k)},
                               {"stack_fingerprint", maker.fingerprint()},
-                              {"t_s", fmt::format("{:.6f}", times[k])}};
+                              {"t_s", fmt::format("{:.6f}", times[k].t_s)}};
       png_pending = std::async(std::launch::async, [img, meta = std::move(meta), path = out_dir / fmt::format("frame-{:05d}.png", k)] {
         image::write_png(path, *img, meta);
       });

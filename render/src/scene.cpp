@@ -77,7 +77,7 @@ constexpr std::array<std::string_view, 24> kStateColumns = {
     "ARA3", "THRUST", "GEES", "S",  "LINE", "CREW", "QR0",  "QR1",  "QR2",  "QR3",  "QM0",  "QM1"};
 constexpr std::array<std::string_view, 2> kMoreStateColumns = {"QM2", "QM3"};
 
-constexpr std::array<std::string_view, 5> kCameras = {"aircraft", "chase", "side", "rear", "top"};
+constexpr std::array<std::string_view, 6> kCameras = {"follow", "aircraft", "chase", "side", "rear", "top"};
 
 // The aircraft's parts that are drawn: the canopy is jettisoned before launch (AIRCRAFT.md).
 bool drawn(const ScenePart& p) { return !(p.model == "aircraft" && p.part == "canopy"); }
@@ -268,7 +268,7 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
   } else {
     scene.world = Scene::World::kAircraft;
     scene.up_W = R_EA.transpose() * Eigen::Vector3d::UnitY();
-    if (c == "aircraft") {
+    if (c == "aircraft" || c == "follow") {
       // Fixed in the aircraft, aft, to the right and above: the fin, the cockpit and the first
       // 30 ft of the crewman's rise in one view.
       cam.target_W = {-5.0, 6.0, 0.0};
@@ -299,9 +299,11 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
         cam.half_height_ft = 28.0;
       }
     } else {
-      throw InputError("--camera", "", fmt::format("'{}' is not one of aircraft, chase, side, rear, top", c));
+      throw InputError("--camera", "", fmt::format("'{}' is not one of follow, aircraft, chase, side, rear, top", c));
     }
   }
+  // "follow" starts from the aircraft camera; the story (story.hpp) moves it with the crewman.
+  scene.T_WA = T_WA;
 
   // Bodies. The rocket and the crewman models are scaled to the run's sizes: the rocket so
   // that its tie point lands XLR behind the CG and its length is RL; the crewman so that he
@@ -341,10 +343,10 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
   // parabola below the chord (toward the ground) with the sag that gives it length TL.
   const Eigen::Vector3d u_A = rail_direction_A(z.gamm_deg);
   scene.lines.push_back({"rail", {T_WA * Eigen::Vector3d::Zero(), T_WA * (setup.rail_length_ft * u_A)}, 4.0,
-                         rgb3(0.30F, 0.06F, 0.03F)});
+                         rgb3(0.30F, 0.06F, 0.03F), {}});
   if (state.line <= 1) {
     const Eigen::Vector3d a = tie_point_A(state, z), b = harness_A(state, z);
-    SceneLine line{"towline", {T_WA * a, T_WA * b}, 2.5, rgb3(0.02F, 0.02F, 0.03F)};
+    SceneLine line{"towline", {T_WA * a, T_WA * b}, 2.5, rgb3(0.02F, 0.02F, 0.03F), {}};
     const double chord = (b - a).norm();
     if (state.line == 1 && chord > 1e-6 && chord < z.tl_ft) {
       const Eigen::Vector3d down_A = -(R_EA.transpose() * Eigen::Vector3d::UnitY());

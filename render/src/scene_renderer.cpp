@@ -11,6 +11,7 @@
 
 #include "tres/common/error.hpp"
 #include "tres/render/draw_list.hpp"
+#include "scene_overlay.hpp"
 
 namespace tres::render {
 namespace {
@@ -116,8 +117,13 @@ SceneRenderer::SceneRenderer(Renderer& renderer, TextEngine& text, const MeshLib
     : renderer_(renderer), text_(text), library_(library) {}
 
 image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& options) {
-  const int w = options.width_px, h = options.height_px;
-  const double aspect = static_cast<double>(w) / h;
+  const int W = options.width_px, H = options.height_px;
+  // The 3-D view's rectangle (the whole image unless the scene leaves room for insets); the
+  // projection and the ribbons work in its pixels, and the clip coordinates are mapped into
+  // it at the end.
+  const Rect view = scene.view_px.width() > 0.0 ? scene.view_px : Rect{0.0, 0.0, static_cast<double>(W), static_cast<double>(H)};
+  const double w = view.width(), h = view.height();
+  const double aspect = w / h;
   const SceneCamera& cam = scene.camera;
   const Eigen::Isometry3d V = cam.view();
   const Eigen::Matrix4d P = cam.projection(aspect);
@@ -186,9 +192,10 @@ image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& optio
 
   // 3. Lines: each segment a ribbon `width` px wide facing the screen, at its endpoints'
   // depths, extended by half a width at both ends so that consecutive segments join.
-  const double scale = h / 720.0;
+  const double scale = H / 720.0;
   for (const SceneLine& line : scene.lines) {
-    const Color col = to_color(line.color);
+    const Color uniform = to_color(line.color);
+    const auto point_color = [&](std::size_t i) { return line.colors.size() > i ? to_color(line.colors[i]) : uniform; };
     const double half = 0.5 * line.width_px * scale;
     for (std::size_t i = 0; i + 1 < line.points_W.size(); ++i) {
       Eigen::Vector3d p0 = V * line.points_W[i], p1 = V * line.points_W[i + 1];
@@ -205,28 +212,59 @@ image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& optio
       if (d.norm() < 1e-9) d = Eigen::Vector2d(1.0, 0.0);
       d.normalize();
       const Eigen::Vector2d n(-d.y(), d.x());
-      const auto corner = [&](const Eigen::Vector4d& c, const Eigen::Vector2d& s, const Eigen::Vector2d& off) {
+      const auto corner = [&](const Eigen::Vector4d& c, const Eigen::Vector2d& s, const Eigen::Vector2d& off, Color col) {
         const Eigen::Vector2d q = s + off;
         return vertex({q.x() / (0.5 * w) * c.w(), q.y() / (0.5 * h) * c.w(), c.z(), c.w()}, col);
       };
-      const MeshVertex v00 = corner(c0, s0, -half * d + half * n), v01 = corner(c0, s0, -half * d - half * n);
-      const MeshVertex v10 = corner(c1, s1, half * d + half * n), v11 = corner(c1, s1, half * d - half * n);
+      const Color col0 = point_color(i), col1 = point_color(i + 1);
+      const MeshVertex v00 = corner(c0, s0, -half * d + half * n, col0), v01 = corner(c0, s0, -half * d - half * n, col0);
+      const MeshVertex v10 = corner(c1, s1, half * d + half * n, col1), v11 = corner(c1, s1, half * d - half * n, col1);
       for (const MeshVertex& v : {v00, v01, v11, v00, v11, v10}) triangles_.push_back(v);
     }
   }
+  // 3b. Depth-tested markers: squares facing the screen, `size` px wide.
+  for (const SceneMarker& m : scene.markers) {
+    if (m.on_top) continue;
+    const Eigen::Vector3d p = V * m.p_W;
+    if (perspective && p.z() > -cam.near_ft) continue;
+    const Eigen::Vector4d c = P * p.homogeneous();
+    const double half = 0.5 * m.size_px * scale;
+    const Color col = to_color(m.color);
+    const auto corner = [&](double dx, double dy) {
+      return vertex({c.x() + dx / (0.5 * w) * c.w(), c.y() + dy / (0.5 * h) * c.w(), c.z(), c.w()}, col);
+    };
+    const MeshVertex a = corner(-half, -half), b = corner(half, -half), cc = corner(half, half), d = corner(-half, half);
+    for (const MeshVertex& v : {a, b, cc, a, cc, d}) triangles_.push_back(v);
+  }
   // Translucent parts last, over everything opaque.
   triangles_.insert(triangles_.end(), translucent_.begin(), translucent_.end());
+  // Into the view's rectangle: clip x' = sx x + ox w (and y alike, NDC y up, pixels y down).
+  if (view.x0 != 0.0 || view.y0 != 0.0 || view.x1 != W || view.y1 != H) {
+    const double sx = w / W, ox = (view.x0 + view.x1) / W - 1.0;
+    const double sy = h / H, oy = 1.0 - (view.y0 + view.y1) / H;
+    for (std::vector<MeshVertex>* list : {&background_, &triangles_}) {
+      for (MeshVertex& v : *list) {
+        v.clip[0] = static_cast<float>(sx * static_cast<double>(v.clip[0]) + ox * static_cast<double>(v.clip[3]));
+        v.clip[1] = static_cast<float>(sy * static_cast<double>(v.clip[1]) + oy * static_cast<double>(v.clip[3]));
+      }
+    }
+  }
 
-  // 4. HUD: white text on a dark translucent panel, top left.
+  // 4. The overlay: on-top markers, the timeline, the insets, then the HUD (white text on a
+  // dark translucent panel, top left of the view).
   DrawList hud;
+  draw_top_markers(hud, text_, scene, view, scale);
+  draw_timeline(hud, text_, scene.timeline, view, scale);
+  draw_insets(hud, text_, scene, W, H);
   if (!scene.hud.empty()) {
-    const int size = std::max(10, static_cast<int>(std::lround(18.0 * scale)));
+    const int size = std::max(10, static_cast<int>(std::lround(16.0 * scale)));
     const double line_h = 1.45 * size, pad = 0.6 * size;
     double width = 0.0;
     for (std::size_t i = 0; i < scene.hud.size(); ++i) {
       width = std::max(width, static_cast<double>(text_.measure(scene.hud[i], size, hud_font(i))));
     }
-    const Rect panel{pad, pad, pad + width + 2.0 * pad, pad + line_h * static_cast<double>(scene.hud.size()) + pad};
+    const Rect panel{view.x0 + pad, view.y0 + pad, view.x0 + pad + width + 2.0 * pad,
+                     view.y0 + pad + line_h * static_cast<double>(scene.hud.size()) + pad};
     hud.fill_rect(panel, rgb(0x101418, 170));
     for (std::size_t i = 0; i < scene.hud.size(); ++i) {
       const TextStyle style{size, rgb(0xFFFFFF), hud_font(i), HAlign::kLeft, VAlign::kTop};
@@ -235,8 +273,8 @@ image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& optio
   }
 
   RenderOptions ro;
-  ro.width_px = w;
-  ro.height_px = h;
+  ro.width_px = W;
+  ro.height_px = H;
   ro.samples = options.samples;
   ro.background = to_color(scene.background);
   return renderer_.render(background_, triangles_, hud, text_.atlas(), ro);

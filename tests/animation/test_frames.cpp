@@ -87,7 +87,9 @@ fs::path synthetic_run(const std::string& name) {
 AnimationOptions tiny_clip() {
   AnimationOptions o;
   o.fps = 60;
+  o.pace = "constant";
   o.slowmo = 1.0;
+  o.camera = "aircraft";
   o.width = 320;
   o.height = 180;
   o.t_start_s = 0.1;
@@ -303,8 +305,8 @@ TEST(Frame, HudDrawsTheVerdictBelowTheOtherLines) {
   const Scene scene = build_scene(mid_escape_state(), box.setup);
   ASSERT_EQ(scene.hud.size(), 6U);  // title, time, force, camera, two verdict lines
   const image::Image with = r.render(scene, {1280, 720, 1});
-  // At 720 px the HUD's text is 18 px on 26.1 px lines from y = 21.6 (scene_renderer.cpp): the
-  // verdict's lines 4 and 5 span y = 126 to 170. White text there only with the verdict.
+  // At 720 px the HUD's text is 16 px on 23.2 px lines from y = 19.2 (scene_renderer.cpp): the
+  // verdict's lines 4 and 5 span y = 112 to 158. White text there only with the verdict.
   const auto white = [](const image::Image& img, int y0, int y1) {
     std::size_t n = 0;
     for (int y = y0; y < y1; ++y) {
@@ -315,10 +317,10 @@ TEST(Frame, HudDrawsTheVerdictBelowTheOtherLines) {
     }
     return n;
   };
-  EXPECT_GT(white(with, 126, 144), 300U);
-  EXPECT_GT(white(with, 152, 170), 300U);
-  EXPECT_LT(white(without, 126, 170), 20U);
+  EXPECT_GT(white(with, 114, 133), 300U);
+  EXPECT_GT(white(with, 137, 156), 200U);
+  EXPECT_LT(white(without, 114, 158), 20U);
   // The lines above are the same in both frames.
-  EXPECT_EQ(white(with, 22, 120), white(without, 22, 120));
+  EXPECT_EQ(white(with, 20, 110), white(without, 20, 110));
   image::write_png(fs::path(TRES_BINARY_DIR) / "frame-with-verdict.png", with);
 }

@@ -3,16 +3,21 @@
 // history (positions interpolated, attitudes slerped), drawn from plain scene descriptions,
 // written as numbered PNGs and piped to the ffmpeg command line for MP4 (and GIF).
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
 namespace tres::render {
 
 struct AnimationOptions {
-  int fps = 60;                     ///< frames per second of video
-  double slowmo = 4.0;              ///< one simulated second lasts `slowmo` seconds of video
-  int width = 1280, height = 720;   ///< pixels (even, for H.264)
-  std::string camera = "aircraft";  ///< aircraft | chase | side | rear | top
+  int fps = 30;                     ///< frames per second of video
+  /// "review": 4x slow motion to the box exit + 0.5 s, then 1x, 16x around the strike or the
+  /// nearest approach with a 1 s hold (schedule.hpp); "constant": `slowmo` throughout.
+  std::string pace = "review";
+  double slowmo = 4.0;              ///< pace "constant": one simulated second lasts `slowmo` seconds of video
+  int width = 960, height = 540;    ///< pixels (even, for H.264)
+  std::string camera = "follow";    ///< follow | aircraft | chase | side | rear | top
+  std::string layout = "single";    ///< single (one 3-D view) | review (with side and top insets)
   bool write_frames = true;         ///< numbered PNG frames (frame-00000.png, ...)
   bool write_video = true;          ///< animation.mp4 through ffmpeg, when ffmpeg is found
   bool write_gif = false;           ///< animation.gif through ffmpeg
@@ -34,6 +39,9 @@ struct AnimationResult {
 /// The simulated instants of the frames: t_start + k / (fps * slowmo) for k = 0, 1, ... up to
 /// and including t_end (one frame when t_end == t_start). Independent of the history's rows.
 [[nodiscard]] std::vector<double> frame_times(double t_start_s, double t_end_s, int fps, double slowmo);
+
+/// The layouts `--layout` accepts.
+[[nodiscard]] std::span<const std::string_view> layout_names();
 
 /// Renders the run in `run_dir` into `out_dir` (created). Throws tres::InputError for a bad run
 /// directory or options.

@@ -13,7 +13,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "tres/render/draw_list.hpp"
 #include "tres/render/run_data.hpp"
+#include "tres/render/silhouette.hpp"
 
 namespace tres::render {
 
@@ -134,6 +136,55 @@ struct SceneLine {
   std::vector<Eigen::Vector3d> points_W;
   double width_px = 3.0;         ///< at 720 px image height; scaled with the height
   Eigen::Vector3f color{0.1F, 0.1F, 0.1F};  ///< linear RGB
+  std::vector<Eigen::Vector3f> colors;      ///< per point (a fading trail); empty: `color` throughout
+};
+
+/// A mark at a point of the world: a small square at its depth (a trail's 0.1 s ticks), or, on
+/// top of everything, a ring with a cross and a label (the strike's closest point).
+struct SceneMarker {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double size_px = 5.0;                     ///< at 720 px image height; scaled with the height
+  Eigen::Vector3f color{0.1F, 0.1F, 0.1F};  ///< linear RGB
+  bool on_top = false;                      ///< a ring drawn over the scene (not depth-tested)
+  std::string label;                        ///< beside an on-top ring
+};
+
+/// The run's events along the bottom of the 3-D view with a cursor at the current instant.
+struct SceneTimeline {
+  struct Mark {
+    std::string label;
+    double t_s = 0.0;
+    Eigen::Vector3f color{0.85F, 0.85F, 0.85F};  ///< linear RGB (a strike red)
+  };
+  bool shown = false;
+  double t0_s = 0.0, t1_s = 1.0;            ///< the bar's span
+  double t_s = 0.0;                         ///< the cursor
+  std::vector<Mark> marks;
+};
+
+/// A small orthographic panel beside the 3-D view, drawn as the sheet draws its trajectory
+/// views (plot.hpp axes, the aircraft's silhouette, the paths in the sheet's colours).
+struct SceneInset {
+  Rect frame_px;                            ///< the data frame, px (ticks and labels outside it)
+  double x_lo = 0.0, x_hi = 1.0, y_lo = 0.0, y_hi = 1.0;  ///< data range, ft (equal aspect by the caller)
+  bool y_down = false;                      ///< the top view: A3 increases downward
+  std::string title, x_label, y_label;
+  const std::vector<SilhouettePart>* silhouette = nullptr;  ///< owned by the caller, outlives the scene
+  std::string tinted_part;                  ///< a silhouette part drawn in `tint` (the highlight)
+  Eigen::Vector3f tint{0.9F, 0.2F, 0.1F};
+  struct Series {
+    std::vector<Eigen::Vector2d> points;    ///< data coordinates
+    Color color{};
+    double width_px = 2.0;
+    std::vector<double> fade;               ///< per point, 0 (background) to 1 (full colour); empty: 1
+  };
+  std::vector<Series> series;
+  struct Dot {
+    Eigen::Vector2d p = Eigen::Vector2d::Zero();
+    double radius_px = 2.0;
+    Color color{};
+  };
+  std::vector<Dot> dots;
 };
 
 struct Scene {
@@ -147,6 +198,14 @@ struct Scene {
   Eigen::Vector3d up_W = Eigen::Vector3d::UnitY();       ///< earth's up in W (E axis 2)
   Eigen::Vector3f background{0.86F, 0.88F, 0.90F};       ///< linear RGB, when there is no horizon
   std::vector<std::string> hud;  ///< text lines, top left
+  Eigen::Affine3d T_WA = Eigen::Affine3d::Identity();   ///< aircraft axes A to W (trails are A-fixed)
+  std::vector<SceneMarker> markers;
+  SceneTimeline timeline;
+  /// Where the 3-D view goes, px; empty (the default): the whole image. The rest is background
+  /// for the insets.
+  Rect view_px{};
+  Eigen::Vector3f inset_background{1.0F, 1.0F, 1.0F};   ///< linear RGB, behind the insets
+  std::vector<SceneInset> insets;
 
   [[nodiscard]] const SceneObject* find(std::string_view model, std::string_view part) const noexcept;
   [[nodiscard]] const SceneLine* find_line(std::string_view name) const noexcept;
