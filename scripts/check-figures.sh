@@ -52,7 +52,7 @@ done
 "$tres" plot conditions "${conditions[@]/#/$work/runs/}" -o "$new/conditions-01-08-08b.png" >/dev/null \
   || fail "tres plot conditions failed"
 
-# 2. One animation frame (condition 1 at 0.5 s), when tres animate is built; skipped, saying so,
+# 2. One animation frame (condition 1 at 0.5 s) and one review-layout frame (0.36 s), when tres animate is built; skipped, saying so,
 #    while it is a stub.
 anim_skipped=""
 anim_help=$("$tres" animate --help 2>&1 || true)
@@ -72,6 +72,15 @@ else
   elif "$tres" animate "$work/runs/01" -o "$anim_out" "${args[@]}" >"$work/anim.log" 2>&1; then
     frame=$(find "$anim_out" -name '*.png' | sort | head -n 1)
     if [[ -n $frame ]]; then cp "$frame" "$new/animation-frame.png"; else anim_skipped="tres animate wrote no PNG frame"; fi
+    # And the review layout at the nearest approach (0.36 s): highlight, insets, timeline.
+    if grep -q -- "--layout" <<<"$anim_help"; then
+      rm -rf "$anim_out"
+      if "$tres" animate "$work/runs/01" -o "$anim_out" --layout review --start 0.36 --end 0.36 --no-video \
+          >>"$work/anim.log" 2>&1; then
+        frame=$(find "$anim_out" -name '*.png' | sort | head -n 1)
+        [[ -n $frame ]] && cp "$frame" "$new/animation-review-frame.png"
+      fi
+    fi
   else
     anim_skipped="tres animate failed (see $work/anim.log)"
   fi

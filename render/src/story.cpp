@@ -272,8 +272,10 @@ Story make_story(const RunData& run, const StateTrack& track, const BodySizes& s
   s.marks = timeline_marks(run.summary, t0_s, t1_s);
   s.timeline_t0 = t0_s;
   s.timeline_t1 = t1_s;
-  const auto n = static_cast<long>(std::floor((t1_s - t0_s) / Story::kTrailStep_s + 1e-9));
-  for (long k = 0; k <= n; ++k) s.t_s.push_back(t0_s + static_cast<double>(k) * Story::kTrailStep_s);
+  // The trails start at launch even when the animation starts later (his path so far).
+  const double launch_s = track.t_first();
+  const auto n = static_cast<long>(std::floor((t1_s - launch_s) / Story::kTrailStep_s + 1e-9));
+  for (long k = 0; k <= n; ++k) s.t_s.push_back(launch_s + static_cast<double>(k) * Story::kTrailStep_s);
   if (s.t_s.back() < t1_s - 1e-12) s.t_s.push_back(t1_s);
   for (const double t : s.t_s) {
     const SceneState st = track.at(t);

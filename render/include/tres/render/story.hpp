@@ -55,7 +55,7 @@ struct Story {
   std::vector<SceneTimeline::Mark> marks;
   double timeline_t0 = 0.0, timeline_t1 = 0.0;  ///< the bar's span: simulated, or video time once paced
   bool timeline_in_video_time = false;
-  // The paths, sampled every kTrailStep_s from t0 (and at t1): A axes, ft.
+  // The paths, sampled every kTrailStep_s from launch (and at t1): A axes, ft.
   std::vector<double> t_s;
   std::vector<Eigen::Vector3d> crew_A, rocket_A;
   std::optional<KeyInstant> key;
