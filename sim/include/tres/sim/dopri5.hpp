@@ -1,6 +1,7 @@
 #pragma once
 // Dormand-Prince 5(4) with Shampine's dense output (Hairer, Norsett & Wanner, "Solving ODEs I",
-// DOPRI5), and Brent's method for locating events on the dense output.
+// DOPRI5), and the Illinois variant of regula falsi (bisection when a trial falls at an end of
+// the bracket) for locating events on the dense output (locate_root below).
 //
 // Why our own and not SUNDIALS ARKODE: the coupled model changes its equations at every event
 // (payout -> deployed, seated -> rail -> free), and restarts are cheapest and clearest with an
