@@ -13,5 +13,7 @@ set_tests_properties(Docs.Citations.FixtureFails PROPERTIES WILL_FAIL TRUE LABEL
 
 # ... with one `file:line: what is wrong` per bad citation, in file order, and the count.
 add_test(NAME Docs.Citations.FixtureMessages COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${fixture} -P ${check})
+# The expected text is spelt with [.] and [M] so that neither the real scan nor
+# scripts/retarget-citations.sh takes it for a citation.
 set_tests_properties(Docs.Citations.FixtureMessages PROPERTIES LABELS "docs" PASS_REGULAR_EXPRESSION
-  "README.md:6: cites docs/missing.md, which does not exist\nREADME.md:7: cites docs/present.md §2, which has no heading §2\nREADME.md:8: cites docs/present.md §1.3, which has no heading §1.3\nREADME.md:9: cites MODEL.md, a document outside the repository[^\n]*\ncheck-citations: 7 citations checked in 2 of 2 files under [^\n]*; 4 failed")
+  "README[.]md:6: cites docs/missing[.]md, which does not exist\nREADME[.]md:7: cites docs/present[.]md §2, which has no heading §2\nREADME[.]md:8: cites docs/present[.]md §1[.]3, which has no heading §1[.]3\nREADME[.]md:9: cites [M]ODEL[.]md, a document outside the repository[^\n]*\ncheck-citations: 7 citations checked in 2 of 2 files under [^\n]*; 4 failed")
