@@ -8,21 +8,21 @@ is rounded to 1e-6 ft before it is packed as float32, the JSON is written with s
 no timestamp, and nothing depends on dictionary or file-system order.
 
 Units and axes: the files hold FEET in tres's model axes, not glTF's metres and +Z-forward
-convention. Aircraft: the aircraft axes A of MODEL.md (x forward, y up, z out the right wing,
+convention. Aircraft: the aircraft axes A of docs/model.md (x forward, y up, z out the right wing,
 origin at the seated crewman's CG). Rocket: x along the axis toward the nose, origin at its CG.
 Crewman: x chest-forward, y foot-to-head, z to his right, origin at his CG. The three sets of
 axes are right-handed and y is up, as in glTF, so the loader's glTF-to-tres matrix is the
 identity (assets/src/model.cpp says so where it is applied).
 
 Every surface has explicit flat normals on per-face vertices (smooth-normal generation darkens
-flat slabs, RENDERING.md). The closed parts (fuselage with its open cockpit well, the left and
+flat slabs, docs/rendering-stack.md). The closed parts (fuselage with its open cockpit well, the left and
 right halves of the wing and the tailplane, fin, and every rocket and crewman part) are
 watertight with outward winding; the script checks that before writing, because the clearance
 judgement's inside test relies on it. Each wing and tailplane half ends at the fuselage's side,
 its root face ROOT_BURIAL inside the skin, so that no surface of it lies deep inside the
 fuselage (the clearance judgement measures to every surface of a part).
 
-The aircraft is a likeness laid out after ../shared/AIRCRAFT.md: every position is an estimate
+The aircraft is a likeness laid out after docs/aircraft.md: every position is an estimate
 matched to the published overall dimensions of the A-1H, not a survey of the airframe.
 """
 
@@ -167,7 +167,7 @@ class Mesh:
 
 
 # ---------------------------------------------------------------------------------------------
-# The aircraft (AIRCRAFT.md). A axes: x forward, y up, z right wing; ft; origin at the seated CG.
+# The aircraft (docs/aircraft.md). A axes: x forward, y up, z right wing; ft; origin at the seated CG.
 
 COCKPIT_FWD_X = 2.0     # the opening has no top surface from here ...
 COCKPIT_AFT_X = -4.0    # ... to here,
@@ -339,7 +339,7 @@ WING_HALF_SPAN = 25.0
 WING_DIHEDRAL_FROM = 6.0
 WING_DIHEDRAL_DEG = 6.0
 WING_STATIONS = [0.0, 3.0, 6.0, 9.5, 13.0, 17.0, 21.0, 25.0]  # z of the right half; 0 is the centre line
-ROOT_BURIAL = 0.1     # ft: how far a half's root reaches inside the fuselage's skin (AIRCRAFT.md: at most 0.25)
+ROOT_BURIAL = 0.1     # ft: how far a half's root reaches inside the fuselage's skin (docs/aircraft.md: at most 0.25)
 ROOT_CAP_STEPS = 4    # cells of a root face from the upper surface round to the lower one
 
 
@@ -421,7 +421,7 @@ def right_half(name, rings, fuselage):
     are pushed out, perpendicular to the pair's chord, to the skin and set back by ROOT_BURIAL.
     So no surface of the half lies much deeper than ROOT_BURIAL inside the fuselage (the faces
     between those points cut a little deeper across the skin's curve: tests/assets measures
-    0.145 ft at the deepest, under AIRCRAFT.md's 0.25), since the clearance judgement measures
+    0.145 ft at the deepest, under docs/aircraft.md's 0.25), since the clearance judgement measures
     to every surface of a part."""
     n = len(rings[0])
     lo = tuple(min(p[k] for r in rings[:3] for p in r) - 1.0 for k in range(3))
@@ -777,7 +777,7 @@ def write_aircraft(out):
                                   "the seated crewman's CG",
                           "likeness": "low-poly likeness of an A-1H/J-like attack aircraft; every "
                                       "position an estimate matched to the published overall "
-                                      "dimensions (AIRCRAFT.md), not a survey",
+                                      "dimensions (docs/aircraft.md), not a survey",
                           "length_ft": 38.85, "span_ft": 50.0})
     root = g.node("aircraft")
     fuselage = build_fuselage()

@@ -1,4 +1,4 @@
-# tres::judge: MODEL.md §10, the judgement of a run (extracted, clear of the aircraft, forces).
+# tres::judge: docs/model.md §10, the judgement of a run (extracted, clear of the aircraft, forces).
 # Sources are globbed so that the clearance geometry and the force figures can grow side by side.
 # The envelope's convex hull comes from Qhull's reentrant library (Debian's libqhull-dev), linked
 # statically so that no further shared library is loaded at start-up.

@@ -1,4 +1,4 @@
-# tres::sim: the coupled escape model of MODEL.md (aircraft, rocket, towline, crewman), its
+# tres::sim: the coupled escape model of docs/model.md (aircraft, rocket, towline, crewman), its
 # integrator and events, scenario files and the run-directory writer. No GL in here.
 file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tres_sim ${sim_sources})

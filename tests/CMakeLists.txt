@@ -1,4 +1,4 @@
-# Test tiers (STYLE.md): unit tests mirror the source tree (tests/<module>/), verification
+# Test tiers (docs/style.md): unit tests mirror the source tree (tests/<module>/), verification
 # against closed forms and NASA check cases (tests/verification/), regression of full runs
 # (tests/regression/), and the command line (tests/cli/). Each folder is one GoogleTest
 # program built from its test_*.cpp files; a folder adds itself with tres_test_dir().

@@ -1,5 +1,5 @@
 // Loads the committed glTF models with assimp, walking the intact node hierarchy (no
-// aiProcess_PreTransformVertices, RENDERING.md) and baking each node's global transform into
+// aiProcess_PreTransformVertices, docs/rendering-stack.md) and baking each node's global transform into
 // its part's positions and normals.
 #include "tres/assets/model.hpp"
 
@@ -37,7 +37,7 @@ Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
 
 Eigen::Vector3f material_color(const aiMaterial* material) {
   aiColor4D c(0.7F, 0.7F, 0.7F, 1.0F);
-  // assimp 5.2 hands glTF's baseColorFactor over as the diffuse colour (RENDERING.md); the
+  // assimp 5.2 hands glTF's baseColorFactor over as the diffuse colour (docs/rendering-stack.md); the
   // PBR key is read first where a newer assimp fills it.
   if (material->Get(AI_MATKEY_BASE_COLOR, c) != AI_SUCCESS) {
     material->Get(AI_MATKEY_COLOR_DIFFUSE, c);

@@ -107,7 +107,7 @@ SweepData read_sweep_results(const fs::path& dir) {
   };
   const std::size_t c_run = col("run"), c_ext = col("extracted"), c_clear = col("clear"), c_ok = col("success"),
                     c_cl = col("clearance_ft"), c_g = col("peak_gees"), c_dri = col("dri"), c_em = col("emergence_s");
-  // Columns added with MODEL.md §10's format 2; a sweep written before them has none of them.
+  // Columns added with docs/model.md §10's format 2; a sweep written before them has none of them.
   constexpr std::size_t kAbsent = std::numeric_limits<std::size_t>::max();
   auto optional_col = [&](const std::string& name) {
     const auto it = std::find(head.begin(), head.end(), name);

@@ -1,4 +1,4 @@
-// MODEL.md §10 item 2: clearance of the crewman, the rocket and the line from the aircraft's
+// docs/model.md §10 item 2: clearance of the crewman, the rocket and the line from the aircraft's
 // surfaces, on the assets' aircraft model (docs/judging-clearance.md gives the method and its
 // [choice]s).
 #include "tres/judge/clearance.hpp"
@@ -31,7 +31,7 @@ constexpr double kDepthSample_ft = 0.05;
 constexpr double kDepthTol_ft = 1e-7;
 /// [choice] The largest motion of any point of a primitive between two evaluations where
 /// the clearance is near its running minimum, ft. A part thinner than 1 ft cannot slip
-/// between evaluations of a 0.75 ft-radius capsule moving this much (MODEL.md §10).
+/// between evaluations of a 0.75 ft-radius capsule moving this much (docs/model.md §10).
 constexpr double kSubstepMotion_ft = 0.1;
 
 /// Fixed directions for the ray-parity inside test, chosen away from the axes and from each
@@ -225,7 +225,7 @@ struct AircraftSurfaces::Impl {
 };
 
 AircraftSurfaces::AircraftSurfaces(const assets::Model& aircraft) : impl_(std::make_unique<Impl>()) {
-  // The judged parts and how each counts (MODEL.md §10): the canopy and any decorative part
+  // The judged parts and how each counts (docs/model.md §10): the canopy and any decorative part
   // (the drawn propeller blades) are left out.
   std::vector<Vector3d> all_vertices;
   for (std::size_t i = 0; i < kJudgedParts.size(); ++i) {
@@ -281,7 +281,7 @@ const Disc& AircraftSurfaces::propeller_disc() const { return impl_->disc; }
 Eigen::Vector2d AircraftSurfaces::fin_tip_leading_edge_A() const { return impl_->fin_tip; }
 
 // ---------------------------------------------------------------------------------------------
-// The chimney (MODEL.md §10 "Egress"): AIRCRAFT.md's cockpit opening, x from +2.0 to -4.0 and
+// The chimney (docs/model.md §10 "Egress"): docs/aircraft.md's cockpit opening, x from +2.0 to -4.0 and
 // |z| <= 1.25 ft, grown by the capsule radius, from below up to HTSTR + CHIMNEY_HEIGHT.
 
 namespace {

@@ -1,4 +1,4 @@
-// MODEL.md §10 item 3: the force figures of a run. Method and test errors: docs/judging-forces.md.
+// docs/model.md §10 item 3: the force figures of a run. Method and test errors: docs/judging-forces.md.
 #include "tres/judge/forces.hpp"
 
 #include <algorithm>
@@ -99,7 +99,7 @@ DriResult dynamic_response_index(std::span<const double> t_s, std::span<const do
   // that dy/dt has at most one sign change per sub-step; each change is then bisected.
   const double max_substep_s = 2.0 * std::numbers::pi / osc.omega_d / 8.0;
 
-  DriState state{gmm2_g[0], 0.0};  // equilibrium with the first sample (MODEL.md §10)
+  DriState state{gmm2_g[0], 0.0};  // equilibrium with the first sample (docs/model.md §10)
   DriResult best{std::abs(state.y), t_s[0]};
   const auto consider = [&best](double y, double t) {
     if (std::abs(y) > best.dri) best = {std::abs(y), t};
@@ -328,7 +328,7 @@ ForceResult judge_forces(const Track& track, const BodySizes& sizes, const Rules
     }
   }
 
-  // Misalignment: the line against the rail's upward axis u_A (MODEL.md §6.1), and how far the
+  // Misalignment: the line against the rail's upward axis u_A (docs/model.md §6.1), and how far the
   // aircraft turned between launch and emergence.
   const Eigen::Vector3d u_A(-std::sin(sizes.rail_aft_rad), std::cos(sizes.rail_aft_rad), 0.0);
   if (track.deploy_s && *track.deploy_s <= t_end) {

@@ -1,6 +1,6 @@
 // The OSMesa backend: the only file in tres that creates, binds or destroys a GL context.
 // OSMesa renders on llvmpipe into client memory, with no display and no GPU. Mesa 25.1 removed
-// it; an EGL-surfaceless backend implementing GlContext is the replacement (RENDERING.md).
+// it; an EGL-surfaceless backend implementing GlContext is the replacement (docs/rendering-stack.md).
 //
 // libOSMesa is opened with dlopen when the first context is made, not linked: it pulls in
 // libLLVM (100 MB, 450,000 relocations, LLVM's static initialisers), which cost every tres

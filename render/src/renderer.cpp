@@ -127,7 +127,7 @@ GLuint link(const GlFunctions& gl, const char* vertex_source, const char* fragme
 
 /// llvmpipe mallocs each renderbuffer and zeroes it at once, so a page-sized colour buffer
 /// lands on fresh 4 KiB pages: 3,700 page faults for a 1700 x 2200 sheet, about 50 ms on this
-/// VM (RENDERING.md's "context" cost of a cold sheet). This serves it from heap memory already
+/// VM (docs/rendering-stack.md's "context" cost of a cold sheet). This serves it from heap memory already
 /// advised for transparent huge pages instead: allocations up to 32 MB come from the heap
 /// rather than a private mmap each, freed heap memory is kept, and the heap's top is grown by
 /// `bytes` and advised before the renderbuffers are made, so llvmpipe's malloc is carved from

@@ -3,7 +3,7 @@
 // arranged as an engineering drawing at one common scale (side view, rear view to its right
 // sharing the vertical axis, top view below sharing the horizontal axis; the fourth quadrant
 // holds the legend and notes; a column at the right holds the event times and the outcome table
-// of MODEL.md §10), the force panel, the direction panel, the caption.
+// of docs/model.md §10), the force panel, the direction panel, the caption.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -35,7 +35,7 @@ constexpr Color kPropFill = rgb(0xE9ECF0);
 constexpr Color kOutline = rgb(0x5A626C);
 constexpr double kMarkInterval_s = 0.1;  // the report draws the bodies every 0.1 s
 
-constexpr double kFinTipLeadingEdge_ft = -22.5;  // MODEL.md §10, tail clearance: x of the fin tip's leading edge
+constexpr double kFinTipLeadingEdge_ft = -22.5;  // docs/model.md §10, tail clearance: x of the fin tip's leading edge
 constexpr double kFigureHeadroom_ft = 3.0;       // above his highest head or feet point in a grown window
 constexpr std::string_view kDash = "\u2014";      // a null figure
 
@@ -45,7 +45,7 @@ std::string with_unit(const std::optional<double>& v, int decimals, std::string_
 }
 std::string at_s(const std::optional<double>& v) { return v ? format_number(*v, 3) : std::string(); }
 
-/// The aircraft's box when no model is loaded: AIRCRAFT.md's overall dimensions.
+/// The aircraft's box when no model is loaded: docs/aircraft.md's overall dimensions.
 Eigen::AlignedBox3d fallback_aircraft_box() {
   return {Eigen::Vector3d(-24.85, -7.25, -25.0), Eigen::Vector3d(14.0, 6.5, 25.0)};
 }
@@ -149,10 +149,10 @@ class SheetPainter {
     return top - px(20);
   }
 
-  /// The views' window: the aircraft's box grown by BOX_MARGIN (the judge's grown box, MODEL.md
+  /// The views' window: the aircraft's box grown by BOX_MARGIN (the judge's grown box, docs/model.md
   /// §10) or by --window's margin, then grown upward only, so that the scale stays common, to hold
   /// his figure until he has left that box (events.box_exit) and passed over the tail (his CG
-  /// aft of the fin tip's leading edge, where MODEL.md measures the tail clearance), whichever
+  /// aft of the fin tip's leading edge, where docs/model.md measures the tail clearance), whichever
   /// comes later. kAuto holds both whole tracks instead.
   Eigen::AlignedBox3d window_box() {
     Eigen::AlignedBox3d box = fallback_aircraft_box();
@@ -198,7 +198,7 @@ class SheetPainter {
     return box;
   }
 
-  /// BOX_MARGIN from scenario.resolved.yaml (MODEL.md §9's 10 ft when absent).
+  /// BOX_MARGIN from scenario.resolved.yaml (docs/model.md §9's 10 ft when absent).
   double box_margin_ft() const { return run_.scenario.parameter("BOX_MARGIN", 10.0); }
 
   void layout_and_draw(double header_bottom, double caption_top) {
@@ -463,7 +463,7 @@ class SheetPainter {
     if (aircraft_ == nullptr) line("No aircraft model: silhouettes not drawn.");
   }
 
-  /// The right-hand column: the event times, then MODEL.md §10's figures.
+  /// The right-hand column: the event times, then docs/model.md §10's figures.
   std::vector<OutcomeTableRow> table_rows() const {
     std::vector<OutcomeTableRow> rows;
     for (const auto& e : run_.summary.events) {

@@ -85,7 +85,7 @@ std::map<std::string, std::string> json_meta(const nlohmann::json& j) {
 constexpr std::array<std::string_view, 7> kParts = {"fin",       "tailplane_left", "tailplane_right", "wing_left",
                                                     "wing_right", "fuselage",      "propeller"};
 
-// Reading of summary.json's outcome (MODEL.md §10): an absent key or null is nullopt; a value of
+// Reading of summary.json's outcome (docs/model.md §10): an absent key or null is nullopt; a value of
 // the wrong type is the file's mistake, named by its key path.
 class OutcomeReader {
  public:
@@ -192,7 +192,7 @@ Outcome read_outcome(const nlohmann::json& j, const std::string& file) {
   return o;
 }
 
-/// format_version of summary.json and history.units.json: 1 (flat outcome) or 2 (MODEL.md §10's
+/// format_version of summary.json and history.units.json: 1 (flat outcome) or 2 (docs/model.md §10's
 /// objects) are read; absent reads as 0 (older files); anything else is refused.
 int read_format_version(const nlohmann::json& j, const std::string& file) {
   if (!j.contains("format_version")) return 0;

@@ -79,7 +79,7 @@ constexpr std::array<std::string_view, 2> kMoreStateColumns = {"QM2", "QM3"};
 
 constexpr std::array<std::string_view, 5> kCameras = {"aircraft", "chase", "side", "rear", "top"};
 
-// The aircraft's parts that are drawn: the canopy is jettisoned before launch (AIRCRAFT.md).
+// The aircraft's parts that are drawn: the canopy is jettisoned before launch (docs/aircraft.md).
 bool drawn(const ScenePart& p) { return !(p.model == "aircraft" && p.part == "canopy"); }
 
 Eigen::Vector3f rgb3(float r, float g, float b) { return {r, g, b}; }

@@ -1,6 +1,6 @@
 // The 3-D frame: a scene description in, an image out. Lighting and projection happen here on
 // the CPU in double precision (a few thousand triangles a frame, microseconds); the GL pass
-// only rasterises clip-space triangles with a depth test and 4x MSAA (RENDERING.md).
+// only rasterises clip-space triangles with a depth test and 4x MSAA (docs/rendering-stack.md).
 #include "tres/render/scene_renderer.hpp"
 
 #include <algorithm>

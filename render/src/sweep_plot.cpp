@@ -199,7 +199,7 @@ MapGrid map_grid(const SweepData& d, const SweepPlotOptions& o) {
     if (std::find(g.ps.begin(), g.ps.end(), v) == g.ps.end()) g.ps.push_back(v);
   const std::size_t nx = g.xs.size(), ny = g.ys.size(), np = g.ps.size();
 
-  // The contoured figure: margin_ft, whose zero is the success boundary (MODEL.md §10); a sweep
+  // The contoured figure: margin_ft, whose zero is the success boundary (docs/model.md §10); a sweep
   // written before that column has only the clearance.
   g.field = d.has_column("margin_ft") ? ContourField::kMargin : ContourField::kClearance;
   const auto value = [&](const SweepRow& r) { return g.field == ContourField::kMargin ? r.margin_ft : r.clearance_ft; };
@@ -278,7 +278,7 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
   outcome_legend(list, text, style, left, px(50) + px(110), margin ? "margin contour (ft), 0 = success boundary" : "clearance contour (ft)", right);
   if (std::isfinite(cmin)) {
     const std::string what =
-        margin ? "Contours of the margin (MODEL.md §10: the miss distance when clear, else the strike depth, \u2264 0)"
+        margin ? "Contours of the margin (docs/model.md §10: the miss distance when clear, else the strike depth, \u2264 0)"
                : "Contours of the clearance (an older sweep without margin_ft: the cockpit's figure, it ranks little)";
     double ty = px(50) + px(195);
     for (const auto& line : wrap_text(text, fmt::format("{}: {} to {} ft over the map; cell edges bound the runs' values.", what,
@@ -469,7 +469,7 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
     draw_frame(list, text, axes, decor, style);
   }
   // 3-5. Histograms split by outcome.
-  // The miss distance ranks the successes (MODEL.md §10); a sweep written before that column
+  // The miss distance ranks the successes (docs/model.md §10); a sweep written before that column
   // has only the clearance, and the panel's title says so.
   const bool miss = d.has_column("miss_ft");
   struct Hist { std::string title; const char* label; double SweepRow::*field; };

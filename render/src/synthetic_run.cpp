@@ -45,7 +45,7 @@ Eigen::Matrix3d R_EA_of(double psi, double theta, double phi) {
       .toRotationMatrix();
 }
 
-// AIRCRAFT.md's overall dimensions grown by BOX_MARGIN = 10 ft: the grown box, A axes, ft.
+// docs/aircraft.md's overall dimensions grown by BOX_MARGIN = 10 ft: the grown box, A axes, ft.
 const Eigen::AlignedBox3d kGrownBox(Eigen::Vector3d(-34.85, -17.25, -35.0), Eigen::Vector3d(24.0, 16.5, 35.0));
 
 }  // namespace

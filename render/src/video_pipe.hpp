@@ -1,5 +1,5 @@
 #pragma once
-// The ffmpeg command line as a video encoder (RENDERING.md, "Video"): a child process whose
+// The ffmpeg command line as a video encoder (docs/rendering-stack.md, "Video"): a child process whose
 // stdin is a pipe we write raw RGBA frames into while they are rendered. RAII: the destructor
 // closes the pipe and reaps the child, so an exception mid-run leaves no zombie behind.
 // Private to tres::render (src/).

@@ -23,15 +23,15 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 FT_PER_S_PER_KT = 1.6878098571  # 1852 m / 3600 s in ft/s
-G_FT_PER_S2 = 32.174            # MODEL.md section 1
+G_FT_PER_S2 = 32.174            # docs/model.md §1
 T_END_S = 6.0                   # TMAX
 T_STEP_S = 0.1                  # table spacing
-PHASES_DEG = (0.0, 90.0, 180.0)  # WA1, WA2, WA3 (CONDITIONS.md)
+PHASES_DEG = (0.0, 90.0, 180.0)  # WA1, WA2, WA3 (docs/conditions.md)
 THARV_DEFAULT_DEG = 77           # "13 deg ahead of vertical"
 THARV_B_DEG = 63                 # "27 deg ahead of vertical"
 B_RUNS = ("1", "2", "3", "4", "5", "8", "9", "10")
 
-# The report's stated outcomes (extracted and clear), CONDITIONS.md "What the report says came
+# The report's stated outcomes (extracted and clear), docs/conditions.md "What the report says came
 # out". A comparison only, never a target.
 FAILURES_13 = {"8", "9"}
 FAILURES_27 = {"5b", "8b"}
@@ -66,7 +66,7 @@ def read_conditions(path):
 
 def result_figures(conditions):
     """Result-sheet figure of every run: 10-32 in condition order 1-5, 8-25, then 33-40 for the
-    b runs in the same order (CONDITIONS.md figure table)."""
+    b runs in the same order (docs/conditions.md figure table)."""
     order = sorted((c["cond"] for c in conditions), key=int)
     figures = {}
     for k, cond in enumerate(order):
@@ -106,7 +106,7 @@ def scenario_yaml(row, run, figure, tharv_deg):
     thar = float(row["THAR_deg"])
     dva2 = 0.0
     if row["pullout_n"]:
-        # Representative pull: DVA2 = (n - cos THAV cos THAR) g, held (CONDITIONS.md).
+        # Representative pull: DVA2 = (n - cos THAV cos THAR) g, held (docs/conditions.md).
         n = float(row["pullout_n"])
         dva2 = (n - math.cos(math.radians(thav)) * math.cos(math.radians(thar))) * G_FT_PER_S2
 
@@ -145,7 +145,7 @@ def scenario_yaml(row, run, figure, tharv_deg):
         "  columns: [T, DVA1, DVA2, DVA3, WA1, WA2, WA3]  # s, ft/s^2 (A axes), deg/s (A axes)",
         "  table:",
     ]
-    # To TMAX + P (CONDITIONS.md): an ejection entered anywhere in the first period (MODEL.md
+    # To TMAX + P (docs/conditions.md): an ejection entered anywhere in the first period (docs/model.md
     # section 3, aircraft.start) still has a full TMAX of manoeuvre. At start 0 the rows after
     # TMAX are never read.
     n_rows = int(round((T_END_S + float(row["P_s"])) / T_STEP_S))

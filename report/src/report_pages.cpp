@@ -63,7 +63,7 @@ const nlohmann::json& member(const nlohmann::json& j, const char* key) {
   return kNull;
 }
 
-/// "8.2 ft (wing_left)": the miss distance after egress and its part (MODEL.md §10).
+/// "8.2 ft (wing_left)": the miss distance after egress and its part (docs/model.md §10).
 std::string miss_cell(const nlohmann::json& o) {
   const auto d = number(o, "miss_ft");
   if (!d) return "&mdash;";
@@ -206,7 +206,7 @@ std::string report_json(const PageInput& in) {
     e["reference_outcome"] = r.plan->reference_outcome;
     e["outcome"] = ours.empty() ? Json(nullptr) : Json(ours);
     e["agrees"] = ours.empty() || !has_reference(*r.plan) ? Json(nullptr) : Json(ours == r.plan->reference_outcome);
-    // The outcome's keys as summary.json has them (MODEL.md §10); null where a summary lacks one.
+    // The outcome's keys as summary.json has them (docs/model.md §10); null where a summary lacks one.
     for (const char* key : {"extracted", "clear", "success", "emergence_s", "rail_travel_ft", "clearance_ft", "clearance_part",
                             "clearance_t_s", "egress_s", "miss_ft", "miss_t_s", "miss_part", "tail_clearance_ft", "envelope_ft",
                             "inside_envelope", "recontact", "rocket_clearance_ft", "line_clearance_ft", "line_fouled", "snatch",

@@ -109,7 +109,7 @@ constexpr double kClaimAirspeed_kt = 340.0;
 constexpr double kDriLimit = 18.0;
 
 bool is_rate(const SweepVariable& v) { return v.name == "WA1" || v.name == "WA2" || v.name == "WA3"; }
-// MODEL.md §2: WA1 rolls right, WA2 yaws the nose left, WA3 pitches the nose up.
+// docs/model.md §2: WA1 rolls right, WA2 yaws the nose left, WA3 pitches the nose up.
 const char* rate_name(const std::string& name) {
   return name == "WA1" ? "roll rate" : name == "WA2" ? "yaw rate" : "pitch rate";
 }

@@ -93,7 +93,7 @@ Json thresholds(const double (&s)[3]) {
   return j;
 }
 
-/// The sheet's outcome line: each answer with its number (MODEL.md §10), e.g. "Extracted at
+/// The sheet's outcome line: each answer with its number (docs/model.md §10), e.g. "Extracted at
 /// 0.26 s; egress 0.33 s; miss 8.2 ft (wing_left at 0.36 s); tail +31 ft; snatch 24.7 g, pull
 /// 9.1 g; DRI 17.1".
 std::string outcome_text(const Outcome& o, const sim::RunResult& r) {
@@ -124,7 +124,7 @@ std::string outcome_text(const Outcome& o, const sim::RunResult& r) {
   return text;
 }
 
-/// summary.json's `outcome`, format 2: the keys of MODEL.md §10 in its order.
+/// summary.json's `outcome`, format 2: the keys of docs/model.md §10 in its order.
 Json outcome_json(const Outcome& o, const sim::Scenario& s, const sim::RunResult& r) {
   const auto& c = o.clearance;
   const auto& f = o.forces;

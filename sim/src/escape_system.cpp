@@ -1,4 +1,4 @@
-// The coupled system at one instant (MODEL.md §3-§6), in the order the forces build up:
+// The coupled system at one instant (docs/model.md §3-§6), in the order the forces build up:
 // aircraft kinematics, rocket, crewman kinematics, line, aerodynamics, then each body's motion.
 #include "escape_system.hpp"
 
@@ -18,14 +18,14 @@ EscapeSystem::EscapeSystem(const Parameters& p, const AircraftMotion& aircraft)
 
 State EscapeSystem::initial_state() const {
   State y = State::Zero();
-  // Entered at aircraft.start > 0, the attitude is the one carried there (MODEL.md §3).
+  // Entered at aircraft.start > 0, the attitude is the one carried there (docs/model.md §3).
   const Mat3 R_EA = ac_.launch_R_EA ? *ac_.launch_R_EA : R_EA_from_angles(ac_.heading_rad, ac_.pitch_rad, ac_.bank_rad);
   const Quat q_EA(R_EA);
   const Vec3 w_EA_E = R_EA * ac_.w_EA_A(0, 0.0);
   y.segment<3>(kAircraft + 3) = ac_.v_EA_E;
   y.segment<4>(kAircraft + 6) = to_vec4(q_EA);
 
-  // Rocket leaving the catapult (MODEL.md §4): at DR, moving with the aircraft point it
+  // Rocket leaving the catapult (docs/model.md §4): at DR, moving with the aircraft point it
   // occupies plus VRL along the launcher; spinning with the aircraft plus WRO about r1.
   const Vec3 DR_E = R_EA * rocket_launch_cg_A(p_);
   const Vec3 v_R_E = ac_.v_EA_E + w_EA_E.cross(DR_E) + p_.VRL * (R_EA * launcher_axis_A(p_));
@@ -45,9 +45,9 @@ void EscapeSystem::derivative(double t, const State& y, const Phase& phase, Stat
 void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot& o) const {
   const Vec3 launch_E(0.0, ac_.altitude_ft, 0.0);
   const bool attached = ph.line != LineMode::released;
-  const double half_line_mass = attached ? 0.5 * p_.WROPE / kG0_ft_s2 : 0.0;  // [choice] MODEL.md §5
+  const double half_line_mass = attached ? 0.5 * p_.WROPE / kG0_ft_s2 : 0.0;  // [choice] docs/model.md §5
 
-  // 1. Aircraft, prescribed (MODEL.md §3): Rdot = R [w]x, vdot = R a_A, pdot = v.
+  // 1. Aircraft, prescribed (docs/model.md §3): Rdot = R [w]x, vdot = R a_A, pdot = v.
   AircraftState& A = o.aircraft;
   const Quat q_EA = to_quat(y.segment<4>(kAircraft + 6));
   A.R_EA = q_EA.toRotationMatrix();
@@ -62,7 +62,7 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
   o.dy.segment<3>(kAircraft + 3) = A.a_EA_E;
   o.dy.segment<4>(kAircraft + 6) = quaternion_rate(to_vec4(q_EA), A.w_EA_A);
 
-  // 2. Rocket state, mass and thrust (MODEL.md §4).
+  // 2. Rocket state, mass and thrust (docs/model.md §4).
   const BodyView R = view_body(y.segment<13>(kRocket));
   o.p_R_E = R.p_E + launch_E;
   o.v_R_E = R.v_E;
@@ -73,7 +73,7 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
   o.mass_R_slug = rocket_mass_slug(p_, ph.burn, t) + half_line_mass;
   const Vec3 w_R_E = o.R_ER * o.w_R_B;
 
-  // 3. Crewman kinematics: on the rail he is carried by the aircraft (MODEL.md §6.1).
+  // 3. Crewman kinematics: on the rail he is carried by the aircraft (docs/model.md §6.1).
   Vec3 rho_E = Vec3::Zero(), u_E = A.R_EA * u_A_;
   const bool free = ph.crew == CrewMode::free;
   BodyView M;  // the crewman as a free body; set (once) only when he is free
@@ -97,7 +97,7 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
   }
   o.mass_M_slug = p_.WTM / kG0_ft_s2 + half_line_mass;
 
-  // 4. Towline between the rocket tie point and the harness (MODEL.md §5).
+  // 4. Towline between the rocket tie point and the harness (docs/model.md §5).
   const Vec3 r_tie_E = -p_.XLR * o.R_ER.col(0);
   const Vec3 r_harness_E = o.R_EM * harness_M_;
   o.line = line_geometry(o.p_R_E + r_tie_E, o.v_R_E + w_R_E.cross(r_tie_E),
@@ -111,7 +111,7 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
   const Vec3 F_line_R_E = o.tension_lbf * o.line.u_E + 0.5 * F_wind_E;   // at the tie point
   const Vec3 F_line_M_E = -o.tension_lbf * o.line.u_E + 0.5 * F_wind_E;  // at the harness
 
-  // 5. Aerodynamic drag on the CG's air-relative velocity (MODEL.md §4, §6).
+  // 5. Aerodynamic drag on the CG's air-relative velocity (docs/model.md §4, §6).
   o.rho_R = air_density_slug_ft3(o.p_R_E.y());
   o.rho_M = air_density_slug_ft3(o.p_M_E.y());
   // With ROCKET_AERO / CREW_AERO `distributed`, the lateral (rocket) or frontal and lateral

@@ -71,7 +71,7 @@ class EscapeSystem {
   [[nodiscard]] const AircraftMotion& aircraft() const noexcept { return ac_; }
   [[nodiscard]] double launch_altitude_ft() const noexcept { return ac_.altitude_ft; }
 
-  /// The state at t = 0 (MODEL.md §3, §4, §6.1).
+  /// The state at t = 0 (docs/model.md §3, §4, §6.1).
   [[nodiscard]] State initial_state() const;
   /// Everything at (t, y) in the given phase.
   void evaluate(double t, const State& y, const Phase& phase, Snapshot& out) const;
@@ -79,7 +79,7 @@ class EscapeSystem {
   void derivative(double t, const State& y, const Phase& phase, State& dy) const;
 
   /// The crewman leaves the rail: rail (s, sdot) -> free body with the rail's position,
-  /// velocity, attitude and the aircraft's angular velocity (MODEL.md §6.1).
+  /// velocity, attitude and the aircraft's angular velocity (docs/model.md §6.1).
   [[nodiscard]] State emerge(double t, const State& y, const Phase& phase) const;
 
   [[nodiscard]] double emergence_travel() const noexcept { return s_emerge_; }

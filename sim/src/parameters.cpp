@@ -22,7 +22,7 @@ constexpr FieldUnit kDeg{dim::angle, "deg"};
 constexpr FieldUnit kInertia{dim::inertia, "slug ft^2"};
 constexpr FieldUnit kOne{dim::none, ""};
 
-// The table of MODEL.md §9, in its order. Ranges are physical sanity bounds: a value outside
+// The table of docs/model.md §9, in its order. Ranges are physical sanity bounds: a value outside
 // is a user's mistake (a negative mass, a rate above 10,000 deg/s), not a model limit.
 const std::array kTable{
     ParameterInfo{"TL", &P::TL, kFt, "towline length", false, 0.0, 1000.0, true},

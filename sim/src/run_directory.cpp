@@ -53,7 +53,7 @@ nlohmann::ordered_json timed_list(const std::vector<TimedEvent>& events) {
   for (const auto& e : events) a.push_back({{"t", e.t_s}, {"event", e.event}});
   return a;
 }
-// The aircraft's state at launch (MODEL.md §3, carried to aircraft.start): the history's row at
+// The aircraft's state at launch (docs/model.md §3, carried to aircraft.start): the history's row at
 // T = 0 when there is one, so the two agree to the bit; else the same numbers from the motion.
 nlohmann::ordered_json aircraft_at_launch(const Scenario& s, const RunResult& r) {
   HistoryRow row{};

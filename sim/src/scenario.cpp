@@ -413,7 +413,7 @@ void check_history_rows(const Scenario& s, const std::string& where, const std::
                                  s.params.TMAX, s.output_dt_s, std::floor(intervals) + 1, kMaxOutputIntervals));
 }
 
-// aircraft.start (MODEL.md §3): 0 <= T0 < the last row's time, T0 = 0 on a one-row table, and
+// aircraft.start (docs/model.md §3): 0 <= T0 < the last row's time, T0 = 0 on a one-row table, and
 // an aircraft that is still in the air at T0, at most 60,000 ft up.
 void check_start(const Scenario& s, const std::string& where) {
   const AircraftInput& a = s.aircraft;
@@ -486,7 +486,7 @@ AircraftMotion Scenario::motion_at_table_zero() const {
     m.v_EA_E = *a.DPA_E_ft_s;
   } else {
     // True airspeed along the forward axis, or along the flight path when its angle is given;
-    // the ground velocity is that air velocity plus the wind (MODEL.md §3).
+    // the ground velocity is that air velocity plus the wind (docs/model.md §3).
     const double V = a.airspeed_ft_s.value_or(0.0);
     const double gamma = a.flight_path_angle_rad.value_or(a.THAV_rad);
     const double psi = a.THAB_rad;
@@ -522,7 +522,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   if (!root["aircraft"]) c.fail(root, "aircraft", "missing required field (the flight condition)");
   parse_aircraft(c, root["aircraft"], s.aircraft, base_dir);
   if (const auto& params = root["parameters"]) {
-    if (!params.IsMap()) c.fail(params, "parameters", "expected a mapping of MODEL.md parameter names to values");
+    if (!params.IsMap()) c.fail(params, "parameters", "expected a mapping of docs/model.md parameter names to values");
     for (const auto& kv : params) {
       const std::string name = kv.first.Scalar();
       const auto& v = kv.second;

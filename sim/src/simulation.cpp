@@ -1,4 +1,4 @@
-// The run, in the report's sequence (MODEL.md §3-§7): the rocket leaves the catapult and pays
+// The run, in the report's sequence (docs/model.md §3-§7): the rocket leaves the catapult and pays
 // out the line; the line deploys (latches) and the rocket ignites; the line pulls the crewman
 // up the rail until his feet clear the structure (emergence); he flies free on the line until
 // the tail-off releases it; then he coasts to apogee. Every change of equations is an event
@@ -160,7 +160,7 @@ class Runner {
     if (p_.ignition == Ignition::timer && p_.TRF) schedule_burn(*p_.TRF);
     y_ = sys_.initial_state();
     res_.events.end_s = p_.TMAX;
-    // He may leave the seat at once (negative g: MODEL.md §6.1 has no restraint).
+    // He may leave the seat at once (negative g: docs/model.md §6.1 has no restraint).
     Snapshot s;
     sys_.evaluate(0.0, y_, ph_, s);
     if (s.rail.along_lbf > s.rail.friction_lbf) start_slide(0.0, RailMotion::up);
@@ -193,17 +193,17 @@ class Runner {
       if (std::abs(t - b.t_ignition_s) <= kSameInstant_s) { res_.events.ignition = t; event_row = true; }
       if (std::abs(t - b.t_burnout_s) <= kSameInstant_s) { res_.events.burnout = t; event_row = true; }
       if (std::abs(t - b.t_release_s) <= kSameInstant_s && ph_.line != LineMode::released) {
-        // The tail-off has fallen to RELEASE_FRACTION * LJTMAX: the line lets go (MODEL.md §5).
+        // The tail-off has fallen to RELEASE_FRACTION * LJTMAX: the line lets go (docs/model.md §5).
         ph_.line = LineMode::released;
         ph_.taut = false;
         res_.events.release = t;
         event_row = true;
         if (ph_.crew != CrewMode::free) {
-          end(t, EndReason::release);  // extraction failed: he never emerged (MODEL.md §6.1)
+          end(t, EndReason::release);  // extraction failed: he never emerged (docs/model.md §6.1)
         } else {
           Snapshot s;
           sys_.evaluate(t, y_, ph_, s);
-          apogee_armed_ = s.v_M_E.y() > 0.0;  // already descending: no apogee (MODEL.md §7)
+          apogee_armed_ = s.v_M_E.y() > 0.0;  // already descending: no apogee (docs/model.md §7)
         }
       }
     }
@@ -242,7 +242,7 @@ class Runner {
       throw InternalError(fmt::format("more than {} events by t = {} s (chattering between phases)", opt_.max_events, t));
     switch (ev) {
       case Ev::deploy:
-        // The whole line is out: it latches and becomes the Kelvin-Voigt line (MODEL.md §5).
+        // The whole line is out: it latches and becomes the Kelvin-Voigt line (docs/model.md §5).
         ph_.line = LineMode::deployed;
         ph_.taut = true;
         res_.events.deploy = t;
@@ -269,7 +269,7 @@ class Runner {
         res_.events.rail.push_back({t, "stick"});
         break;
       case Ev::seat:
-        // Back down on the seat: he stops there, no bounce (MODEL.md §6.1).
+        // Back down on the seat: he stops there, no bounce (docs/model.md §6.1).
         y_(kCrew) = 0.0;
         y_(kCrew + 1) = 0.0;
         ph_.crew = CrewMode::seated;

@@ -168,7 +168,7 @@ void append_cell(std::string& out, const Json& v, const char* column) {
 
 }  // namespace
 
-// Every cell comes from the outcome object written to summary.json (MODEL.md §10), so a row and
+// Every cell comes from the outcome object written to summary.json (docs/model.md §10), so a row and
 // its run's summary cannot disagree; docs/sweeps.md lists the columns.
 std::string result_row(const Sweep& sw, std::int64_t index, const report::Outcome& o, const sim::RunResult& /*result*/) {
   const Json& j = o.json;

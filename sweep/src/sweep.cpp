@@ -138,7 +138,7 @@ Variable start_variable(const Ctx& c, const YAML::Node& key, const std::string& 
     if (v.name == "ignition" || v.name == "interpolation" || v.name == "dt")
       c.fail(key, prefix + v.name, "not a numeric variable; set it in the base scenario or under set:");
     c.fail(key, prefix + v.name,
-           hint.empty() ? "unknown variable; expected a MODEL.md §9 parameter (tres params), PA2, airspeed, "
+           hint.empty() ? "unknown variable; expected a docs/model.md §9 parameter (tres params), PA2, airspeed, "
                           "flight_path_angle, THAV, THAB, THAR, start, WA1..WA3 or DVA1..DVA3"
                         : fmt::format("unknown variable; did you mean '{}'?", hint));
   }
@@ -505,7 +505,7 @@ std::string results_header(const Sweep& sw) {
     h += ',';
     h += col.find_first_of(",\"") == std::string::npos ? col : "\"" + col + "\"";
   }
-  // The judged outcome (MODEL.md §10), in result_row's order (docs/sweeps.md).
+  // The judged outcome (docs/model.md §10), in result_row's order (docs/sweeps.md).
   h += ",extracted,clear,success,clearance_ft,peak_gees,dri,emergence_s";
   h += ",egress_s,miss_ft,miss_part,tail_clearance_ft,envelope_ft,inside_envelope,snatch_peak_g,tow_mean_gmm2_g,"
        "recontact_late_strike,line_fouled,margin_ft";

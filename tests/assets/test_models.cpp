@@ -1,7 +1,7 @@
 // The committed models (assets/models/*.gltf): named nodes and hierarchy, overall sizes against
-// AIRCRAFT.md and MODEL.md §9, triangle counts, flat normals, watertight closed parts, and the
+// docs/aircraft.md and docs/model.md §9, triangle counts, flat normals, watertight closed parts, and the
 // generator reproducing the committed files byte for byte; the wing and tailplane halves ending
-// at the fuselage's skin (AIRCRAFT.md: buried at most 0.25 ft) and mirroring each other.
+// at the fuselage's skin (docs/aircraft.md: buried at most 0.25 ft) and mirroring each other.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -179,7 +179,7 @@ TEST(AssetsAircraft, NamedPartsUnderTheRoot) {
 TEST(AssetsAircraft, BoundingBoxMatchesPublishedDimensions) {
   const Model m = tres::assets::load_aircraft();
   const Eigen::AlignedBox3d box = m.bounds_ft();
-  // AIRCRAFT.md: 38.85 ft long (spinner tip x = +14.0 to tail end -24.85), 50 ft span; tolerance
+  // docs/aircraft.md: 38.85 ft long (spinner tip x = +14.0 to tail end -24.85), 50 ft span; tolerance
   // the file's float32 rounding.
   EXPECT_NEAR(box.max().x(), 14.0, kPosTol);
   EXPECT_NEAR(box.min().x(), -24.85, kPosTol);
@@ -246,7 +246,7 @@ TEST(AssetsAircraft, ClosedPartsAreWatertightAndWoundOutward) {
   // Volumes by hand, 10 % bounds. A NACA 4-digit section of thickness ratio t and chord c has
   // the area 0.685 t c²; each half runs from its root near |z| = 1.5 (wing; the root is
   // slanted along the fuselage's belly, from about 0.8 at the lower surface to 2.0 at the
-  // upper) or 0.5 (tailplane) to its tip, the chord and t linear in |z| (AIRCRAFT.md; the
+  // upper) or 0.5 (tailplane) to its tip, the chord and t linear in |z| (docs/aircraft.md; the
   // generator's 15 % to 9 % and 10 % to 8 %). Integrated by the midpoint rule here.
   const auto half_volume = [](double z0, double z1, double c0, double c1, double t0, double t1, double root) {
     constexpr int kN = 1000;
@@ -273,7 +273,7 @@ TEST(AssetsAircraft, ClosedPartsAreWatertightAndWoundOutward) {
 }
 
 TEST(AssetsAircraft, HalvesEndAtTheFuselagesSkin) {
-  // AIRCRAFT.md: each half's root is buried in the fuselage by at most 0.25 ft, with no surface
+  // docs/aircraft.md: each half's root is buried in the fuselage by at most 0.25 ft, with no surface
   // deep inside it (the clearance judgement measures to every surface of a part). Every vertex
   // and every triangle's centroid of a half that lies inside the fuselage (winding number > 1/2)
   // is at most 0.25 ft from the fuselage's surface. And the root is buried, not short of the
@@ -354,7 +354,7 @@ TEST(AssetsAircraft, NormalsAreFlatAndOutward) {
 }
 
 TEST(AssetsAircraft, CockpitOpeningHasNoTopSurface) {
-  // AIRCRAFT.md: no fuselage surface above the rim (y = +0.5) over x in (-4, 2), |z| < 1.25.
+  // docs/aircraft.md: no fuselage surface above the rim (y = +0.5) over x in (-4, 2), |z| < 1.25.
   const Model m = tres::assets::load_aircraft();
   const MeshPart* f = m.find("fuselage");
   for (const auto& t : f->triangles) {
@@ -376,7 +376,7 @@ TEST(AssetsRocket, SizesAndTiePoint) {
   const Eigen::AlignedBox3d box = m.bounds_ft();
   EXPECT_NEAR(box.min().x(), -1.18, kPosTol);  // RL = 2.36 ft centred on the CG
   EXPECT_NEAR(box.max().x(), 1.18, kPosTol);
-  EXPECT_NEAR(box.max().y(), 0.2, kPosTol);    // radius 0.2 ft (MODEL.md §10)
+  EXPECT_NEAR(box.max().y(), 0.2, kPosTol);    // radius 0.2 ft (docs/model.md §10)
   const tres::assets::Marker* tie = m.find_marker("tie_point");
   ASSERT_NE(tie, nullptr);
   // assimp holds node transforms in float32: kPosTol.

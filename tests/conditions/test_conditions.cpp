@@ -1,5 +1,5 @@
-// The flight-condition scenario files of report/conditions/ (CONDITIONS.md, issue 6): they are
-// what generate.py writes, numbered and grouped as CONDITIONS.md says, built as it says, and
+// The flight-condition scenario files of report/conditions/ (docs/conditions.md, issue 6): they are
+// what generate.py writes, numbered and grouped as docs/conditions.md says, built as it says, and
 // the spins' mean rotation axes are near the vertical.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -42,7 +42,7 @@ struct Expected {
   bool success;           // the report's stated outcome
 };
 
-/// The reference: CONDITIONS.md "Figure numbers" and "What the report says came out", by hand.
+/// The reference: docs/conditions.md "Figure numbers" and "What the report says came out", by hand.
 /// Figs. 10–32: conditions 1, 2, 3, 4, 5, 8, 9, ..., 25 in that order; 33–40: 1b–5b, 8b–10b.
 /// Flight-condition figures: 2 = {1, 22, 23}, 3 = {2..5}, 4 = {8..11}, 5 = {12..16}, 6 = {17},
 /// 7 = {18}, 8 = {19}, 9 = {20, 21}; 24 and 25 have none. Failures: 8, 9, 5b, 8b.
@@ -147,7 +147,7 @@ TEST(Conditions, GroupsJsonMatchesConditionsMd) {
 
 TEST(Conditions, ScenariosAreBuiltAsConditionsMdSays) {
   // Title, THARV, flight-path velocity, the table's times, DVA and rates against the formulae of
-  // CONDITIONS.md, from the construction values the file carries in its meta. Tolerance 1e-4 in
+  // docs/conditions.md, from the construction values the file carries in its meta. Tolerance 1e-4 in
   // each file unit (the files are rounded to 4 decimals: error ≤ 5e-5).
   constexpr double kTol = 1e-4;
   constexpr double kFtPerSPerKt = 1.6878098571;
@@ -194,7 +194,7 @@ TEST(Conditions, ScenariosAreBuiltAsConditionsMdSays) {
     const std::array<double, 3> phase = {0.0, 90.0 * deg, 180.0 * deg};
 
     const YAML::Node table = ac["table"];
-    // 0 to TMAX + P at 0.1 s (CONDITIONS.md: a start anywhere in the first period still has TMAX).
+    // 0 to TMAX + P at 0.1 s (docs/conditions.md: a start anywhere in the first period still has TMAX).
     ASSERT_EQ(table.size(), static_cast<std::size_t>(std::lround((6.0 + period_s) / 0.1)) + 1) << "0 to 6.0 s + P at 0.1 s";
     EXPECT_NEAR(table[table.size() - 1][0].as<double>(), 6.0 + period_s, 1e-12);
     for (std::size_t k = 0; k < table.size(); ++k) {
@@ -214,7 +214,7 @@ TEST(Conditions, ScenariosAreBuiltAsConditionsMdSays) {
   }
 }
 
-/// R_EA = Ry(−ψ) Rz(θ) Rx(φ) (MODEL.md §2) applied to v_A, with ψ = THAB = 0 here.
+/// R_EA = Ry(−ψ) Rz(θ) Rx(φ) (docs/model.md §2) applied to v_A, with ψ = THAB = 0 here.
 std::array<double, 3> earth_from_aircraft(double theta, double phi, double psi, const std::array<double, 3>& v_A) {
   // Rx(φ): about axis 1 (forward).
   const std::array<double, 3> a = {v_A[0], std::cos(phi) * v_A[1] - std::sin(phi) * v_A[2],
@@ -254,8 +254,8 @@ double mean_axis_angle_from_vertical_deg(const std::string& run, bool* points_do
 /// stopped, not spins; their angles are printed for information only.
 class SpinAxis : public ::testing::TestWithParam<const char*> {};
 
-/// Rows whose table, as copied from CONDITIONS.md, puts the mean axis more than 20° from the
-/// vertical. Reported, not changed (CONDITIONS.md forbids tuning; the table's owner decides).
+/// Rows whose table, as copied from docs/conditions.md, puts the mean axis more than 20° from the
+/// vertical. Reported, not changed (docs/conditions.md forbids tuning; the table's owner decides).
 /// Measured: 3 53.6°, 4 38.2°, 5 31.5°, 12 33.6°.
 const std::set<std::string> kReportedAxisExceptions = {"3", "4", "5", "12"};
 
@@ -268,7 +268,7 @@ TEST_P(SpinAxis, MeanRotationAxisWithin20DegOfVertical) {
   if (kReportedAxisExceptions.contains(run)) {
     EXPECT_GT(angle_deg, 20.0) << "now within 20°: remove it from kReportedAxisExceptions";
     GTEST_SKIP() << "condition " << run << ": axis " << angle_deg
-                 << " deg from the vertical (> 20); reported, table left as CONDITIONS.md gives it";
+                 << " deg from the vertical (> 20); reported, table left as docs/conditions.md gives it";
   }
   EXPECT_LT(angle_deg, 20.0);
 }
@@ -277,7 +277,7 @@ INSTANTIATE_TEST_SUITE_P(SpinRows, SpinAxis, ::testing::Values("3", "4", "5", "8
                          [](const ::testing::TestParamInfo<const char*>& param_info) { return std::string("condition_") + param_info.param; });
 
 TEST(Conditions, ErectSpinsTurnRight) {
-  // CONDITIONS.md: the erect spins turn to the right (WA1 > 0, WA2 < 0), i.e. the axis points
+  // docs/conditions.md: the erect spins turn to the right (WA1 > 0, WA2 < 0), i.e. the axis points
   // down in E; the recoveries' angles for information.
   for (const char* run : {"3", "4", "5", "8", "9", "10", "11"}) {
     bool down = false;

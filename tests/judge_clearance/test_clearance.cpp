@@ -1,6 +1,6 @@
-// The clearance judgement (MODEL.md §10 item 2) against the committed aircraft model: the exact
+// The clearance judgement (docs/model.md §10 item 2) against the committed aircraft model: the exact
 // primitives against sampling, hand-placed capsules whose distances are known by construction
-// from AIRCRAFT.md's layout, the tree against brute force, and whole synthetic tracks.
+// from docs/aircraft.md's layout, the tree against brute force, and whole synthetic tracks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +19,7 @@ using tres::judge::AircraftSurfaces;
 using tres::judge::Proximity;
 
 // The model's positions are float32 rounded to 1e-6 ft (assets/README.md): distances built
-// from AIRCRAFT.md's round numbers hold to this.
+// from docs/aircraft.md's round numbers hold to this.
 constexpr double kModelTol = 2e-6;
 constexpr double kRadius = 0.75;  // CREW_RADIUS
 
@@ -70,7 +70,7 @@ TEST(ClearancePrimitives, SegmentTriangleDistanceMatchesSampling) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Hand-placed capsules, distances by construction (AIRCRAFT.md positions)
+// Hand-placed capsules, distances by construction (docs/aircraft.md positions)
 
 TEST(ClearanceHandPlaced, WingTipClearTouchingAndPenetrating) {
   const double y = wing_tip_y();  // the tip section's chord plane; the tip cap is the plane z = 25

@@ -1,4 +1,4 @@
-// The Dynamic Response Index of MODEL.md §10 item 3 against closed forms.
+// The Dynamic Response Index of docs/model.md §10 item 3 against closed forms.
 // Each bound states its tolerance and the error measured when it was written.
 #include <gtest/gtest.h>
 

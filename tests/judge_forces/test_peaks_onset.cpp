@@ -1,4 +1,4 @@
-// Peaks, time above thresholds and onset rate (MODEL.md §10 item 3) on synthetic tracks whose
+// Peaks, time above thresholds and onset rate (docs/model.md §10 item 3) on synthetic tracks whose
 // answers are known by hand. Each bound states its tolerance and the measured error.
 #include <gtest/gtest.h>
 
@@ -136,7 +136,7 @@ TEST(ForceOnset, LineSnatchStepIsReportedAsStepOverWindow) {
 }
 
 TEST(ForceOnset, FallsCountLikeRisesAndShortTracks) {
-  // Rises and falls alike (MODEL.md §10): a fall of 9 g over 0.5 s reads 18 g/s, a falling step
+  // Rises and falls alike (docs/model.md §10): a fall of 9 g over 0.5 s reads 18 g/s, a falling step
   // of 20 g reads 20 g / W. A track shorter than the window uses its whole span (10 g over 4 ms
   // = 2500 g/s). Tolerance 1e-9 g/s, measured 0.
   EXPECT_NEAR(peak_onset_rate(std::vector<double>{0.0, 0.5}, std::vector<double>{10.0, 1.0}, 0.01).value, 18.0, 1e-9);

@@ -1,5 +1,5 @@
 // The snatch, the steady pull, |GMM2| above thresholds, the DRI on the rail and the
-// misalignment angles (MODEL.md §10 item 3) on synthetic tracks with closed-form answers.
+// misalignment angles (docs/model.md §10 item 3) on synthetic tracks with closed-form answers.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Whole runs judged (MODEL.md §10): the level case is a success; violent rotations are not,
+// Whole runs judged (docs/model.md §10): the level case is a success; violent rotations are not,
 // and the judgement names why with numbers.
 #include <gtest/gtest.h>
 
@@ -100,7 +100,7 @@ TEST(JudgeRuns, TooFastARollIsNotExtractedAndSaysHowFarHeGot) {
 }
 
 TEST(JudgeRuns, TheBoxUsedForTheRunIsTheModelsBounds) {
-  // MODEL.md §7's box comes from the same model the clearance uses (AIRCRAFT.md extents).
+  // docs/model.md §7's box comes from the same model the clearance uses (docs/aircraft.md extents).
   const auto box = shared_judge().box_A();
   EXPECT_NEAR(box.min().x(), -24.85, 1e-4);
   EXPECT_NEAR(box.max().x(), 14.0, 1e-4);

@@ -1,5 +1,5 @@
-// The verdicts of MODEL.md §10 item 2 on synthetic tracks against the committed aircraft: each
-// track is built so that its answer follows from AIRCRAFT.md's layout (or from an independent
+// The verdicts of docs/model.md §10 item 2 on synthetic tracks against the committed aircraft: each
+// track is built so that its answer follows from docs/aircraft.md's layout (or from an independent
 // brute-force evaluation at the instant where the minimum must fall), with the tolerance and
 // the reason beside each bound.
 #include <gtest/gtest.h>

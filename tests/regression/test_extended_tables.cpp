@@ -1,4 +1,4 @@
-// The condition files' tables run to TMAX + P (CONDITIONS.md) so that a start anywhere in the
+// The condition files' tables run to TMAX + P (docs/conditions.md) so that a start anywhere in the
 // first period has a full TMAX of manoeuvre. At start 0 the rows after TMAX are never read: every
 // condition's history is byte for byte the one its table cut at TMAX gives (the table the files
 // had before), and at start = P/2 every condition still runs to its end on table rows.

@@ -39,7 +39,7 @@ inline assets::MeshPart box_part(const std::string& name, Eigen::Vector3d lo, Ei
   return part;
 }
 
-/// A crude A-1-sized aircraft out of boxes (AIRCRAFT.md's overall dimensions and node names):
+/// A crude A-1-sized aircraft out of boxes (docs/aircraft.md's overall dimensions and node names):
 /// the wing and the tailplane in left and right halves from the fuselage's sides (|z| = 2.5)
 /// outward.
 inline assets::Model box_aircraft() {

@@ -255,7 +255,7 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// MODEL.md §10's outcome (format_version 2) on the sheet.
+// docs/model.md §10's outcome (format_version 2) on the sheet.
 
 namespace {
 
@@ -303,7 +303,7 @@ TEST(RunData, ReadsTheFormat2Outcome) {
   EXPECT_EQ(o.miss_part, "wing_left");
   EXPECT_DOUBLE_EQ(o.tail_clearance_ft.value_or(0.0), 31.04);
   EXPECT_EQ(o.inside_envelope, std::optional<bool>(false));
-  // The seven parts in MODEL.md's order; the propeller's entry is null.
+  // The seven parts in docs/model.md's order; the propeller's entry is null.
   ASSERT_EQ(o.parts.size(), 7U);
   EXPECT_EQ(o.parts[0].part, "fin");
   EXPECT_DOUBLE_EQ(o.parts[0].min_ft.value_or(0.0), 12.46);

@@ -1,4 +1,4 @@
-// Sweep folders as data and as figures: results.csv's columns of MODEL.md §10 (format 2) read
+// Sweep folders as data and as figures: results.csv's columns of docs/model.md §10 (format 2) read
 // with older files tolerated, the success map's contours drawn on margin_ft (its zero contour
 // where the margin changes sign), the Monte Carlo histograms on miss_ft.
 #include <gtest/gtest.h>

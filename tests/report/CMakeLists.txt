@@ -1,4 +1,4 @@
-# The report pipeline: its plan against CONDITIONS.md, and `tres report` end to end on three
+# The report pipeline: its plan against docs/conditions.md, and `tres report` end to end on three
 # runs (--only 1,8,8b): report.json vs the run summaries, incremental reruns, --jobs
 # independence, SIGKILL recovery, and index.html in headless Chromium.
 set(report_test_libs tres::report tres::common tres::sim nlohmann_json::nlohmann_json)

@@ -1,6 +1,6 @@
-// The report's plan against CONDITIONS.md: every run's result-sheet figure and flight-condition
+// The report's plan against docs/conditions.md: every run's result-sheet figure and flight-condition
 // figure, and each flight-condition figure's conditions, hard-coded here from its tables
-// (the list of figure captions, which CONDITIONS.md calls authoritative).
+// (the list of figure captions, which docs/conditions.md calls authoritative).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -22,7 +22,7 @@ struct Expected {
   const char* reference;
 };
 
-// CONDITIONS.md: "10-32 result sheets for conditions 1, 2, 3, 4, 5, 8, 9, 10, ..., 25 in that
+// docs/conditions.md: "10-32 result sheets for conditions 1, 2, 3, 4, 5, 8, 9, 10, ..., 25 in that
 // order", "33-40 result sheets for 1b, ..., 10b", the conditions table's figure column, and
 // "What the report says came out".
 constexpr Expected kRuns[] = {
@@ -39,7 +39,7 @@ constexpr Expected kRuns[] = {
     {"10b", 40, 4, 63, "success"},
 };
 
-// CONDITIONS.md "Figure numbers": 2: 1, 22, 23; 3: 2-5; 4: 8-11; 5: 12-16; 6: 17; 7: 18; 8: 19; 9: 20, 21.
+// docs/conditions.md "Figure numbers": 2: 1, 22, 23; 3: 2-5; 4: 8-11; 5: 12-16; 6: 17; 7: 18; 8: 19; 9: 20, 21.
 const std::map<int, std::vector<std::string>> kConditionsFigures = {
     {2, {"1", "22", "23"}}, {3, {"2", "3", "4", "5"}}, {4, {"8", "9", "10", "11"}}, {5, {"12", "13", "14", "15", "16"}},
     {6, {"17"}},            {7, {"18"}},               {8, {"19"}},                 {9, {"20", "21"}},

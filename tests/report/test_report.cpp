@@ -116,7 +116,7 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
     for (const char* key : {"extracted", "clear", "success", "emergence_s", "clearance_ft", "clearance_part", "peak_gees", "dri", "text"}) {
       EXPECT_EQ(r[key], s["outcome"][key]) << key;
     }
-    // The keys of MODEL.md §10's format 2, null where this summary does not have them yet.
+    // The keys of docs/model.md §10's format 2, null where this summary does not have them yet.
     for (const char* key : {"egress_s", "miss_ft", "miss_t_s", "miss_part", "tail_clearance_ft", "envelope_ft", "inside_envelope",
                             "recontact", "snatch", "tow", "line_fouled", "misalignment"}) {
       ASSERT_TRUE(r.contains(key)) << key;
@@ -156,7 +156,7 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
       << first.err;
 
 #ifdef TRES_TEST_HAVE_RENDER
-  // The figures, numbered as in CONDITIONS.md, each saying it shows a reconstruction.
+  // The figures, numbered as in docs/conditions.md, each saying it shows a reconstruction.
   ASSERT_EQ(rj["figures"].size(), kSmallFigures.size());
   const std::map<std::string, std::string> conditions_of = {{"fig-02.png", "1"}, {"fig-04.png", "8"}};
   const std::map<std::string, std::string> run_of = {{"fig-10.png", "1"}, {"fig-15.png", "8"}, {"fig-38.png", "8b"}};

@@ -1,5 +1,5 @@
 // The run table and the confusion matrix of index.html and report.json, from synthetic
-// summaries carrying summary.json's `outcome` of format 2 (MODEL.md §10): each new cell against
+// summaries carrying summary.json's `outcome` of format 2 (docs/model.md §10): each new cell against
 // the outcome it shows (miss with part, tail clearance, envelope and "inside", snatch and pull g,
 // recontact with its late-strike flag), a dash where a value is null or a format-1 summary lacks
 // it, input strings escaped, and the four cells of the matrix (each non-zero, all different, so

@@ -1,4 +1,4 @@
-// Launch, rail and exposure geometry (MODEL.md §4, §6.1), rotations (§2), atmosphere (§9).
+// Launch, rail and exposure geometry (docs/model.md §4, §6.1), rotations (§2), atmosphere (§9).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +16,7 @@ TEST(Rotation, ForwardAxisMatchesModelFormula) {
   const double psi = 0.3, theta = -0.4, phi = 1.1;
   const Mat3 R = R_EA_from_angles(psi, theta, phi);
   const Vec3 fwd(std::cos(theta) * std::cos(psi), std::sin(theta), std::cos(theta) * std::sin(psi));
-  EXPECT_LT((R.col(0) - fwd).norm(), 1e-15);                        // MODEL.md §2 closed form
+  EXPECT_LT((R.col(0) - fwd).norm(), 1e-15);                        // docs/model.md §2 closed form
   EXPECT_LT((R * R.transpose() - Mat3::Identity()).norm(), 1e-15);  // orthonormal
   EXPECT_NEAR(R.determinant(), 1.0, 1e-15);
 }
@@ -110,7 +110,7 @@ TEST(Parameters, TableHasEveryModelName) {
 }
 
 TEST(Atmosphere, US1976SeaLevelAndLayers) {
-  // Sea level: 1.2250 kg/m^3 = 0.0023769 slug/ft^3 (MODEL.md §9); tolerance 1e-6 relative.
+  // Sea level: 1.2250 kg/m^3 = 0.0023769 slug/ft^3 (docs/model.md §9); tolerance 1e-6 relative.
   EXPECT_NEAR(air_density_slug_ft3(0.0) / 0.00237689, 1.0, 1e-6);
   // NASA check-case tool 04 (US 1976) at 30,000 ft: 8.90685451211e-4 slug/ft^3; tolerance
   // 1e-6 relative, measured 4.0e-7 (tests/verification compares the whole fall).

@@ -140,7 +140,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "s.yaml:17: parameters.ROCKET_AERO: 'strips' is not a drag law; expected cg or distributed"},
         BadCase{"bad_crew_aero", replace(kGood, "THARV: 63 deg", "CREW_AERO: Distributed"),
                 "s.yaml:17: parameters.CREW_AERO: 'Distributed' is not a drag law; expected cg or distributed"},
-        // aircraft.start (MODEL.md §3): the line of `start:` and the field, whatever is wrong.
+        // aircraft.start (docs/model.md §3): the line of `start:` and the field, whatever is wrong.
         BadCase{"start_negative", replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: -0.05 s\n"),
                 "s.yaml:12: aircraft.start: -0.05 s is negative; expected a start at or after table time 0"},
         BadCase{"start_at_last_row", replace(kGood, "  interpolation: hold\n", "  interpolation: hold\n  start: 0.1 s\n"),

@@ -1,4 +1,4 @@
-// Units at the input boundary (MODEL.md §9): conversions exact to the last bit where the
+// Units at the input boundary (docs/model.md §9): conversions exact to the last bit where the
 // definitions are exact, dimension checks, and the messages users see.
 #include <gtest/gtest.h>
 

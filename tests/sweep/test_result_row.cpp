@@ -1,4 +1,4 @@
-// results.csv's rows from synthetic outcomes (summary.json's `outcome`, format 2, MODEL.md §10):
+// results.csv's rows from synthetic outcomes (summary.json's `outcome`, format 2, docs/model.md §10):
 // every column after the sweep's variables against the outcome it comes from, null as an empty
 // cell, `clear` empty when never extracted, margin_ft for a clear and a struck run, a format-1
 // outcome (no egress, miss, ...) degrading to empty cells, and the header's order.
@@ -94,7 +94,7 @@ TEST(SweepResultRow, NeverExtractedLeavesClearAndTheFiguresEmpty) {
 }
 
 TEST(SweepResultRow, FormatOneOutcomeDegradesToEmptyCells) {
-  // What `tres run` wrote before MODEL.md §10's format 2: no egress, miss, envelope, ...
+  // What `tres run` wrote before docs/model.md §10's format 2: no egress, miss, envelope, ...
   const std::string row = row_of(1, R"({"extracted": true, "clear": true, "success": true, "emergence_s": 0.25,
       "clearance_ft": 0.5, "clearance_part": "fuselage", "peak_gees": 22.5, "dri": 16, "peak_gmm1_g": 3})");
   EXPECT_EQ(row, "1,2000,0.2,true,true,true,0.5,22.5,16,0.25,,,,,,,,,,,");

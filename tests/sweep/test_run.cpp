@@ -53,7 +53,7 @@ bool is_number(const std::string& s) {
 }
 
 /// The judged columns of a real run's row are there and well formed: booleans true/false (or
-/// empty where MODEL.md §10 allows null), numbers in full, a part name of the model, margin_ft
+/// empty where docs/model.md §10 allows null), numbers in full, a part name of the model, margin_ft
 /// the miss distance of a clear run and the clearance of a struck one. Values are checked on
 /// synthetic outcomes (test_result_row.cpp).
 void expect_judged_columns(const std::vector<std::string>& header, const std::vector<std::string>& r) {

@@ -7,7 +7,7 @@
 
 namespace tres::verification {
 
-/// The report's static, non-maneuvering case (MODEL.md §11): 10,000 ft, 110 kt true airspeed
+/// The report's static, non-maneuvering case (docs/model.md §11): 10,000 ft, 110 kt true airspeed
 /// along north, level, pitch 4 deg, one zero table row.
 inline sim::AircraftMotion level_flight() {
   sim::AircraftMotion m;

@@ -1,4 +1,4 @@
-// The two drag variants (MODEL.md §4 ROCKET_AERO, §6 CREW_AERO: `distributed`): with no rotation
+// The two drag variants (docs/model.md §4 ROCKET_AERO, §6 CREW_AERO: `distributed`): with no rotation
 // each is the default (`cg`) law exactly; the rocket turning in still air against the closed form
 // M3 = -(7/512) rho ACDR2 RL^3 w|w|; the crewman's four strips by hand; and in a full run (condition
 // 1 rolling at 60 deg/s) each variant moves the history, while the defaults move nothing.
@@ -30,7 +30,7 @@ sim::AeroLoad crewman(const Vec3& v_B, const Vec3& w_B) {
 
 TEST(AeroVariants, WithoutRotationEachIsTheCgLawExactly) {
   // Any incidence, w = 0: the force is the cg law's to the bit; the rocket's moment is zero and
-  // the crewman's is the cg law's (-HMA m2) x F (no weathercock stability, MODEL.md §4).
+  // the crewman's is the cg law's (-HMA m2) x F (no weathercock stability, docs/model.md §4).
   const Vec3 cases[] = {{185.7, 0.0, 0.0}, {-20.0, 140.0, 3.0}, {10.0, -60.0, -90.0}, {0.0, 0.0, 0.0}};
   for (const Vec3& v : cases) {
     const sim::AeroLoad r = rocket(v, Vec3::Zero());

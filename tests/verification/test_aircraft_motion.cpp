@@ -1,4 +1,4 @@
-// The DVA/WA table integration (MODEL.md §3) in a full simulate() run: constant-rate roll and
+// The DVA/WA table integration (docs/model.md §3) in a full simulate() run: constant-rate roll and
 // constant-rate pitch with a constant acceleration in A axes, read from the History columns
 // PA*, DPA*, THAV, THAB, THAR against the closed forms.
 #include <gtest/gtest.h>

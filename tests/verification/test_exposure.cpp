@@ -1,4 +1,4 @@
-// The exposed fraction of the crewman on the rail (MODEL.md §6.1): the length of his
+// The exposed fraction of the crewman on the rail (docs/model.md §6.1): the length of his
 // feet-to-head segment above the structure height HTSTR, measured along his body, over
 // HMH + HMF. Points computed by hand.
 //

@@ -1,5 +1,5 @@
 // Whole runs of the coupled model (simulate) in the report's static, non-maneuvering case
-// (MODEL.md §11): determinism, convergence of the event times with the tolerance, and the
+// (docs/model.md §11): determinism, convergence of the event times with the tolerance, and the
 // report's numbers.
 #include <gtest/gtest.h>
 
@@ -131,7 +131,7 @@ TEST(FullRun, EventTimesConvergeAsTheToleranceTightens) {
 }
 
 TEST(FullRun, TheReportsNumbersForTheStaticCase) {
-  // MODEL.md §11, with "about" read as within 20 %:
+  // docs/model.md §11, with "about" read as within 20 %:
   //   deployment about 0.09 s after launch         -> [0.072, 0.108] s; measured 0.0907 s
   //   emergence about 0.2 s after ignition         -> [0.16, 0.24] s;   measured 0.1686 s
   //   and within about 1/3 s of launch             -> at most 0.4 s;    measured 0.2593 s

@@ -191,7 +191,7 @@ TEST(NescCheckCases, AtmosphereDensityVsUS1976Tables) {
   // U.S. Standard Atmosphere 1976, density at geometric altitude (kg/m^3, as the tables print
   // them, to 5 significant digits), so the tolerance on each is half a unit of its 5th digit
   // (at most 5e-5 relative); measured: the worst is 0.99 of that half unit (the formula's
-  // 1.111659 printed as 1.1117 at 1 km), 4.6e-5 relative (1.006553 as 1.0066 at 2 km). The sea-level value of MODEL.md §9, 0.0023769
+  // 1.111659 printed as 1.1117 at 1 km), 4.6e-5 relative (1.006553 as 1.0066 at 2 km). The sea-level value of docs/model.md §9, 0.0023769
   // slug/ft^3 (5 digits), to the same rule.
   struct Point {
     double z_m, rho_kg_m3;

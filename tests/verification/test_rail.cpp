@@ -2,7 +2,7 @@
 // with the rocket out of the way, the crewman's S column against 1/2 sddot t^2 and the
 // emergence event against sqrt(2 s_emerge / sddot).
 //
-// Derivation (MODEL.md §6.1). With zero aircraft rates, omega = alpha = 0 and
+// Derivation (docs/model.md §6.1). With zero aircraft rates, omega = alpha = 0 and
 // a_frame = a_A = R_EA DVA_A. With no line force (TBYO = TBYD = 0 and CROPE = 0: the pack has
 // no payout resistance and the line no drag; TL = 1000 ft so it never deploys, the rocket
 // never ignites) and no aerodynamic force (ACDM1..3 = 0), F = m g_E, so

@@ -1,4 +1,4 @@
-// The rocket's thrust and mass (MODEL.md §4) against their closed forms, and the rocket alone
+// The rocket's thrust and mass (docs/model.md §4) against their closed forms, and the rocket alone
 // in vacuum, propagated by free_body_rate + Dopri5, against the rocket equation and against a
 // quadrature of F(t)/m(t).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The ejection instant (MODEL.md §3, aircraft.start): the aircraft carried from table time 0 to
+// The ejection instant (docs/model.md §3, aircraft.start): the aircraft carried from table time 0 to
 // T0 against closed forms (a constant-rate roll with an acceleration; a roll rate rising
 // linearly under `linear` interpolation) and against the simulation's own aircraft integration
 // of the same table run from 0; a start at, and within 1e-9 s of, a row boundary.
@@ -52,7 +52,7 @@ TEST(Start, HoldCarryMatchesConstantRateRollClosedForm) {
     worst_v = std::max(worst_v, relative(c.v_EA_E, v));
     worst_p = std::max(worst_p, relative(c.p_EA_E, p));
   }
-  // MODEL.md §3 asks for 1e-9 relative; measured 1.2e-14 (R), 1.8e-15 (v), 5.5e-16 (p): closed form per row.
+  // docs/model.md §3 asks for 1e-9 relative; measured 1.2e-14 (R), 1.8e-15 (v), 5.5e-16 (p): closed form per row.
   EXPECT_LT(worst_R, 1e-9);
   EXPECT_LT(worst_v, 1e-9);
   EXPECT_LT(worst_p, 1e-9);
@@ -98,14 +98,14 @@ TEST(Start, LinearStartInsideARowRampedRoll) {
     EXPECT_NEAR(m.altitude_ft, ac.altitude_ft, 1e-9);
     EXPECT_NEAR(m.bank_rad, bank, 1e-9);
   }
-  // Tolerance 1e-9 (MODEL.md §3); measured 2.5e-15: RK4 with 1 ms / 1 mrad steps.
+  // Tolerance 1e-9 (docs/model.md §3); measured 2.5e-15: RK4 with 1 ms / 1 mrad steps.
   EXPECT_LT(worst_R, 1e-9);
   measured("linear carry, ramped roll: attitude |dR|", worst_R);
 }
 
 TEST(Start, RowBoundaryAndWithinOneNanosecond) {
   // Rows every 0.1 s with different rates; T0 at the row at 1.0 s, and 0.4 ns either side of it:
-  // the row at 1.0 s starts the launch each time (MODEL.md §3: within 1e-9 s counts as at).
+  // the row at 1.0 s starts the launch each time (docs/model.md §3: within 1e-9 s counts as at).
   sim::AircraftMotion ac = level_flight();
   for (int k = 0; k <= 30; ++k)
     ac.table.push_back({0.1 * k, Vec3(0.0, 0.5 * k, 0.0), Vec3(0.02 * k, -0.01 * k, 0.03 * k)});
@@ -174,7 +174,7 @@ TEST(Start, EnteredRunMatchesTheRunFromZero) {
   EXPECT_GT(compared, 200u);  // 1.2 s at 0.005 s
   EXPECT_EQ(got.history.rows.front()[sim::PA1], 0.0);  // re-zeroed
   EXPECT_EQ(got.history.rows.front()[sim::PA3], 0.0);
-  // At launch, 1e-9 relative (MODEL.md §3); measured 8.3e-15. Over the next 1.2 s both are the
+  // At launch, 1e-9 relative (docs/model.md §3); measured 8.3e-15. Over the next 1.2 s both are the
   // integrator's at rtol 1e-12: measured 1.4e-15 (p), 0 (v: DVA = 0 here), 1.1e-14 (R); WA exact
   // (the same rows).
   EXPECT_LT(worst_launch, 1e-9);

@@ -1,4 +1,4 @@
-// Two point masses on the deployed line (line_geometry + line_tension_lbf, MODEL.md §5): the
+// Two point masses on the deployed line (line_geometry + line_tension_lbf, docs/model.md §5): the
 // separation is a damped oscillator of natural frequency sqrt(k/mu) and damping ratio
 // c / (2 sqrt(k mu)), mu the reduced mass, and the line never pushes.
 #include <gtest/gtest.h>
@@ -33,7 +33,7 @@ struct TwoMasses {
     const sim::LineGeometry g = geometry(y);
     const double T = sim::line_tension_lbf(p, sim::LineMode::deployed, true, g);
     dy.segment<3>(0) = y.segment<3>(3);
-    dy.segment<3>(3) = (T * g.u_E - F_pull * kLine) / m_R;  // +T u on the rocket (MODEL.md §5)
+    dy.segment<3>(3) = (T * g.u_E - F_pull * kLine) / m_R;  // +T u on the rocket (docs/model.md §5)
     dy.segment<3>(6) = y.segment<3>(9);
     dy.segment<3>(9) = -T * g.u_E / m_M;                    // -T u on the crewman
   }

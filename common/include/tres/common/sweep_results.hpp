@@ -25,7 +25,7 @@ struct SweepRow {
   double clearance_ft = 0.0;       ///< the strike test's least distance, ft
   double peak_gees = 0.0, dri = 0.0;
   double emergence_s = 0.0;        ///< s; NaN when not extracted
-  // MODEL.md §10's figures (results.csv of format 2, docs/sweeps.md):
+  // docs/model.md §10's figures (results.csv of format 2, docs/sweeps.md):
   double egress_s = 0.0;           ///< s
   double miss_ft = 0.0;            ///< the miss distance, the ranking figure, ft
   std::string miss_part;           ///< "" when null
@@ -47,7 +47,7 @@ struct SweepData {
   std::vector<SweepRow> rows;                ///< in run order
   std::vector<std::string> columns;          ///< results.csv's header, in file order
 
-  /// Whether results.csv has the column (older sweeps lack MODEL.md §10's newer figures).
+  /// Whether results.csv has the column (older sweeps lack docs/model.md §10's newer figures).
   [[nodiscard]] bool has_column(const std::string& name) const;
 };
 

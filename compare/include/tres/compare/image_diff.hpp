@@ -4,9 +4,9 @@
 //    fingerprint, so the renderer is deterministic and one pixel is one change);
 //  - perceptual: a pixel differs when pixelmatch's YIQ colour distance exceeds `threshold`
 //    (0.1 by default, on pixelmatch's scale where 1 is black against white), with no
-//    anti-aliasing exclusion (RENDERING.md: it hides most pixels of a thin curve that moved).
+//    anti-aliasing exclusion (docs/rendering-stack.md: it hides most pixels of a thin curve that moved).
 // Both levels also give the largest 8-connected cluster of differing pixels and the minimum
-// SSIM over sliding windows on luma, which a white page does not dilute (RENDERING.md).
+// SSIM over sliding windows on luma, which a white page does not dilute (docs/rendering-stack.md).
 //
 // Conventions: pixels are (x, y) with y down, boxes are inclusive; alpha is composited over
 // white before any colour metric (as pixelmatch does).

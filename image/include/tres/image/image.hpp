@@ -55,7 +55,7 @@ using Metadata = std::map<std::string, std::string>;
 enum class PngFilter { kNone, kSub };
 
 struct PngOptions {
-  int compression_level = 1;         ///< zlib level 1-9; 1-3 is fast and nearly as small (RENDERING.md)
+  int compression_level = 1;         ///< zlib level 1-9; 1-3 is fast and nearly as small (docs/rendering-stack.md)
   PngFilter filter = PngFilter::kSub;
   double dpi = 0.0;                  ///< > 0 writes a pHYs chunk (pixels per metre = dpi / 0.0254)
 };

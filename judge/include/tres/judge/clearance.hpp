@@ -1,6 +1,6 @@
 #pragma once
 // Clearance of the crewman (a capsule), the rocket (a capsule) and the line (a segment) from the
-// aircraft's parts (MODEL.md §10 item 2), against the same model the renderer draws: the strike
+// aircraft's parts (docs/model.md §10 item 2), against the same model the renderer draws: the strike
 // test over the window, egress from the cockpit's chimney, the miss distance and the per-part
 // minima after it, the tail clearance, the envelope, and a recontact after the box exit.
 #include <array>
@@ -21,7 +21,7 @@
 namespace tres::judge {
 
 /// The judged parts, by their node names in the aircraft model, in the order of summary.json's
-/// `parts` (MODEL.md §10). Each is a closed solid but the propeller, a disc of zero thickness.
+/// `parts` (docs/model.md §10). Each is a closed solid but the propeller, a disc of zero thickness.
 inline constexpr std::array<std::string_view, 7> kJudgedParts = {
     "fin", "tailplane_left", "tailplane_right", "wing_left", "wing_right", "fuselage", "propeller"};
 inline constexpr std::size_t kFuselage = 5;
@@ -83,15 +83,15 @@ struct Approach {
   double t_s = 0.0;
 };
 
-/// A later entry into the grown box after the first box exit (MODEL.md §10 "Recontact").
+/// A later entry into the grown box after the first box exit (docs/model.md §10 "Recontact").
 struct Recontact {
   double t_s = 0.0;      ///< the first re-entry
   Approach least;        ///< the least distance from then to the end of the run
   bool late_strike = false;  ///< least.at.distance_ft <= CLEAR_MARGIN
 };
 
-/// The clearance figures of a whole run (MODEL.md §10 item 2). Optional members are null in
-/// summary.json where MODEL.md says so.
+/// The clearance figures of a whole run (docs/model.md §10 item 2). Optional members are null in
+/// summary.json where docs/model.md says so.
 struct ClearanceResult {
   Horizon horizon = Horizon::exit;
   std::optional<double> window_end_s;   ///< end of W (none when he never emerged)
@@ -114,7 +114,7 @@ struct ClearanceResult {
 [[nodiscard]] ClearanceResult judge_clearance(const AircraftSurfaces& aircraft, const Track& track,
                                               const BodySizes& sizes, const Rules& rules = {});
 
-/// The chimney Q of MODEL.md §10 (the cockpit opening grown by the capsule radius, up to
+/// The chimney Q of docs/model.md §10 (the cockpit opening grown by the capsule radius, up to
 /// HTSTR + CHIMNEY_HEIGHT, no floor): whether any point of segment p0-p1 lies in it.
 [[nodiscard]] bool segment_in_chimney(const Eigen::Vector3d& p0_A, const Eigen::Vector3d& p1_A,
                                       const BodySizes& sizes, const Rules& rules);

@@ -1,11 +1,11 @@
 #pragma once
-// The force figures of MODEL.md §10 item 3: the snatch, the steady pull, peaks by axis and
+// The force figures of docs/model.md §10 item 3: the snatch, the steady pull, peaks by axis and
 // sign, time above thresholds, onset rates, the DRI (whole run and on the rail), misalignment.
 //
 // Conventions (docs/judging-forces.md gives the method and the test errors):
 //  - Samples are ordered by time and need not be uniformly spaced (event rows are inserted).
 //    Two samples may share a time: that is a discontinuity, and the later one is the value
-//    just after it (the right limit, MODEL.md §8).
+//    just after it (the right limit, docs/model.md §8).
 //  - Between samples every signal is taken as linear in time.
 //  - Onset rate: the peak of d/dt of the centred moving average of GEES over a window of
 //    onset_window_s (default 10 ms), taken on time, not on sample index. That derivative is
@@ -21,11 +21,11 @@
 
 namespace tres::judge {
 
-/// DRI model constants, MODEL.md §10 item 3.
+/// DRI model constants, docs/model.md §10 item 3.
 inline constexpr double kDriOmega_rad_per_s = 52.9;
 inline constexpr double kDriZeta = 0.224;
 inline constexpr double kDriIndicator = 18.0;        ///< flag threshold, an indicator only
-inline constexpr double kGravity_ft_per_s2 = 32.174;  ///< MODEL.md §1
+inline constexpr double kGravity_ft_per_s2 = 32.174;  ///< docs/model.md §1
 /// Thresholds of ForceResult::time_above_gees_s and time_above_gmm2_s, g.
 inline constexpr double kTimeAboveThresholds_g[3] = {10.0, 15.0, 20.0};
 /// Default smoothing window of the onset rate, s.
@@ -84,7 +84,7 @@ struct ForceResult {
   Misalignment misalignment;
 };
 
-/// DRI model of MODEL.md §10: x'' + 2ζω x' + ω² x = g·GMM2(t), ω = 52.9 rad/s, ζ = 0.224,
+/// DRI model of docs/model.md §10: x'' + 2ζω x' + ω² x = g·GMM2(t), ω = 52.9 rad/s, ζ = 0.224,
 /// equilibrium start, GMM2 linear between samples, integrated exactly over each interval.
 /// Returns DRI = ω² max|x| / g and the time of that maximum.
 [[nodiscard]] DriResult dynamic_response_index(std::span<const double> t_s, std::span<const double> gmm2_g);

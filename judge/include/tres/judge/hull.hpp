@@ -1,5 +1,5 @@
 #pragma once
-// The convex hull of the aircraft's judged parts, for the envelope figure of MODEL.md §10:
+// The convex hull of the aircraft's judged parts, for the envelope figure of docs/model.md §10:
 // the signed distance from the crewman's CG to the hull (negative inside). The hull itself
 // comes from Qhull (its reentrant library, qhull_r): a well-kept implementation rather than
 // one of ours. Facets are triangulated ('Qt'), each with Qhull's outward unit normal.

@@ -26,7 +26,7 @@ struct PoseSample {
   double gees_g = 0.0;                                ///< GEES, g
 };
 
-/// The bodies' sizes that the judgement needs (MODEL.md §9 names in comments).
+/// The bodies' sizes that the judgement needs (docs/model.md §9 names in comments).
 struct BodySizes {
   double head_ft = 2.5;          ///< HMH, CG to head along m2
   double feet_ft = 3.5;          ///< HMF, CG to feet along -m2
@@ -34,7 +34,7 @@ struct BodySizes {
   double harness_m1_ft = 0.0;    ///< XLM1
   double harness_m2_ft = 1.5;    ///< XLM2
   double rocket_length_ft = 2.36;  ///< RL, centred on the CG
-  double rocket_radius_ft = 0.2;   ///< fixed by MODEL.md §10
+  double rocket_radius_ft = 0.2;   ///< fixed by docs/model.md §10
   double rocket_tie_ft = 1.2;      ///< XLR, tie point aft of the rocket CG
   double box_margin_ft = 10.0;     ///< BOX_MARGIN
   double clear_margin_ft = 0.0;    ///< CLEAR_MARGIN
@@ -42,7 +42,7 @@ struct BodySizes {
   double rail_aft_rad = 0.12217304763960307;  ///< GAMM, the rail aft of the aircraft's up axis (7 deg)
 };
 
-/// The line's end points in A axes (MODEL.md §5): the rocket's tie point XLR behind its CG
+/// The line's end points in A axes (docs/model.md §5): the rocket's tie point XLR behind its CG
 /// along r1, and the harness XLM1 forward of and XLM2 above the crewman's CG.
 [[nodiscard]] inline Eigen::Vector3d tie_point_A(const Eigen::Vector3d& p_AR_A, const Eigen::Quaterniond& q_AR,
                                                  const BodySizes& sizes) {
@@ -53,10 +53,10 @@ struct BodySizes {
   return p_AM_A + q_AM * Eigen::Vector3d(sizes.harness_m1_ft, sizes.harness_m2_ft, 0.0);
 }
 
-/// Until when a strike decides the run (MODEL.md §10 "Window"; JUDGE_HORIZON).
+/// Until when a strike decides the run (docs/model.md §10 "Window"; JUDGE_HORIZON).
 enum class Horizon { exit, end };
 
-/// The judging rules that are parameters of a run (MODEL.md §9).
+/// The judging rules that are parameters of a run (docs/model.md §9).
 struct Rules {
   Horizon horizon = Horizon::exit;  ///< JUDGE_HORIZON
   double chimney_height_ft = 6.0;   ///< CHIMNEY_HEIGHT, above HTSTR

@@ -3,7 +3,7 @@
 // Renderer in submission order. Wide and dashed lines are expanded here (glLineWidth > 1 is
 // not portable), and every line segment is a capsule antialiased analytically in the fragment
 // shader: coverage = clamp(half_width + 0.5 - distance_to_segment, 0, 1). That gives round caps
-// and joins and costs no extra samples (RENDERING.md: MSAA on a 3.7 Mpx target dominates).
+// and joins and costs no extra samples (docs/rendering-stack.md: MSAA on a 3.7 Mpx target dominates).
 //
 // Coordinates: pixels, origin at the top-left corner of the image, y down; pixel (i, j) covers
 // [i, i+1) x [j, j+1) and its centre is (i + 0.5, j + 0.5).

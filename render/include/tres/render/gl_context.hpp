@@ -1,7 +1,7 @@
 #pragma once
 // The headless GL context, behind the smallest interface that lets a backend be swapped:
 // OSMesa today (src/gl_context_osmesa.cpp, the only file that touches the context), EGL
-// surfaceless when Mesa >= 25.1 removes OSMesa (RENDERING.md says how). A context is created
+// surfaceless when Mesa >= 25.1 removes OSMesa (docs/rendering-stack.md says how). A context is created
 // current on the calling thread, owns its function table, and is destroyed with the object.
 // Draw into framebuffer objects only: the backend's default framebuffer is a 1x1 stub.
 #include <memory>

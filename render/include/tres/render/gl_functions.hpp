@@ -1,7 +1,7 @@
 #pragma once
 // Our own table of OpenGL entry points. Every GL call in tres goes through a GlFunctions filled
 // from the active backend's GetProcAddress: nothing is linked against libGL/libOSMesa symbols,
-// so which library answers never depends on link order (RENDERING.md, "Link-order trap").
+// so which library answers never depends on link order (docs/rendering-stack.md, "Link-order trap").
 // Only the 3.3 core entry points the renderer uses are listed; add one line to add one.
 #include <GL/glcorearb.h>
 

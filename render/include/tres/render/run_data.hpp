@@ -34,14 +34,14 @@ struct Event {
   double t_s = 0.0;
 };
 
-/// One judged part's least distance over [egress, end of the window] (MODEL.md §10 `parts`).
+/// One judged part's least distance over [egress, end of the window] (docs/model.md §10 `parts`).
 struct PartMinimum {
   std::string part;               ///< fin, tailplane_left, tailplane_right, wing_left, wing_right, fuselage, propeller
   std::optional<double> min_ft;   ///< signed least distance, ft; nullopt where the part's entry is null
   std::optional<double> t_s;      ///< its time, s after launch
 };
 
-/// summary.json's `outcome` as the sheets and the animation show it (MODEL.md §10, format 2).
+/// summary.json's `outcome` as the sheets and the animation show it (docs/model.md §10, format 2).
 /// Every figure is optional: a key that is absent (format 1, an unjudged run) or null reads as
 /// nullopt, so the figures degrade to "—" rather than fail. has() tells the two apart where the
 /// difference shows (a null `recontact` is "none"; an absent one is unknown).
@@ -57,7 +57,7 @@ struct Outcome {
   std::optional<double> tail_clearance_ft;      ///< above the fin tip, negative below
   std::optional<double> envelope_ft, envelope_t_s;  ///< CG to the convex hull, negative inside
   std::optional<bool> inside_envelope, line_fouled;
-  std::vector<PartMinimum> parts;               ///< the seven of MODEL.md §10 in its order; empty without `parts`
+  std::vector<PartMinimum> parts;               ///< the seven of docs/model.md §10 in its order; empty without `parts`
 
   struct Snatch {
     std::optional<double> t_s, peak_g, peak_t_s, peak_tension_lbf, dv_ft_s;
@@ -80,7 +80,7 @@ struct Outcome {
   std::vector<std::string> keys;                ///< the outcome's keys as found, sorted
 
   [[nodiscard]] bool has(std::string_view key) const noexcept;
-  /// Whether the outcome carries format 2's judgement (MODEL.md §10: `parts` and the rest).
+  /// Whether the outcome carries format 2's judgement (docs/model.md §10: `parts` and the rest).
   [[nodiscard]] bool is_v2() const noexcept { return has("parts"); }
 };
 
@@ -91,7 +91,7 @@ struct Summary {
   std::map<std::string, std::string> meta;
   std::vector<Event> events;   ///< launch, deploy, ignition, emergence, burnout, release, ... by time
   std::string outcome_text;    ///< outcome.text, "" when the run has not been judged
-  Outcome outcome;             ///< outcome.text and the figures of MODEL.md §10
+  Outcome outcome;             ///< outcome.text and the figures of docs/model.md §10
 
   [[nodiscard]] std::optional<double> event(std::string_view name) const;
 };

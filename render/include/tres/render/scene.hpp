@@ -1,7 +1,7 @@
 #pragma once
-// The one place that turns a history row into a scene (STYLE.md 5): for the sheets, where the
+// The one place that turns a history row into a scene (docs/style.md §5): for the sheets, where the
 // crewman's head, feet and chest and the rocket's nose and tail are, in aircraft axes A, ft
-// (MODEL.md §2, §8); for the animation, a plain scene description (objects with transforms and
+// (docs/model.md §2, §8); for the animation, a plain scene description (objects with transforms and
 // colours, lines, camera, HUD text) that the GL code draws without knowing what a run is.
 //   R_EA = Ry(-THAB) Rz(THAV) Rx(THAR);  R_AM = R_EA^T R_EM (R_EM from QM), R_AR = R_EA^T R_ER.
 #include <limits>
@@ -17,7 +17,7 @@
 
 namespace tres::render {
 
-/// Body sizes from scenario.resolved.yaml (MODEL.md §9 defaults when absent).
+/// Body sizes from scenario.resolved.yaml (docs/model.md §9 defaults when absent).
 struct BodySizes {
   double hmh_ft = 2.5;   ///< crewman CG to head
   double hmf_ft = 3.5;   ///< crewman CG to feet

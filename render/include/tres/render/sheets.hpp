@@ -24,7 +24,7 @@
 namespace tres::render {
 
 /// The trajectory views' window. kAircraft: the aircraft's bounding box grown by BOX_MARGIN
-/// (10 ft) on every side, the judge's grown box (MODEL.md §10), raised at the common scale to
+/// (10 ft) on every side, the judge's grown box (docs/model.md §10), raised at the common scale to
 /// hold the crewman's figure until he has left that box (events.box_exit) and passed aft of the
 /// fin tip's leading edge, whichever is later, up to twice its height (tracks that leave it are
 /// clipped, with an arrow and the time they left). kAuto: that box grown to hold both tracks.
@@ -50,7 +50,7 @@ struct OutcomeTableRow {
   bool heading = false;
   bool alert = false;  ///< drawn in red: a late strike
 };
-/// The outcome table (MODEL.md §10): the least distance to each of the seven judged parts and
+/// The outcome table (docs/model.md §10): the least distance to each of the seven judged parts and
 /// the envelope, the misalignment angles, the snatch and the pull, the recontact and its
 /// late-strike flag. Empty when the outcome has no format-2 figures (older runs).
 [[nodiscard]] std::vector<OutcomeTableRow> outcome_table(const Outcome& outcome);

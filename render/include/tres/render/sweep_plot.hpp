@@ -3,7 +3,7 @@
 // only (the renderer never links the simulation):
 //  - grid sweeps: success maps over two variables (x, y), one panel per value of a third
 //    (panels), cells coloured by outcome, the success boundary drawn along cell edges, and
-//    contours of the margin (margin_ft, MODEL.md §10: the miss distance when clear, else the
+//    contours of the margin (margin_ft, docs/model.md §10: the miss distance when clear, else the
 //    strike depth; its zero contour is the success boundary) by marching squares over the cell
 //    centres; a results.csv from before margin_ft is contoured on clearance_ft, as the page says;
 //  - Monte Carlo and Latin hypercube: the probability of success with its 95 % Wilson

@@ -20,7 +20,7 @@ struct SyntheticRun {
   double drift_aft_ft = 25.0;         ///< his drift aft at the end
   bool changed_tharv = false;         ///< marks THARV = 63 deg as changed in scenario.resolved.yaml
   bool with_outcome = true;           ///< writes summary.json's outcome.text
-  /// 1: the flat outcome of format 1 (text and three flags). 2: MODEL.md §10's outcome with
+  /// 1: the flat outcome of format 1 (text and three flags). 2: docs/model.md §10's outcome with
   /// every key, made-up figures stated in synthetic_v2_outcome() (a late strike on wing_left,
   /// the propeller's minimum and the aircraft's rotation null), and format_version 2 in
   /// summary.json and history.units.json.
@@ -32,7 +32,7 @@ struct SyntheticRun {
 
 /// Writes history.csv, history.units.json, summary.json and scenario.resolved.yaml into `dir`
 /// (created if needed). events.box_exit is the first row at which the crewman's CG is outside
-/// AIRCRAFT.md's overall box grown by 10 ft (BOX_MARGIN), null if he never leaves it.
+/// docs/aircraft.md's overall box grown by 10 ft (BOX_MARGIN), null if he never leaves it.
 void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRun& run = {});
 
 }  // namespace tres::render

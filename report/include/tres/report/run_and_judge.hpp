@@ -1,6 +1,6 @@
 #pragma once
 // One scenario from file to judged result: simulate, turn the history into the judgement's
-// track, judge (MODEL.md §10), and build the summary's `outcome`. Used by `tres run`, the
+// track, judge (docs/model.md §10), and build the summary's `outcome`. Used by `tres run`, the
 // report pipeline and sweeps, so all three judge alike.
 #include <memory>
 #include <string>

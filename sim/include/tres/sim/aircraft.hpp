@@ -1,5 +1,5 @@
 #pragma once
-// The aircraft: prescribed motion (MODEL.md §3). Not acted on by the escape system. Its state
+// The aircraft: prescribed motion (docs/model.md §3). Not acted on by the escape system. Its state
 // is integrated with the rest so that one tolerance governs everything; within a table
 // interval the derivative is smooth, and table rows are integrator breakpoints.
 #include <optional>
@@ -54,7 +54,7 @@ struct AircraftState {
   Vec3 alpha_EA_E; ///< angular acceleration, rad/s^2
 };
 
-/// The aircraft carried along its table from table time 0 (MODEL.md §3, `aircraft.start`).
+/// The aircraft carried along its table from table time 0 (docs/model.md §3, `aircraft.start`).
 struct CarriedAircraft {
   Vec3 p_EA_E;  ///< ft, position; table time 0 at (0, PA2, 0)
   Vec3 v_EA_E;  ///< ft/s, ground velocity
@@ -62,7 +62,7 @@ struct CarriedAircraft {
   std::optional<double> ground_t_s;  ///< the first table time at which the altitude reached 0, if it did
 };
 
-/// A row within this of the start counts as at the start (MODEL.md §3).
+/// A row within this of the start counts as at the start (docs/model.md §3).
 inline constexpr double kStartRowTolerance_s = 1e-9;
 
 /// Carries the aircraft from table time 0 to T0 by Rdot = R [w]x, vdot = R a_A, pdot = v with

@@ -1,6 +1,6 @@
 #pragma once
 // US Standard Atmosphere 1976 below 65,617 ft (20 km geopotential): the troposphere and the
-// isothermal lower stratosphere (MODEL.md §9).
+// isothermal lower stratosphere (docs/model.md §9).
 
 namespace tres::sim {
 inline constexpr double kAtmosphereTop_ft = 65617.0;

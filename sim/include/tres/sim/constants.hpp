@@ -1,10 +1,10 @@
 #pragma once
-// Units inside tres::sim: ft, slug, lbf, s, rad (MODEL.md §1). Degrees and named units exist
+// Units inside tres::sim: ft, slug, lbf, s, rad (docs/model.md §1). Degrees and named units exist
 // only at the edges (units.hpp converts them on reading, the writers on output).
 #include <numbers>
 
 namespace tres::sim {
-inline constexpr double kG0_ft_s2 = 32.174;          ///< g of MODEL.md §1 (weights: W / g = mass)
+inline constexpr double kG0_ft_s2 = 32.174;          ///< g of docs/model.md §1 (weights: W / g = mass)
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kDegToRad = kPi / 180.0;
 inline constexpr double kRadToDeg = 180.0 / kPi;

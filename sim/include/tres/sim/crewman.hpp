@@ -1,5 +1,5 @@
 #pragma once
-// The crewman (MODEL.md §6): seat-back rail geometry, exposure, emergence, rail friction.
+// The crewman (docs/model.md §6): seat-back rail geometry, exposure, emergence, rail friction.
 #include "tres/sim/parameters.hpp"
 #include "tres/sim/rotation.hpp"
 
@@ -19,7 +19,7 @@ enum class CrewMode { seated = 0, rail = 1, free = 2 };
 /// along his body; scales all three drag areas while he is on the rail [choice].
 [[nodiscard]] double exposed_fraction(const Parameters& p, double s_ft);
 
-/// The rail's split of the effective force F_eff = F - m a_frame (MODEL.md §6.1).
+/// The rail's split of the effective force F_eff = F - m a_frame (docs/model.md §6.1).
 struct RailForces {
   double along_lbf;    ///< F_t = F_eff . u
   double friction_lbf; ///< f = CFR1C |F_eff - F_t u|

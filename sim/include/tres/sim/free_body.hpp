@@ -1,5 +1,5 @@
 #pragma once
-// A rigid body free in six degrees of freedom (MODEL.md §6.2): m vdot = F, J wdot = M - w x J w
+// A rigid body free in six degrees of freedom (docs/model.md §6.2): m vdot = F, J wdot = M - w x J w
 // in body axes, attitude by a unit quaternion. Forces, moments and gravity come from the
 // caller, so the same propagation serves the rocket, the crewman and the NASA check cases.
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// The time history of a run (MODEL.md §8): the report's columns in its order, then ours.
+// The time history of a run (docs/model.md §8): the report's columns in its order, then ours.
 #include <array>
 #include <cmath>
 #include <span>

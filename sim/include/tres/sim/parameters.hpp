@@ -1,5 +1,5 @@
 #pragma once
-// The escape system's parameters, MODEL.md §9, with the report's values as defaults. Constant
+// The escape system's parameters, docs/model.md §9, with the report's values as defaults. Constant
 // for a run. Internal units (ft, slug, lbf, s, rad); weights stay forces in lbf as the report
 // gives them and are divided by g where a mass is needed.
 #include <optional>
@@ -11,14 +11,14 @@
 namespace tres::sim {
 
 enum class Ignition { deploy, timer };
-/// Until when a strike decides a run (MODEL.md §10): the first box exit, or the run's end.
+/// Until when a strike decides a run (docs/model.md §10): the first box exit, or the run's end.
 enum class JudgeHorizon { exit, end };
-/// Where a body's drag acts (MODEL.md §4, §6): `cg`, the report's law at one point (no
+/// Where a body's drag acts (docs/model.md §4, §6): `cg`, the report's law at one point (no
 /// aerodynamic damping of rotation), or `distributed`, four stations along the body [choice].
 enum class AeroLaw { cg, distributed };
 
 struct Parameters {
-  // Towline (MODEL.md §5)
+  // Towline (docs/model.md §5)
   double TL = 10.0;          ///< ft, towline length
   double DROPE = 0.07;       ///< ft, effective line diameter [choice]
   double TKL = 2800.0;       ///< lbf/ft, line stiffness (both strands)
@@ -27,7 +27,7 @@ struct Parameters {
   double TBYD = 0.0;         ///< lbf/ft, its rate with length
   double CROPE = 1.2;        ///< line drag coefficient
   double WROPE = 0.0;        ///< lbf, line weight [choice]
-  // Rocket (MODEL.md §4)
+  // Rocket (docs/model.md §4)
   double RL = 2.36;          ///< ft, rocket length
   double XLR = 1.2;          ///< ft, rocket CG to tie point, aft
   double WTR = 21.0;         ///< lbf, rocket weight at launch
@@ -47,7 +47,7 @@ struct Parameters {
   double LJTMAX = 2000.0;    ///< lbf, maximum thrust
   double RELEASE_FRACTION = 0.01;  ///< line released at this fraction of LJTMAX in tail-off [choice]
   AeroLaw ROCKET_AERO = AeroLaw::cg;  ///< lateral drag at the CG, or at four stations along RL [choice]
-  // Crewman (MODEL.md §6)
+  // Crewman (docs/model.md §6)
   double WTM = 200.0;        ///< lbf, crewman with equipment
   double XJM1 = 8.0;         ///< slug ft^2, about m1 (perpendicular)
   double XJM2 = 1.5;         ///< slug ft^2, about m2 (axial, foot-to-head)
@@ -88,12 +88,12 @@ struct ParameterInfo {
   double Parameters::*field;       ///< nullptr for the non-numeric `ignition` and optional TRF
   FieldUnit unit;                  ///< dimension and the unit of a bare number (the table's)
   std::string_view meaning;
-  bool choice;                     ///< marked [choice] in MODEL.md: filled in where the report is silent
+  bool choice;                     ///< marked [choice] in docs/model.md: filled in where the report is silent
   double min, max;                 ///< allowed range, in the bare unit
   bool min_exclusive;              ///< min itself is not allowed
 };
 
-/// Every numeric parameter of MODEL.md §9 in the table's order (TRF, ignition, JUDGE_HORIZON,
+/// Every numeric parameter of docs/model.md §9 in the table's order (TRF, ignition, JUDGE_HORIZON,
 /// ROCKET_AERO and CREW_AERO excluded: they are handled by name).
 [[nodiscard]] std::span<const ParameterInfo> parameter_table();
 [[nodiscard]] const ParameterInfo* find_parameter(std::string_view name);
@@ -106,7 +106,7 @@ struct ParameterInfo {
 /// the field first ("TL: ...").
 [[nodiscard]] std::string check_consistency(const Parameters& p);
 
-/// The distance between the line's tie points at launch (MODEL.md §5: TL must exceed it).
+/// The distance between the line's tie points at launch (docs/model.md §5: TL must exceed it).
 [[nodiscard]] double initial_tie_distance_ft(const Parameters& p);
 
 }  // namespace tres::sim

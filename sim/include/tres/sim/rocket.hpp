@@ -1,5 +1,5 @@
 #pragma once
-// The rocket (MODEL.md §4): launch geometry, thrust, burning mass, drag.
+// The rocket (docs/model.md §4): launch geometry, thrust, burning mass, drag.
 #include <optional>
 
 #include "tres/sim/parameters.hpp"
@@ -22,12 +22,12 @@ struct Burn {
 };
 [[nodiscard]] Burn burn_schedule(const Parameters& p, double t_ignition_s);
 
-/// Thrust, lbf (MODEL.md §4): exponential build-up to LJTMAX, then exponential tail-off.
+/// Thrust, lbf (docs/model.md §4): exponential build-up to LJTMAX, then exponential tail-off.
 [[nodiscard]] double thrust_lbf(const Parameters& p, const std::optional<Burn>& burn, double t_s);
 /// Rocket mass, slug: (WTR - DWTR clamp(t - t_ign, 0, TBR)) / g.
 [[nodiscard]] double rocket_mass_slug(const Parameters& p, const std::optional<Burn>& burn, double t_s);
 
-/// Drag by MODEL.md §4: F_i = -1/2 rho ACD_i |v_b| v_b,i in body axes (v_b air-relative).
+/// Drag by docs/model.md §4: F_i = -1/2 rho ACD_i |v_b| v_b,i in body axes (v_b air-relative).
 /// Inline: twice in every derivative evaluation.
 [[nodiscard]] inline Vec3 body_drag_B(double rho_slug_ft3, const Vec3& drag_areas_ft2, const Vec3& v_air_B) {
   return -0.5 * rho_slug_ft3 * v_air_B.norm() * drag_areas_ft2.cwiseProduct(v_air_B);
@@ -39,7 +39,7 @@ struct AeroLoad {
   Vec3 M_B;
 };
 
-/// Drag by the `distributed` law (MODEL.md §4 `ROCKET_AERO`, §6 `CREW_AERO`): the part along
+/// Drag by the `distributed` law (docs/model.md §4 `ROCKET_AERO`, §6 `CREW_AERO`): the part along
 /// body axis `axis` from the CG's air-relative velocity v_air_B, applied at `centre_ft` along
 /// that axis; the two other parts at four stations centre + (k - 5/2) length/4 (k = 1..4), each
 /// with a quarter of their drag areas and its own velocity v_k = v + w x (x_k e_axis). With w = 0

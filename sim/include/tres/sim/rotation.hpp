@@ -1,5 +1,5 @@
 #pragma once
-// Rotations and attitude angles (MODEL.md §2). R_XY turns Y-axis components into X-axis ones.
+// Rotations and attitude angles (docs/model.md §2). R_XY turns Y-axis components into X-axis ones.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Scenario files (YAML; docs/scenario-format.md): a flight condition, parameter overrides and
-// output settings. Every number may be bare (in MODEL.md's unit) or a string with a unit.
+// output settings. Every number may be bare (in docs/model.md's unit) or a string with a unit.
 // Mistakes are reported as tres::InputError "FILE:LINE: FIELD: what is wrong, what was expected".
 #include <filesystem>
 #include <optional>
@@ -40,7 +40,7 @@ struct Scenario {
   double output_dt_s = 0.005;
 
   /// The aircraft's prescribed motion for the model (initial velocity resolved), entered at
-  /// aircraft.start (MODEL.md §3): the state carried there and the table read from there on.
+  /// aircraft.start (docs/model.md §3): the state carried there and the table read from there on.
   [[nodiscard]] AircraftMotion motion() const;
   /// The same at table time 0, as the file gives it (no carry).
   [[nodiscard]] AircraftMotion motion_at_table_zero() const;
@@ -53,7 +53,7 @@ struct Scenario {
                                       const std::filesystem::path& base_dir);
 
 /// Sets one parameter or aircraft field from text, checked as in a file. `where` names the
-/// source in messages ("--set", "sweep.yaml:12"). Names: any MODEL.md §9 parameter, ignition,
+/// source in messages ("--set", "sweep.yaml:12"). Names: any docs/model.md §9 parameter, ignition,
 /// TRF, PA2, airspeed, flight_path_angle, THAV, THAB, THAR, interpolation, start, dt.
 void apply_setting(Scenario& s, const std::string& name, const std::string& value, const std::string& where);
 /// "NAME=VALUE" form of apply_setting, for --set.

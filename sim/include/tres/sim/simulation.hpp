@@ -1,5 +1,5 @@
 #pragma once
-// Running one ejection: the coupled model of MODEL.md from launch to the end of the run.
+// Running one ejection: the coupled model of docs/model.md from launch to the end of the run.
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,8 +23,8 @@ struct RunOptions {
   double atol = 1e-9;          ///< absolute tolerance, internal units
   double output_dt_s = 0.005;  ///< history interval
   Recording recording = Recording::history;
-  /// The aircraft's bounding box in A axes (ft) for the box_exit event (MODEL.md §7). By
-  /// default the extent of the AIRCRAFT.md layout; tres run passes the loaded model's bounds.
+  /// The aircraft's bounding box in A axes (ft) for the box_exit event (docs/model.md §7). By
+  /// default the extent of the docs/aircraft.md layout; tres run passes the loaded model's bounds.
   Eigen::AlignedBox3d aircraft_box_A{Eigen::Vector3d(-24.85, -7.25, -25.0), Eigen::Vector3d(14.0, 6.5, 25.0)};
   long max_events = 20000;     ///< guard against chattering stick-slip
   long max_steps = 5'000'000;  ///< bounded work

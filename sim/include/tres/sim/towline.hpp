@@ -1,5 +1,5 @@
 #pragma once
-// The towline (MODEL.md §5): payout resistance, a tension-only Kelvin-Voigt line once
+// The towline (docs/model.md §5): payout resistance, a tension-only Kelvin-Voigt line once
 // deployed, crosswind drag, release.
 #include "tres/sim/parameters.hpp"
 #include "tres/sim/rotation.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Quantities with units at the input boundary (MODEL.md §9): "250 kt", "90 kg", "13 deg",
+// Quantities with units at the input boundary (docs/model.md §9): "250 kt", "90 kg", "13 deg",
 // "3.2 in", "2 g0", "lbf/(ft/s)", "slug ft^2". Parsed into tres's internal units
 // (ft, slug, s, rad; lbf = slug ft/s^2) with a dimension check.
 #include <optional>
@@ -44,7 +44,7 @@ struct Unit {
 [[nodiscard]] std::string dimension_name(const Dimension& d);
 
 /// How a field's value is read: its dimension, the unit of a bare number, and whether a mass
-/// may stand for a weight (converted with standard gravity, MODEL.md §9).
+/// may stand for a weight (converted with standard gravity, docs/model.md §9).
 struct FieldUnit {
   Dimension dimension;
   std::string_view bare_unit;      ///< the unit of a bare number, e.g. "deg/s"

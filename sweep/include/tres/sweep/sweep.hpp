@@ -2,7 +2,7 @@
 // Envelope sweeps and Monte Carlo (docs/sweeps.md). A sweep file names a base scenario and
 // the variables to vary, as a full grid, a Latin hypercube or a Monte Carlo sample. Each run
 // is the base scenario with one value per variable applied through sim::apply_setting (so a
-// variable is anything --set accepts: a MODEL.md §9 parameter, PA2, airspeed,
+// variable is anything --set accepts: a docs/model.md §9 parameter, PA2, airspeed,
 // flight_path_angle, THAV, THAB, THAR, or a table column WA1..WA3, DVA1..DVA3 as a constant),
 // simulated and judged in memory (report::run_and_judge).
 //
