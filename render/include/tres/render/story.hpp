@@ -24,7 +24,7 @@ namespace tres::render {
 /// (miss) of a success.
 struct KeyInstant {
   double t_s = 0.0;
-  std::string part;                 ///< the aircraft part involved (MODEL.md §10's names)
+  std::string part;                 ///< the aircraft part involved (docs/model.md §10's names)
   bool strike = false;              ///< a failure's strike or recontact; else a success's nearest approach
   std::optional<double> distance_ft;
   std::string label;                ///< "STRIKE wing_left -1.0 ft" or "miss 8.9 ft (wing_left)"
