@@ -233,6 +233,15 @@ image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& optio
       hud.text(text_, {panel.x0 + pad, panel.y0 + pad + line_h * static_cast<double>(i)}, scene.hud[i], style);
     }
   }
+  // 5. Labels at their pixel anchors, after the HUD.
+  for (const SceneLabel& label : scene.labels) {
+    const HAlign h_align = label.align == SceneLabel::Align::kLeft     ? HAlign::kLeft
+                           : label.align == SceneLabel::Align::kCenter ? HAlign::kCenter
+                                                                       : HAlign::kRight;
+    const TextStyle style{label.size_px, to_color(label.color), label.bold ? FontStyle::kBold : FontStyle::kRegular,
+                          h_align, VAlign::kTop};
+    hud.text(text_, {label.x_px, label.y_px}, label.text, style);
+  }
 
   RenderOptions ro;
   ro.width_px = w;

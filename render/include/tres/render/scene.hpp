@@ -136,6 +136,16 @@ struct SceneLine {
   Eigen::Vector3f color{0.1F, 0.1F, 0.1F};  ///< linear RGB
 };
 
+/// 2-D text at a pixel anchor, drawn after the HUD (the sequence still's time labels and scale).
+struct SceneLabel {
+  std::string text;
+  double x_px = 0.0, y_px = 0.0;  ///< anchor, px from the top left (to_pixel's x, y): x per `align`, y the text's top
+  enum class Align { kLeft, kCenter, kRight } align = Align::kLeft;
+  int size_px = 16;               ///< not scaled with the image
+  Eigen::Vector3f color{0.1F, 0.1F, 0.1F};  ///< linear RGB
+  bool bold = false;
+};
+
 struct Scene {
   double t_s = 0.0;
   /// W: the aircraft axes A (origin at PA), or the earth axes E with the origin at the crewman's CG.
@@ -147,6 +157,7 @@ struct Scene {
   Eigen::Vector3d up_W = Eigen::Vector3d::UnitY();       ///< earth's up in W (E axis 2)
   Eigen::Vector3f background{0.86F, 0.88F, 0.90F};       ///< linear RGB, when there is no horizon
   std::vector<std::string> hud;  ///< text lines, top left
+  std::vector<SceneLabel> labels;  ///< drawn after the HUD
 
   [[nodiscard]] const SceneObject* find(std::string_view model, std::string_view part) const noexcept;
   [[nodiscard]] const SceneLine* find_line(std::string_view name) const noexcept;
