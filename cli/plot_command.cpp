@@ -1,6 +1,7 @@
-// tres plot sheet | conditions: the report's figures from run directories, as PNG.
+// tres plot sheet | conditions | sequence: the report's figures from run directories, as PNG.
 // Input problems are tres::InputError (exit 2) and nothing is written; the PNG appears under
 // its final name only when complete (tres::image::write_png is atomic).
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "tres/assets/model.hpp"
 #include "tres/common/error.hpp"
 #include "tres/image/image.hpp"
+#include "tres/render/sequence.hpp"
 #include "tres/render/sheets.hpp"
 
 namespace tres::cli {
@@ -28,7 +30,21 @@ struct PlotArgs {
   int figure = 0;
   std::string window = "aircraft";
   bool accept_damaged = false;
+  std::string size = "1600x900";
 };
+
+/// --size WIDTHxHEIGHT in pixels.
+void parse_size(const std::string& text, int& width, int& height) {
+  const auto x = text.find('x');
+  const auto number = [](std::string_view s, int& out) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+  };
+  if (x == std::string::npos || !number(std::string_view(text).substr(0, x), width) ||
+      !number(std::string_view(text).substr(x + 1), height)) {
+    throw InputError("--size", "", fmt::format("'{}' is not WIDTHxHEIGHT in pixels (e.g. 1600x900)", text));
+  }
+}
 
 void check_output(const std::string& out) {
   const std::filesystem::path p(out);
@@ -112,6 +128,31 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     for (const auto& dir : args->runs) runs.push_back(read_checked_run(dir, args->accept_damaged, stamped));
     render::FigureMaker maker;
     write_figure(maker, maker.conditions_sheet(runs, options), stamped, args->out, args->dpi);
+    exit_code = kExitOk;
+  });
+
+  auto* sequence = plot->add_subcommand(
+      "sequence",
+      "The sequence still of one run (the report's Fig. 1): a multi-exposure side view in the earth frame from "
+      "launch to the end of the judged window; rocket, towline and crewman every 0.1 s (earlier exposures fainter, "
+      "each crewman labelled with its time), the aircraft at launch (faint) and at the last exposure, the title and "
+      "verdict, a scale bar in ft");
+  sequence->add_option("RUN_DIR", args->runs, "Run directory written by tres run")->required()->expected(1);
+  sequence->add_option("-o,--out", args->out, "Output PNG file")->required();
+  sequence->add_option("--size", args->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
+  sequence->add_flag("--accept-damaged", args->accept_damaged, kAcceptDamagedHelp);
+  sequence->callback([args, &exit_code] {
+    check_output(args->out);
+    render::SequenceOptions options;
+    parse_size(args->size, options.width_px, options.height_px);
+    std::vector<std::string> stamped;
+    const render::RunData run = read_checked_run(args->runs.at(0), args->accept_damaged, stamped);
+    // The check's warnings go into the title panel (as on the animation's frames), not a band
+    // across the top that would cover it.
+    options.warnings = stamped;
+    render::FigureMaker maker;
+    const render::SequenceModels models{aircraft_model(), assets::load_rocket(), assets::load_crewman()};
+    write_figure(maker, render::render_sequence(maker, run, models, options).figure, {}, args->out, 0.0);
     exit_code = kExitOk;
   });
 }
