@@ -40,7 +40,7 @@ mkdir -p "$new" "$work/runs"
 
 fail() { echo "check-figures: $*" >&2; exit 2; }
 
-# 1. The runs, their result sheets and one conditions page.
+# 1. The runs, their result sheets, one conditions page and one sequence still.
 for c in "${conditions[@]}"; do
   "$tres" run "$root/report/conditions/condition-$c.yaml" -o "$work/runs/$c" >"$work/runs/$c.log" 2>&1 \
     || { cat "$work/runs/$c.log" >&2; fail "tres run condition-$c.yaml failed"; }
@@ -51,6 +51,9 @@ for c in "${conditions[@]}"; do
 done
 "$tres" plot conditions "${conditions[@]/#/$work/runs/}" -o "$new/conditions-01-08-08b.png" >/dev/null \
   || fail "tres plot conditions failed"
+# The sequence still of condition 1 (the report's Fig. 1).
+"$tres" plot sequence "$work/runs/01" -o "$new/sequence-01.png" >/dev/null \
+  || fail "tres plot sequence for condition 01 failed"
 
 # 2. One animation frame (condition 1 at 0.5 s), when tres animate is built; skipped, saying so,
 #    while it is a stub.
