@@ -187,6 +187,16 @@ struct SceneInset {
   std::vector<Dot> dots;
 };
 
+/// 2-D text at a pixel anchor, drawn after the HUD (the sequence still's time labels and scale).
+struct SceneLabel {
+  std::string text;
+  double x_px = 0.0, y_px = 0.0;  ///< anchor, px from the top left (to_pixel's x, y): x per `align`, y the text's top
+  enum class Align { kLeft, kCenter, kRight } align = Align::kLeft;
+  int size_px = 16;               ///< not scaled with the image
+  Eigen::Vector3f color{0.1F, 0.1F, 0.1F};  ///< linear RGB
+  bool bold = false;
+};
+
 struct Scene {
   double t_s = 0.0;
   /// W: the aircraft axes A (origin at PA), or the earth axes E with the origin at the crewman's CG.
@@ -206,6 +216,7 @@ struct Scene {
   Rect view_px{};
   Eigen::Vector3f inset_background{1.0F, 1.0F, 1.0F};   ///< linear RGB, behind the insets
   std::vector<SceneInset> insets;
+  std::vector<SceneLabel> labels;  ///< drawn after the HUD
 
   [[nodiscard]] const SceneObject* find(std::string_view model, std::string_view part) const noexcept;
   [[nodiscard]] const SceneLine* find_line(std::string_view name) const noexcept;
