@@ -22,7 +22,7 @@ struct ReportArgs {
   std::string conditions;
   int jobs = 0;
   int figure_threads = 0;
-  bool animations = false;
+  bool animations = true;
   bool force = false;
   bool sweeps = false;
   std::string sweeps_dir;
@@ -67,7 +67,9 @@ void add_report_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--out", args->out, "Output folder (default out/report)");
   cmd->add_option("--jobs", args->jobs, "Simulation threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--only", args->only, "Only these runs, e.g. 1,8,8b (and the figures that show them)");
-  cmd->add_flag("--animations", args->animations, "Also render one 3-D animation per run (slow)");
+  cmd->add_flag("--animations,!--no-animations", args->animations,
+                "One 3-D animation per run (review layout and pace, 960x540, 30 fps MP4) and its poster (the default; "
+                "--no-animations skips them)");
   cmd->add_flag("--force", args->force, "Redo everything, ignoring what is up to date");
   cmd->add_option("--conditions", args->conditions, "Folder of the flight conditions (default: report/conditions of the source tree)");
   auto* sweeps = cmd->add_flag("--sweeps", args->sweeps,

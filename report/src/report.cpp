@@ -91,7 +91,7 @@ class Manifest {
     }
     if (!j_.is_object()) j_ = nlohmann::json::object();
     j_["format"] = kFormat;
-    for (const char* k : {"runs", "figures", "animations", "sweeps", "sweep_figures"}) {
+    for (const char* k : {"runs", "figures", "sequences", "animations", "sweeps", "sweep_figures"}) {
       if (!j_.contains(k) || !j_[k].is_object()) j_[k] = nlohmann::json::object();
     }
   }
@@ -321,7 +321,7 @@ std::string ReportSummary::line() const {
                               "{} both success, {} both failure, {} we succeed where it failed, {} we fail where it succeeded",
                               runs, runs_done, successes, both_success, both_failure, ours_success_report_failure,
                               ours_failure_report_success);
-  if (figures_available) s += fmt::format("; {} figures ({} drawn)", figures, figures_drawn);
+  if (figures_available) s += fmt::format("; {} figures ({} drawn), {} sequence stills drawn", figures, figures_drawn, sequences_drawn);
   else s += "; no figures (built without the renderer)";
   if (sweeps > 0) {
     s += fmt::format("; appendix: {} sweeps, {} runs ({} simulated)", sweeps, sweep_runs, sweep_runs_done);
@@ -526,6 +526,36 @@ ReportSummary make_report(const ReportOptions& options) {
     if (error) std::rethrow_exception(error);
   }
   summary.figures_drawn = static_cast<int>(figure_todo.size());
+  // 3b. The sequence stills: runs/<run>/sequence.png for every run, and run 1's as Fig. 1
+  // (fig-01.png and its thumbnail). Inputs: the run's hash, the stack, the note, the version.
+  if (drawer) {
+    struct SequenceItem {
+      const std::string* run;
+      std::string hash;
+      std::vector<std::string> files;
+    };
+    std::vector<SequenceItem> sequence_todo;
+    for (const auto& r : runs) {
+      SequenceItem item{&r.plan->run,
+                        hash_hex(fmt::format("sequence\n{}\n{}\n{}\n{}\n", r.hash, fingerprint, kCaptionNote, version())),
+                        {"runs/" + r.plan->run + "/sequence.png"}};
+      if (r.plan->run == "1") item.files.insert(item.files.end(), {"fig-01.png", "thumbs/fig-01.png"});
+      // A run redone now has a new directory (its still went with the old one): no note for that.
+      if (options.force || r.stale || !item_is_fresh("sequences", r.plan->run, item.hash, item.files)) {
+        sequence_todo.push_back(std::move(item));
+      }
+    }
+    progress.set_totals(summary.runs_done, summary.figures_drawn + static_cast<int>(sequence_todo.size()), 0);
+    for (const SequenceItem& item : sequence_todo) {
+      const auto t0 = Clock::now();
+      const fs::path dir = out / "runs" / *item.run;
+      drawer->draw_sequence(dir, out / item.files.front(), {}, note);
+      if (item.files.size() > 1) drawer->draw_sequence(dir, out / "fig-01.png", out / "thumbs" / "fig-01.png", note);
+      manifest.set("sequences", *item.run, item.hash, hash_files(out, item.files));
+      progress.figure_done(seconds_since(t0));
+      ++summary.sequences_drawn;
+    }
+  }
   summary.sheets_s = seconds_since(t_sheets);
 
   // 4. The appendix: each sweep run into sweeps/<name>/ over `jobs` threads (tres sweep resumes
@@ -619,6 +649,7 @@ ReportSummary make_report(const ReportOptions& options) {
     if (!text) throw std::runtime_error(fmt::format("{}: missing after its run", file.string()));
     rp.summary = nlohmann::json::parse(*text);
     rp.animation = fs::exists(out / "animations" / r.plan->run / "animation.mp4");
+    rp.sequence = fs::exists(out / "runs" / r.plan->run / "sequence.png");
     rp.poster = fs::exists(out / "animations" / r.plan->run / "poster.png");
     const std::string ours = detail::our_outcome(rp.summary);
     summary.successes += ours == "success" ? 1 : 0;
@@ -637,6 +668,8 @@ ReportSummary make_report(const ReportOptions& options) {
       page.figures.push_back({f, fs::exists(out / f.file_name()), fs::exists(out / "thumbs" / f.file_name())});
     }
   }
+  page.fig01 = fs::exists(out / "fig-01.png");
+  page.fig01_thumb = fs::exists(out / "thumbs" / "fig-01.png");
   page.appendix = options.sweeps;
   for (const auto& s : sweeps) {
     detail::SweepPage sp{s.name, s.file, s.sweep->info(), {}, false, false};

@@ -3,6 +3,7 @@
 // the animations.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include "tres/image/image.hpp"
 #include "tres/render/animation.hpp"
 #include "tres/render/renderer.hpp"
+#include "tres/render/sequence.hpp"
 #include "tres/render/sheets.hpp"
 #include "tres/render/sweep_plot.hpp"
 #include "tres/report/report.hpp"
@@ -75,6 +77,16 @@ class RenderFigureDrawer final : public FigureDrawer {
                      {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kThumbFactor});
   }
 
+  void draw_sequence(const fs::path& run_dir, const fs::path& png, const fs::path& thumb, const std::string& note) override {
+    render::Figure fig = render::sequence_figure(maker_, render::read_run(run_dir));
+    fig.metadata["reconstruction_note"] = note;
+    image::write_png(png, fig.image, fig.metadata, {.compression_level = 6, .filter = image::PngFilter::kSub});
+    if (!thumb.empty()) {
+      image::write_png(thumb, shrink(fig.image, kThumbFactor), {{"Title", "Fig. 1 (thumbnail)"}, {"reconstruction_note", note}},
+                       {.compression_level = 6, .filter = image::PngFilter::kSub});
+    }
+  }
+
   void draw_sweep(const fs::path& sweep_dir, const fs::path& out, const std::string& file_name, const std::string& note) override {
     render::SweepPlotOptions options;
     options.dpi = kDpi;
@@ -133,14 +145,21 @@ AnimationOutcome write_animation(const fs::path& run_dir, const fs::path& out_di
   StagedDirectory stage(out_dir);
   render::AnimationOptions options;
   options.fps = 30;
+  options.width = 960;
+  options.height = 540;
+  options.layout = "review";
+  options.pace = "review";
+  options.camera = "follow";
   options.write_frames = false;
   options.write_video = true;
   const render::AnimationResult video = render::animate_run(run_dir, stage.path(), options);
   AnimationOutcome outcome{video.video_written, video.note};
 
-  // The poster: one frame at emergence (or the start), kept as poster.png.
+  // The poster: the frame that decided the run (its highlight on), kept as poster.png.
   const render::RunData run = render::read_run(run_dir);
-  const double t = run.summary.event("emergence").value_or(0.0);
+  const render::Outcome& o = run.summary.outcome;
+  std::optional<double> key = o.success && !*o.success ? o.clearance_t_s : o.miss_t_s;
+  const double t = key.value_or(run.summary.event("emergence").value_or(0.0));
   render::AnimationOptions poster = options;
   poster.write_frames = true;
   poster.write_video = false;

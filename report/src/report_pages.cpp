@@ -3,7 +3,10 @@
 // or a sweep file cannot inject markup.
 #include "report_pages.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -214,6 +217,8 @@ std::string report_json(const PageInput& in) {
       e[key] = copy(o, key);
     }
     e["animation"] = r.animation ? Json(animation_path(r.plan->run, "animation.mp4")) : Json(nullptr);
+    e["poster"] = r.poster ? Json(animation_path(r.plan->run, "poster.png")) : Json(nullptr);
+    e["sequence"] = r.sequence ? Json("runs/" + r.plan->run + "/sequence.png") : Json(nullptr);
     runs.push_back(std::move(e));
   }
   const Confusion matrix = confusion(in.runs);
@@ -229,6 +234,7 @@ std::string report_json(const PageInput& in) {
   j["counts"] = std::move(counts);
   j["runs"] = std::move(runs);
   Json figures = Json::array();
+  if (in.fig01) figures.push_back({{"figure", 1}, {"file", "fig-01.png"}, {"kind", "sequence still"}, {"runs", {"1"}}});
   for (const auto& f : in.figures) {
     Json e;
     e["figure"] = f.figure.figure;
@@ -247,6 +253,44 @@ std::string report_json(const PageInput& in) {
   return j.dump(2) + "\n";
 }
 
+/// The gallery's order: failures first, by clearance ascending (the deepest strike first),
+/// then successes by miss distance ascending (the closest call first); unjudged runs last.
+std::vector<const RunPage*> gallery_order(const PageInput& in) {
+  std::vector<const RunPage*> order;
+  for (const auto& r : in.runs) order.push_back(&r);
+  const auto key = [](const RunPage* r) {
+    const auto& o = outcome_of(r->summary);
+    const std::string ours = our_outcome(r->summary);
+    const int group = ours == "failure" ? 0 : ours == "success" ? 1 : 2;
+    const double v = number(o, group == 0 ? "clearance_ft" : "miss_ft").value_or(std::numeric_limits<double>::infinity());
+    return std::pair{group, v};
+  };
+  std::stable_sort(order.begin(), order.end(), [&](const RunPage* a, const RunPage* b) { return key(a) < key(b); });
+  return order;
+}
+
+/// Every run's animation, embedded without script: controls, nothing loaded until played,
+/// the poster the frame that decided the run.
+std::string gallery_html(const PageInput& in) {
+  bool any = false;
+  for (const auto& r : in.runs) any = any || r.animation;
+  if (!any) return "";
+  std::string h = "<h2 id=\"gallery\">Animations</h2>\n<p>Failures first, by clearance (the deepest strike first), then "
+                  "successes by miss distance (the closest call first). Each video runs at 4&times; slow motion to the box "
+                  "exit and 0.5 s beyond, 16&times; around the strike or nearest approach (held 1 s), then 1&times;.</p>\n"
+                  "<div class=\"gallery\">\n";
+  for (const RunPage* r : gallery_order(in)) {
+    if (!r->animation) continue;
+    const auto& o = outcome_of(r->summary);
+    const std::string run = html_escape(r->plan->run);
+    const std::string poster = r->poster ? fmt::format(" poster=\"{}\"", animation_path(r->plan->run, "poster.png")) : "";
+    h += fmt::format("<figure id=\"video-{0}\"><video controls preload=\"none\" width=\"480\" height=\"270\"{1}>"
+                     "<source src=\"{2}\" type=\"video/mp4\"></video><figcaption>Run {0}: {3}</figcaption></figure>\n",
+                     run, poster, animation_path(r->plan->run, "animation.mp4"), html_escape(text(o, "text")));
+  }
+  return h + "</div>\n";
+}
+
 std::string index_html(const PageInput& in) {
   std::string h;
   auto add = [&h](std::string_view s) { h += s; };
@@ -263,6 +307,7 @@ std::string index_html(const PageInput& in) {
       ".figs{display:flex;flex-wrap:wrap;gap:1em}\n"
       ".figs figure{margin:0;width:214px;font-size:0.8em}\n"
       ".figs img{border:1px solid #ccc}\n"
+      ".gallery{display:flex;flex-wrap:wrap;gap:1em}.gallery figure{margin:0;width:480px;font-size:0.8em}\n"
       ".sweep{display:flex;gap:1.2em;align-items:flex-start;margin:1.2em 0}.sweep img{border:1px solid #ccc}\n"
       ".sweep figcaption{max-width:44em}.sweep figcaption p{margin:0 0 0.6em}\n"
       "footer{margin-top:2em;font-size:0.8em;color:#555;word-break:break-all}\n"
@@ -326,14 +371,10 @@ std::string index_html(const PageInput& in) {
         figs += fmt::format("{}<a href=\"{}\">Fig. {}</a>", figs.empty() ? "" : ", ", f.figure.file_name(), f.figure.figure);
       }
     }
+    if (r.sequence) figs += fmt::format("{}<a href=\"runs/{}/sequence.png\">sequence</a>", figs.empty() ? "" : ", ", html_escape(p.run));
     if (figs.empty()) figs = "&mdash;";
     std::string anim = "&mdash;";
-    if (r.animation) {
-      anim = fmt::format("<a href=\"{}\">{}</a>", animation_path(p.run, "animation.mp4"),
-                         r.poster ? fmt::format("<img src=\"{}\" width=\"96\" alt=\"animation of run {}\">",
-                                                animation_path(p.run, "poster.png"), html_escape(p.run))
-                                  : std::string("MP4"));
-    }
+    if (r.animation) anim = fmt::format("<a href=\"#video-{0}\">video</a>", html_escape(p.run));
     add(fmt::format("<tr id=\"run-{0}\"><td>{0}</td><td>{1}: {2}</td><td class=\"num\">{3:g}&deg;</td><td class=\"nw\">{4}</td>"
                     "<td>{5}</td><td class=\"nw\">{6}</td><td class=\"num\">{7}</td><td class=\"num\">{8}</td>"
                     "<td class=\"num\">{9}</td><td class=\"num\">{10}</td><td>{11}</td><td class=\"num\">{12}</td>"
@@ -355,8 +396,16 @@ std::string index_html(const PageInput& in) {
       "late strike when it touched. DRI: the dynamic response index. THARV 77&deg; is the rocket 13&deg; ahead of "
       "vertical, 63&deg; is 27&deg; ahead.</p>\n");
 
+  add(gallery_html(in));
+
   // Thumbnails.
   add("<h2>Figures</h2>\n<div class=\"figs\">\n");
+  if (in.fig01) {
+    add(fmt::format("<figure id=\"fig-01\"><a href=\"fig-01.png\"><img src=\"{}\" width=\"212\" height=\"119\" alt=\"Fig. 1\"></a>"
+                    "<figcaption>Fig. 1 The escape sequence of run 1, every 0.1 s (representative reconstruction)"
+                    "</figcaption></figure>\n",
+                    in.fig01_thumb ? "thumbs/fig-01.png" : "fig-01.png"));
+  }
   for (const auto& f : in.figures) {
     if (!f.exists) continue;
     std::string what;

@@ -21,6 +21,7 @@ struct RunPage {
   nlohmann::json summary;   ///< the run directory's summary.json
   bool animation = false;   ///< animations/<run>/animation.mp4 exists
   bool poster = false;      ///< animations/<run>/poster.png exists
+  bool sequence = false;    ///< runs/<run>/sequence.png exists
 };
 
 struct FigurePage {
@@ -60,6 +61,7 @@ struct PageInput {
   std::vector<RunPage> runs;
   std::vector<FigurePage> figures;
   std::string fingerprint;  ///< empty when built without the renderer
+  bool fig01 = false, fig01_thumb = false;  ///< fig-01.png (run 1's sequence still) and its thumbnail
   bool appendix = false;    ///< --sweeps: the page and report.json have the appendix
   std::vector<SweepPage> sweeps;
 };

@@ -345,7 +345,7 @@ TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
   TempDir tmp("faults_report");
   const fs::path base = tmp / "base";
   const std::string args = " --only 1 --jobs 1 --conditions " + source_path("report/conditions");
-  const auto first = run_tres("report -o " + base.string() + args, tmp);
+  const auto first = run_tres("report --no-animations -o " + base.string() + args, tmp);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const auto manifest = nlohmann::json::parse(slurp(base / "manifest.json"));
   std::vector<std::string> figures;
@@ -382,7 +382,7 @@ TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
     c.note = replace(c.note, "{W}", w.string());
     c.note = replace(c.note, "{ROWS}", std::to_string(rows_of(csv.substr(0, csv.size() / 2))));
     c.note = replace(c.note, "{ALL}", std::to_string(sum["files"]["history.csv"]["rows"].get<std::uint64_t>()));
-    const auto r = run_tres("report -o " + w.string() + args, tmp);
+    const auto r = run_tres("report --no-animations -o " + w.string() + args, tmp);
     ++counts.tried;
     ASSERT_EQ(r.exit_code, 0) << r.err;
     if (c.note.empty()) EXPECT_EQ(r.err.find("note: "), std::string::npos) << r.err;
@@ -496,7 +496,7 @@ TEST(FaultsWrites, FileSizeLimitEndsWithExitFourAndARerunCompletes) {
   const fs::path o = tmp / "o";
   const std::vector<Case> cases = {
       {"run", "run " + scenario + " -o " + o.string() + " -q", o, 100000, o.string() + "/history.csv: cannot write: File too large\n", false},
-      {"report", "report --only 1 --jobs 1 --conditions " + source_path("report/conditions") + " -o " + o.string(), o, 100000,
+      {"report", "report --no-animations --only 1 --jobs 1 --conditions " + source_path("report/conditions") + " -o " + o.string(), o, 100000,
        o.string() + "/runs/1/history.csv: cannot write: File too large\n", false},
       {"sweep", "sweep " + sweep_file.string() + " --out " + o.string() + " -j 1", o, 100, o.string() + "/sweep.json: cannot write: File too large\n",
        false},
@@ -546,7 +546,7 @@ TEST(FaultsWrites, AFileInPlaceOfAFolderAndAFullDisk) {
     if (r.exit_code == 4) ++counts.failed_writes;
   }
   {
-    const auto r = run_tres("report --only 1 -o " + (blocker / "rep").string(), tmp);
+    const auto r = run_tres("report --no-animations --only 1 -o " + (blocker / "rep").string(), tmp);
     ++counts.tried;
     EXPECT_EQ(r.exit_code, 4);
     EXPECT_EQ(r.err.rfind(blocker.string(), 0), 0U) << r.err;

@@ -48,7 +48,7 @@ fs::path copy_conditions(const TempDir& tmp) {
 }
 
 Invocation report(const TempDir& tmp, const fs::path& out, const fs::path& conditions, const std::string& extra = "") {
-  return run_tres(std::string("report ") + kSmall + " -o " + out.string() + " --conditions " + conditions.string() + " " + extra, tmp);
+  return run_tres(std::string("report --no-animations ") + kSmall + " -o " + out.string() + " --conditions " + conditions.string() + " " + extra, tmp);
 }
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
@@ -157,7 +157,7 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
 
 #ifdef TRES_TEST_HAVE_RENDER
   // The figures, numbered as in docs/conditions.md, each saying it shows a reconstruction.
-  ASSERT_EQ(rj["figures"].size(), kSmallFigures.size());
+  ASSERT_EQ(rj["figures"].size(), kSmallFigures.size() + 1);
   const std::map<std::string, std::string> conditions_of = {{"fig-02.png", "1"}, {"fig-04.png", "8"}};
   const std::map<std::string, std::string> run_of = {{"fig-10.png", "1"}, {"fig-15.png", "8"}, {"fig-38.png", "8b"}};
   for (const auto& f : kSmallFigures) {
@@ -173,8 +173,13 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
     }
     EXPECT_TRUE(fs::exists(out / "thumbs" / f));
   }
-  EXPECT_EQ(rj["figures"][1]["conditions"], (nlohmann::json{"8", "9", "10", "11"}));
-  EXPECT_EQ(rj["figures"][1]["runs"], (nlohmann::json{"8"}));
+  // Fig. 1 first: run 1's sequence still, the same picture as runs/1/sequence.png.
+  EXPECT_EQ(rj["figures"][0]["file"], "fig-01.png");
+  EXPECT_EQ(rj["figures"][0]["kind"], "sequence still");
+  EXPECT_TRUE(image::pixels_equal(image::read_png(out / "fig-01.png").image, image::read_png(out / "runs/1/sequence.png").image));
+  for (const auto& r : kSmallRuns) EXPECT_TRUE(fs::exists(out / "runs" / r / "sequence.png")) << r;
+  EXPECT_EQ(rj["figures"][2]["conditions"], (nlohmann::json{"8", "9", "10", "11"}));
+  EXPECT_EQ(rj["figures"][2]["runs"], (nlohmann::json{"8"}));
 #endif
 
   // A rerun with nothing changed simulates nothing, draws nothing and touches no file.
@@ -235,10 +240,10 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
 
 TEST_F(Report, BadOptionsAreInputErrors) {
   const TempDir tmp("report_bad");
-  const auto bad = run_tres("report --only 1,7 -o " + (tmp / "out").string(), tmp);
+  const auto bad = run_tres("report --no-animations --only 1,7 -o " + (tmp / "out").string(), tmp);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("'7' is not a run of the report"), std::string::npos) << bad.err;
-  const auto jobs = run_tres("report --jobs 0 -o " + (tmp / "out").string(), tmp);
+  const auto jobs = run_tres("report --no-animations --jobs 0 -o " + (tmp / "out").string(), tmp);
   EXPECT_EQ(jobs.exit_code, 2) << jobs.err;
 }
 
@@ -267,7 +272,7 @@ TEST_F(Report, SigkillPartwayLeavesNoTruncatedFileAndARerunCompletes) {
   const std::chrono::duration<double> full = Clock::now() - t0;
 
   const fs::path out = tmp / "out";
-  const std::string args = std::string("report ") + kSmall + " -o " + out.string() + " --conditions " + cond.string() + " --jobs 2";
+  const std::string args = std::string("report --no-animations ") + kSmall + " -o " + out.string() + " --conditions " + cond.string() + " --jobs 2";
   int killed = 0;
   for (const double fraction : {0.2, 0.5, 0.8}) {
     killed += start_and_kill(args, full * fraction) ? 1 : 0;
@@ -331,7 +336,7 @@ TEST_F(Report, IndexLoadsInHeadlessChromium) {
     images += (*it)[1].str() == "src" ? 1 : 0;
   }
 #ifdef TRES_TEST_HAVE_RENDER
-  EXPECT_EQ(images, kSmallFigures.size());
+  EXPECT_EQ(images, kSmallFigures.size() + 1);  // and Fig. 1, run 1's sequence still
 #endif
 
   const fs::path shot = tmp / "screenshot.png";

@@ -58,7 +58,7 @@ fs::path write_sweeps(const TempDir& tmp, const std::string& grid_airspeeds = "[
 }
 
 Invocation report(const TempDir& tmp, const fs::path& out, const fs::path& sweeps, const std::string& extra = "--jobs 2") {
-  return run_tres("report --only 1 -o " + out.string() + " --conditions " + source_path("report/conditions") + " --sweeps --sweeps-dir " +
+  return run_tres("report --no-animations --only 1 -o " + out.string() + " --conditions " + source_path("report/conditions") + " --sweeps --sweeps-dir " +
                       sweeps.string() + " " + extra,
                   tmp);
 }
@@ -234,7 +234,7 @@ TEST_F(ReportSweeps, AppendixMatchesTheSweepsAndIsIncremental) {
 #endif
 
   // Without --sweeps the page and report.json have no appendix (the folders stay).
-  const auto plain = run_tres("report --only 1 -o " + out.string() + " --conditions " + source_path("report/conditions"), tmp);
+  const auto plain = run_tres("report --no-animations --only 1 -o " + out.string() + " --conditions " + source_path("report/conditions"), tmp);
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_EQ(plain.err.find("appendix"), std::string::npos) << plain.err;
   EXPECT_FALSE(read_json(out / "report.json").contains("appendix"));
@@ -266,7 +266,7 @@ TEST_F(ReportSweeps, BadSweepFilesAreInputErrorsBeforeAnythingRuns) {
   expect_error((sweeps / "appendix.txt").string() + ": cannot be read");
 
   // --sweeps-dir needs --sweeps.
-  const auto alone = run_tres("report --only 1 -o " + out.string() + " --sweeps-dir " + sweeps.string(), tmp);
+  const auto alone = run_tres("report --no-animations --only 1 -o " + out.string() + " --sweeps-dir " + sweeps.string(), tmp);
   EXPECT_EQ(alone.exit_code, 2) << alone.err;
   EXPECT_NE(alone.err.find("--sweeps"), std::string::npos) << alone.err;
 }

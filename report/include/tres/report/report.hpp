@@ -134,6 +134,7 @@ struct ReportSummary {
   /// Our outcome against the report's stated one, over the runs that have both.
   int both_success = 0, both_failure = 0, ours_success_report_failure = 0, ours_failure_report_success = 0;
   int figures = 0, figures_drawn = 0;
+  int sequences_drawn = 0;                ///< runs/<run>/sequence.png (and fig-01.png) drawn now
   int animations = 0, animations_done = 0;
   bool figures_available = true;          ///< false when tres was built without the renderer
   int sweeps = 0, sweeps_done = 0;        ///< the appendix's sweeps; run (or resumed) this time
@@ -168,6 +169,10 @@ class FigureDrawer {
   /// into `out`/`file_name` and `out`/thumbs/`file_name`, `note` in the PNG's metadata.
   virtual void draw_sweep(const std::filesystem::path& sweep_dir, const std::filesystem::path& out,
                           const std::string& file_name, const std::string& note) = 0;
+  /// Draws the sequence still of `run_dir` (tres::render::sequence_figure) into `png`, and,
+  /// when `thumb` is not empty, its thumbnail there.
+  virtual void draw_sequence(const std::filesystem::path& run_dir, const std::filesystem::path& png,
+                             const std::filesystem::path& thumb, const std::string& note) = 0;
 };
 /// A drawer owning its GL context (make one per drawing thread, in that thread); null when
 /// tres was built without the renderer.
@@ -177,8 +182,10 @@ struct AnimationOutcome {
   bool video = false;
   std::string note;
 };
-/// Renders animations/<run>/animation.mp4 and poster.png for one run directory (staged and
-/// renamed into place). Throws when tres was built without the renderer.
+/// Renders animations/<run>/animation.mp4 (the review layout and pace, 960x540, 30 fps, H.264
+/// yuv420p, +faststart) and poster.png (the frame at the strike's clearance_t_s of a failure,
+/// the nearest approach's miss_t_s of a success, else emergence) for one run directory (staged
+/// and renamed into place). Throws when tres was built without the renderer.
 AnimationOutcome write_animation(const std::filesystem::path& run_dir, const std::filesystem::path& out_dir);
 [[nodiscard]] bool animations_available();
 
