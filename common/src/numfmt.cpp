@@ -2,20 +2,148 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include <fmt/format.h>
 
 #include "tres/common/error.hpp"
 
 namespace tres {
+namespace {
+
+// "00".."99", for writing two digits at a time.
+constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+/// Writes the decimal digits of `v` (> 0) ending just before `end`; returns where they start.
+char* write_digits_backwards(char* end, std::uint64_t v) {
+  while (v >= 100) {
+    const auto pair = static_cast<std::size_t>(v % 100) * 2;
+    v /= 100;
+    end -= 2;
+    std::memcpy(end, kDigitPairs + pair, 2);
+  }
+  if (v >= 10) {
+    end -= 2;
+    std::memcpy(end, kDigitPairs + static_cast<std::size_t>(v) * 2, 2);
+  } else {
+    *--end = static_cast<char>('0' + v);
+  }
+  return end;
+}
+
+int digit_count(std::uint64_t v) {
+  int n = 1;
+  while (v >= 10) {
+    v /= 10;
+    ++n;
+  }
+  return n;
+}
+
+// The shortest digits of |x| come from Dragonbox (fmt's to_decimal, which fmt itself formats
+// with), about a fifth of the work of std::to_chars's Ryu with its general-purpose wrapper;
+// both give the shortest digit string that reads back to x and, among those, the nearest to x.
+// The layout follows std::to_chars(double) without a format, which is printf's %f or %e,
+// whichever is shorter, %f on a tie. The one case laid out differently there, a whole number
+// too large to be exact in a double, is left to std::to_chars. tests/common/test_numfmt.cpp
+// compares both on every kind of double.
+//
+// Returns false (nothing written) when std::to_chars must do it.
+bool append_fast(std::string& out, double x) {
+  const auto dec = fmt::detail::dragonbox::to_decimal(std::fabs(x));
+  const std::uint64_t digits = dec.significand;
+  const int n = digit_count(digits);
+  const int e = dec.exponent;  // |x| = digits * 10^e
+  const int sci_exp = e + n - 1;
+  const int sci_exp_abs = sci_exp < 0 ? -sci_exp : sci_exp;
+  const int sci_len = n + (n > 1 ? 1 : 0) + 2 + (sci_exp_abs >= 100 ? 3 : 2);
+  const int fixed_len = e >= 0 ? n + e : (n + e > 0 ? n + 1 : 2 - e);
+
+  char buf[40];
+  char* p = buf;
+  if (x < 0) *p++ = '-';
+  if (fixed_len <= sci_len) {
+    if (e >= 0) {
+      if (n + e > 15) return false;  // beyond 10^15: to_chars writes the double's exact integer
+      char* const end = p + n;
+      write_digits_backwards(end, digits);
+      std::memset(end, '0', static_cast<std::size_t>(e));
+      p = end + e;
+    } else if (n + e > 0) {
+      // ddd.ddd: the digits, with the point -e places from the right.
+      char tmp[20];
+      char* const tend = tmp + sizeof tmp;
+      const char* const t = write_digits_backwards(tend, digits);
+      const auto whole = static_cast<std::size_t>(n + e);
+      std::memcpy(p, t, whole);
+      p += whole;
+      *p++ = '.';
+      std::memcpy(p, t + whole, static_cast<std::size_t>(-e));
+      p += -e;
+    } else {
+      // 0.000ddd
+      *p++ = '0';
+      *p++ = '.';
+      std::memset(p, '0', static_cast<std::size_t>(-e - n));
+      p += -e - n;
+      p += n;
+      write_digits_backwards(p, digits);
+    }
+  } else {
+    // d.ddde+XX
+    char tmp[20];
+    char* const tend = tmp + sizeof tmp;
+    const char* const t = write_digits_backwards(tend, digits);
+    *p++ = t[0];
+    if (n > 1) {
+      *p++ = '.';
+      std::memcpy(p, t + 1, static_cast<std::size_t>(n - 1));
+      p += n - 1;
+    }
+    *p++ = 'e';
+    *p++ = sci_exp < 0 ? '-' : '+';
+    if (sci_exp_abs >= 100) {
+      *p++ = static_cast<char>('0' + sci_exp_abs / 100);
+      std::memcpy(p, kDigitPairs + static_cast<std::size_t>(sci_exp_abs % 100) * 2, 2);
+    } else {
+      std::memcpy(p, kDigitPairs + static_cast<std::size_t>(sci_exp_abs) * 2, 2);
+    }
+    p += 2;
+  }
+  out.append(buf, p);
+  return true;
+}
+
+}  // namespace
+
 void append_shortest(std::string& out, double x) {
   if (!std::isfinite(x)) throw InternalError("non-finite number in an output file");
-  if (x == 0.0) x = 0.0;  // fold -0 so that sign noise never changes the bytes
+  if (x == 0.0) {  // fold -0 so that sign noise never changes the bytes
+    out += '0';
+    return;
+  }
+  if (append_fast(out, x)) return;
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, x);
   out.append(buf, res.ptr);
 }
+
 std::string shortest(double x) {
   std::string s;
   append_shortest(s, x);
   return s;
 }
+
+std::string shortest_reference(double x) {
+  if (!std::isfinite(x)) throw InternalError("non-finite number in an output file");
+  if (x == 0.0) x = 0.0;
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
 }  // namespace tres

@@ -1,1 +1,1 @@
-tres_test_dir(sim LIBS tres::sim)
+tres_test_dir(sim LIBS tres::sim yaml-cpp)

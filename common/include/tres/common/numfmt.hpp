@@ -2,9 +2,12 @@
 #include <string>
 
 namespace tres {
-/// The shortest decimal text that reads back to exactly `x` (std::to_chars), so files compare
-/// byte for byte and lose nothing. -0 is written as 0; NaN or infinity throws InternalError.
+/// The shortest decimal text that reads back to exactly `x`, laid out as std::to_chars(double)
+/// does (%f or %e, whichever is shorter), so files compare byte for byte and lose nothing. -0 is
+/// written as 0; NaN or infinity throws InternalError.
 [[nodiscard]] std::string shortest(double x);
 /// Appends shortest(x) to `out` without a temporary string.
 void append_shortest(std::string& out, double x);
+/// shortest(x) through std::to_chars alone: the definition that shortest() is tested against.
+[[nodiscard]] std::string shortest_reference(double x);
 }  // namespace tres

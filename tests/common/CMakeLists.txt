@@ -1,0 +1,1 @@
+tres_test_dir(common LIBS tres::common)
