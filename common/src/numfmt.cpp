@@ -1,5 +1,6 @@
 #include "tres/common/numfmt.hpp"
 
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -35,13 +36,15 @@ char* write_digits_backwards(char* end, std::uint64_t v) {
   return end;
 }
 
+constexpr std::uint64_t kPow10[] = {1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL, 10000000ULL, 100000000ULL,
+                                    1000000000ULL, 10000000000ULL, 100000000000ULL, 1000000000000ULL, 10000000000000ULL,
+                                    100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL, 100000000000000000ULL,
+                                    1000000000000000000ULL, 10000000000000000000ULL};
+
+/// Decimal digits of v (> 0): log10 from the bit width (1233 / 4096 ~ log10 2), then one compare.
 int digit_count(std::uint64_t v) {
-  int n = 1;
-  while (v >= 10) {
-    v /= 10;
-    ++n;
-  }
-  return n;
+  const int t = (static_cast<int>(std::bit_width(v)) * 1233) >> 12;
+  return t + (v >= kPow10[t] ? 1 : 0);
 }
 
 // The shortest digits of |x| come from Dragonbox (fmt's to_decimal, which fmt itself formats
@@ -52,8 +55,8 @@ int digit_count(std::uint64_t v) {
 // too large to be exact in a double, is left to std::to_chars. tests/common/test_numfmt.cpp
 // compares both on every kind of double.
 //
-// Returns false (nothing written) when std::to_chars must do it.
-bool append_fast(std::string& out, double x) {
+// Returns nullptr (nothing written) when std::to_chars must do it, else the end of the text.
+char* write_fast(char* p, double x) {
   const auto dec = fmt::detail::dragonbox::to_decimal(std::fabs(x));
   const std::uint64_t digits = dec.significand;
   const int n = digit_count(digits);
@@ -63,12 +66,10 @@ bool append_fast(std::string& out, double x) {
   const int sci_len = n + (n > 1 ? 1 : 0) + 2 + (sci_exp_abs >= 100 ? 3 : 2);
   const int fixed_len = e >= 0 ? n + e : (n + e > 0 ? n + 1 : 2 - e);
 
-  char buf[40];
-  char* p = buf;
   if (x < 0) *p++ = '-';
   if (fixed_len <= sci_len) {
     if (e >= 0) {
-      if (n + e > 15) return false;  // beyond 10^15: to_chars writes the double's exact integer
+      if (n + e > 15) return nullptr;  // beyond 10^15: to_chars writes the double's exact integer
       char* const end = p + n;
       write_digits_backwards(end, digits);
       std::memset(end, '0', static_cast<std::size_t>(e));
@@ -114,22 +115,24 @@ bool append_fast(std::string& out, double x) {
     }
     p += 2;
   }
-  out.append(buf, p);
-  return true;
+  return p;
 }
 
 }  // namespace
 
-void append_shortest(std::string& out, double x) {
+char* write_shortest(char* out, double x) {
   if (!std::isfinite(x)) throw InternalError("non-finite number in an output file");
   if (x == 0.0) {  // fold -0 so that sign noise never changes the bytes
-    out += '0';
-    return;
+    *out = '0';
+    return out + 1;
   }
-  if (append_fast(out, x)) return;
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, x);
-  out.append(buf, res.ptr);
+  if (char* const end = write_fast(out, x)) return end;
+  return std::to_chars(out, out + kShortestMaxChars, x).ptr;
+}
+
+void append_shortest(std::string& out, double x) {
+  char buf[kShortestMaxChars];
+  out.append(buf, write_shortest(buf, x));
 }
 
 std::string shortest(double x) {

@@ -1,5 +1,6 @@
 #include "tres/sim/run_directory.hpp"
 
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -21,12 +22,16 @@ std::string history_csv(const History& h) {
     out += kHistoryColumns[c];
   }
   out += '\n';
+  // Each row is laid out in a buffer of its own and appended once.
+  std::array<char, kColumnCount * (kShortestMaxChars + 1) + 1> line{};
   for (const auto& row : h.rows) {
+    char* p = line.data();
     for (std::size_t c = 0; c < kColumnCount; ++c) {
-      if (c) out += ',';
-      if (!std::isnan(row[c])) append_shortest(out, row[c]);  // S is empty once he is free
+      if (c) *p++ = ',';
+      if (!std::isnan(row[c])) p = write_shortest(p, row[c]);  // S is empty once he is free
     }
-    out += '\n';
+    *p++ = '\n';
+    out.append(line.data(), p);
   }
   return out;
 }
