@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
+#include <set>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -228,6 +231,7 @@ AircraftSurfaces::AircraftSurfaces(const assets::Model& aircraft) : impl_(std::m
   // The judged parts and how each counts (MODEL.md §10): the canopy and any decorative part
   // (the drawn propeller blades) are left out.
   std::vector<Vector3d> all_vertices;
+  std::set<std::array<std::uint64_t, 3>> seen;  // bit patterns: -0 and 0 stay apart, as Qhull saw them
   for (std::size_t i = 0; i < kJudgedParts.size(); ++i) {
     const std::string node(kJudgedParts[i]);
     const assets::MeshPart* part = aircraft.find(node);
@@ -242,7 +246,14 @@ AircraftSurfaces::AircraftSurfaces(const assets::Model& aircraft) : impl_(std::m
     const Kind kind = i == kPropeller ? Kind::disc : Kind::closed;
     impl_->parts.push_back(Part{node, kind, TriangleBvh(std::move(tris))});
     impl_->bounds.extend(impl_->parts.back().bvh.bounds());
-    all_vertices.insert(all_vertices.end(), part->positions_ft.begin(), part->positions_ft.end());
+    for (const Vector3d& v : part->positions_ft) {
+      // Each point once, in the order first met: the model repeats a vertex for every face
+      // normal and every part that shares it (6,473 points, 1,252 distinct), and Qhull's work
+      // grows with the points it repartitions. The hull is the same to the bit (its facets and
+      // normals: tests/judge_verdicts/test_hull_points.cpp), for a fifth of the work.
+      if (seen.insert({std::bit_cast<std::uint64_t>(v.x()), std::bit_cast<std::uint64_t>(v.y()), std::bit_cast<std::uint64_t>(v.z())}).second)
+        all_vertices.push_back(v);
+    }
   }
   impl_->hull.emplace(all_vertices);
 
