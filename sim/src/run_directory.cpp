@@ -130,11 +130,13 @@ void write_run_directory(const std::filesystem::path& dir, const Scenario& s, co
   nlohmann::ordered_json cols = nlohmann::ordered_json::object();
   for (std::size_t c = 0; c < kColumnCount; ++c) cols[std::string(kHistoryColumns[c])] = std::string(kHistoryUnits[c]);
   u["units"] = cols;
-  const std::vector<std::pair<std::string, std::string>> others = {
-      {"history.csv", history_csv(r.history)},
-      {"history.units.json", u.dump(2) + "\n"},
-      {"scenario.resolved.yaml", resolved_yaml(s)},
-  };
+  // Moved in, not listed in an initializer list: that would copy each text (history.csv is
+  // 0.4 MB of fresh pages for condition 1).
+  std::vector<std::pair<std::string, std::string>> others;
+  others.reserve(3);
+  others.emplace_back("history.csv", history_csv(r.history));
+  others.emplace_back("history.units.json", u.dump(2) + "\n");
+  others.emplace_back("scenario.resolved.yaml", resolved_yaml(s));
   nlohmann::ordered_json summary = summary_ordered(s, r);
   if (!outcome.is_null()) summary["outcome"] = nlohmann::ordered_json::parse(outcome.dump());
   nlohmann::ordered_json files = nlohmann::ordered_json::object();
