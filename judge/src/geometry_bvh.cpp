@@ -219,10 +219,14 @@ TriangleBvh::TriangleBvh(std::vector<Triangle> triangles) : tris_(std::move(tria
   centroids.reserve(tris_.size());
   for (const Triangle& t : tris_) centroids.emplace_back((t.a + t.b + t.c) / 3.0);
   nodes_.reserve(2 * tris_.size() + 1);
-  build(0, static_cast<std::int32_t>(tris_.size()), centroids);
+  BuildScratch scratch;
+  scratch.order.reserve(tris_.size());
+  scratch.tris.reserve(tris_.size());
+  scratch.centroids.reserve(tris_.size());
+  build(0, static_cast<std::int32_t>(tris_.size()), centroids, scratch);
 }
 
-std::int32_t TriangleBvh::build(std::int32_t first, std::int32_t count, std::vector<Vector3d>& centroids) {
+std::int32_t TriangleBvh::build(std::int32_t first, std::int32_t count, std::vector<Vector3d>& centroids, BuildScratch& scratch) {
   const auto index = static_cast<std::int32_t>(nodes_.size());
   nodes_.emplace_back();
   Eigen::AlignedBox3d box;
@@ -242,24 +246,27 @@ std::int32_t TriangleBvh::build(std::int32_t first, std::int32_t count, std::vec
   cbox.diagonal().maxCoeff(&axis);
   // Median split by centroid along the longest axis; nth_element on an index order keeps
   // triangles and centroids together. Ties broken by index so that the tree is deterministic.
-  std::vector<std::int32_t> order(static_cast<std::size_t>(count));
+  // The scratch vectors are reused down the tree (each level is done with them before it
+  // recurses): the same steps on the same values as with vectors of its own, so the same tree.
+  std::vector<std::int32_t>& order = scratch.order;
+  order.resize(static_cast<std::size_t>(count));
   std::iota(order.begin(), order.end(), first);
   const std::int32_t half = count / 2;
   std::nth_element(order.begin(), order.begin() + half, order.end(), [&](std::int32_t l, std::int32_t r) {
     return centroids[l][axis] < centroids[r][axis] || (centroids[l][axis] == centroids[r][axis] && l < r);
   });
-  std::vector<Triangle> t_sorted;
-  std::vector<Vector3d> c_sorted;
-  t_sorted.reserve(order.size());
-  c_sorted.reserve(order.size());
+  std::vector<Triangle>& t_sorted = scratch.tris;
+  std::vector<Vector3d>& c_sorted = scratch.centroids;
+  t_sorted.clear();
+  c_sorted.clear();
   for (std::int32_t i : order) {
     t_sorted.push_back(tris_[i]);
     c_sorted.push_back(centroids[i]);
   }
   std::copy(t_sorted.begin(), t_sorted.end(), tris_.begin() + first);
   std::copy(c_sorted.begin(), c_sorted.end(), centroids.begin() + first);
-  build(first, half, centroids);
-  const std::int32_t right = build(first + half, count - half, centroids);
+  build(first, half, centroids, scratch);
+  const std::int32_t right = build(first + half, count - half, centroids, scratch);
   nodes_[index].first = right;
   nodes_[index].count = 0;
   return index;

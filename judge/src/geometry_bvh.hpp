@@ -87,7 +87,13 @@ class TriangleBvh {
     std::int32_t first = 0;  ///< leaf: first triangle; inner: index of the right child
     std::int32_t count = 0;  ///< leaf: triangles; inner: 0 (the left child follows the node)
   };
-  std::int32_t build(std::int32_t first, std::int32_t count, std::vector<Eigen::Vector3d>& centroids);
+  /// Scratch space of build(), allocated once for the whole tree.
+  struct BuildScratch {
+    std::vector<std::int32_t> order;
+    std::vector<Triangle> tris;
+    std::vector<Eigen::Vector3d> centroids;
+  };
+  std::int32_t build(std::int32_t first, std::int32_t count, std::vector<Eigen::Vector3d>& centroids, BuildScratch& scratch);
 
   std::vector<Triangle> tris_;
   std::vector<Node> nodes_;
