@@ -12,7 +12,10 @@
 # condition 1 (1700 x 2200, one cold process: GL context, shaders, fonts, PNG); compare of two
 # folders each holding one such sheet, one pixel different (decode, compare, diff picture, page).
 # Needs python3 (standard library) for the timing; MESA_SHADER_CACHE_DIR defaults to
-# BUILD_DIR/.mesa_shader_cache, warmed by one untimed run of each case.
+# BUILD_DIR/.mesa_shader_cache, warmed by one untimed run of each case. Each binary gets a model
+# cache folder of its own (TRES_CACHE_DIR): the cache keeps one copy for one build, so two
+# binaries sharing it would evict each other's and load the glTF with assimp every run.
+# bench/run_command.sh times `tres run` alone, with page faults and instruction counts.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -49,6 +52,7 @@ cases = [
     ("tres compare (one sheet, 1 px)", ["compare", f"{work}/base", f"{work}/new", "-o", "{out}", "-q"]),
 ]
 binaries = [("after", tres)] + ([("before", before)] if before else [])
+envs = {exe: dict(os.environ, TRES_CACHE_DIR=f"{work}/cache-{b}") for b, exe in binaries}
 counter = 0
 
 def run_once(exe, args):
@@ -58,7 +62,7 @@ def run_once(exe, args):
     argv = [exe] + [a.replace("{out}", out) for a in args]
     devnull = os.open(os.devnull, os.O_WRONLY)
     t0 = time.perf_counter_ns()
-    pid = os.posix_spawn(exe, argv, os.environ, file_actions=[(os.POSIX_SPAWN_DUP2, devnull, 1),
+    pid = os.posix_spawn(exe, argv, envs[exe], file_actions=[(os.POSIX_SPAWN_DUP2, devnull, 1),
                                                               (os.POSIX_SPAWN_DUP2, devnull, 2)])
     _, status, usage = os.wait4(pid, 0)
     wall = (time.perf_counter_ns() - t0) / 1e6

@@ -4,6 +4,7 @@
 #include <link.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -18,12 +19,23 @@
 
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/hash.hpp"
+#include "tres/common/verify.hpp"
 
 namespace tres::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::string_view kMagic = "tres model cache 1\n";
+constexpr std::string_view kMagic = "tres model cache 2\n";
+
+/// XXH3-64 of `bytes` (tres::xxh3_hex, as run directories use): the checksum of a copy and the
+/// key of the glTF it was made from. FNV-1a, one byte at a time, cost 4 M instructions per run
+/// over the 320 KB glTF and the 390 KB copy; XXH3 a few percent of that.
+std::uint64_t checksum(std::string_view bytes) {
+  const std::string hex = tres::xxh3_hex(bytes);
+  std::uint64_t v = 0;
+  std::from_chars(hex.data(), hex.data() + hex.size(), v, 16);
+  return v;
+}
 
 /// The executable's GNU build ID as hex, or "" when it has none.
 std::string build_id() {
@@ -149,7 +161,7 @@ std::string serialise(const assets::Model& m) {
     w.text(k.parent);
     w.raw(k.position_ft);
   }
-  w.raw(fnv1a64(w.out));
+  w.raw(checksum(w.out));
   return w.out;
 }
 
@@ -158,7 +170,7 @@ std::optional<assets::Model> deserialise(std::string_view bytes) {
   std::uint64_t sum = 0;
   std::memcpy(&sum, bytes.data() + bytes.size() - sizeof(sum), sizeof(sum));
   bytes.remove_suffix(sizeof(sum));
-  if (fnv1a64(bytes) != sum) return std::nullopt;
+  if (checksum(bytes) != sum) return std::nullopt;
   Reader r{bytes.substr(kMagic.size())};
   assets::Model m;
   r.text(m.name);
@@ -194,7 +206,7 @@ assets::Model aircraft_model() {
   const std::string id = build_id();
   const auto gltf_bytes = dir && !id.empty() ? read_whole(gltf) : std::nullopt;
   if (!gltf_bytes) return assets::load_aircraft();  // no copy possible: the usual way
-  const fs::path copy = *dir / fmt::format("aircraft-{}-{:016x}.bin", id.substr(0, 16), fnv1a64(*gltf_bytes));
+  const fs::path copy = *dir / fmt::format("aircraft-{}-{:016x}.bin", id.substr(0, 16), checksum(*gltf_bytes));
   if (const auto bytes = read_whole(copy)) {
     if (auto m = deserialise(*bytes)) return std::move(*m);
   }
