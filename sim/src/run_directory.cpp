@@ -1,5 +1,6 @@
 #include "tres/sim/run_directory.hpp"
 
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -21,12 +22,16 @@ std::string history_csv(const History& h) {
     out += kHistoryColumns[c];
   }
   out += '\n';
+  // Each row is laid out in a buffer of its own and appended once.
+  std::array<char, kColumnCount * (kShortestMaxChars + 1) + 1> line{};
   for (const auto& row : h.rows) {
+    char* p = line.data();
     for (std::size_t c = 0; c < kColumnCount; ++c) {
-      if (c) out += ',';
-      if (!std::isnan(row[c])) append_shortest(out, row[c]);  // S is empty once he is free
+      if (c) *p++ = ',';
+      if (!std::isnan(row[c])) p = write_shortest(p, row[c]);  // S is empty once he is free
     }
-    out += '\n';
+    *p++ = '\n';
+    out.append(line.data(), p);
   }
   return out;
 }
@@ -125,11 +130,13 @@ void write_run_directory(const std::filesystem::path& dir, const Scenario& s, co
   nlohmann::ordered_json cols = nlohmann::ordered_json::object();
   for (std::size_t c = 0; c < kColumnCount; ++c) cols[std::string(kHistoryColumns[c])] = std::string(kHistoryUnits[c]);
   u["units"] = cols;
-  const std::vector<std::pair<std::string, std::string>> others = {
-      {"history.csv", history_csv(r.history)},
-      {"history.units.json", u.dump(2) + "\n"},
-      {"scenario.resolved.yaml", resolved_yaml(s)},
-  };
+  // Moved in, not listed in an initializer list: that would copy each text (history.csv is
+  // 0.4 MB of fresh pages for condition 1).
+  std::vector<std::pair<std::string, std::string>> others;
+  others.reserve(3);
+  others.emplace_back("history.csv", history_csv(r.history));
+  others.emplace_back("history.units.json", u.dump(2) + "\n");
+  others.emplace_back("scenario.resolved.yaml", resolved_yaml(s));
   nlohmann::ordered_json summary = summary_ordered(s, r);
   if (!outcome.is_null()) summary["outcome"] = nlohmann::ordered_json::parse(outcome.dump());
   nlohmann::ordered_json files = nlohmann::ordered_json::object();
