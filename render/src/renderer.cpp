@@ -5,6 +5,8 @@
 #include <malloc.h>
 #include <sys/mman.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -15,6 +17,7 @@
 
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
+#include "fxaa.hpp"
 
 namespace tres::render {
 namespace {
@@ -163,6 +166,30 @@ struct Renderer::Impl {
   // fresh pages, a fifth of a cold sheet's page faults).
   bool fb_depth = false;
   GLuint resolved_fbo = 0, resolved_rb = 0, resolved_depth = 0, msaa_fbo = 0, msaa_rb = 0, msaa_depth = 0;
+  // Kept from frame to frame: the FXAA pass's buffers, its mask of glyph pixels, a row.
+  FxaaScratch fxaa;
+  std::vector<std::uint8_t> glyph_mask, row_scratch;
+
+  /// One byte per pixel, non-zero inside a glyph quad of `glyphs` (two triangles per glyph,
+  /// positions in top-down pixels), which the FXAA pass leaves alone.
+  void mark_glyphs(const std::vector<Vertex>& glyphs, int w, int h) {
+    glyph_mask.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+    for (std::size_t q = 0; q + 6 <= glyphs.size(); q += 6) {
+      float x0 = glyphs[q].x, x1 = x0, y0 = glyphs[q].y, y1 = y0;
+      for (std::size_t k = q + 1; k < q + 6; ++k) {
+        x0 = std::min(x0, glyphs[k].x);
+        x1 = std::max(x1, glyphs[k].x);
+        y0 = std::min(y0, glyphs[k].y);
+        y1 = std::max(y1, glyphs[k].y);
+      }
+      const int ix0 = std::max(0, static_cast<int>(std::floor(x0))), ix1 = std::min(w, static_cast<int>(std::ceil(x1)));
+      const int iy0 = std::max(0, static_cast<int>(std::floor(y0))), iy1 = std::min(h, static_cast<int>(std::ceil(y1)));
+      for (int y = iy0; y < iy1; ++y) {
+        if (ix1 > ix0) std::memset(glyph_mask.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + ix0, 1,
+                                   static_cast<std::size_t>(ix1 - ix0));
+      }
+    }
+  }
 
   [[nodiscard]] const GlFunctions& gl() const { return context->gl(); }
 
@@ -306,11 +333,20 @@ image::Image Renderer::render(const DrawList& list, const GlyphAtlas& atlas, con
 
 image::Image Renderer::render(std::span<const MeshVertex> background, std::span<const MeshVertex> triangles,
                               const DrawList& overlay, const GlyphAtlas& atlas, const RenderOptions& options) {
+  image::Image out;
+  render_into(out, background, triangles, overlay, atlas, options);
+  return out;
+}
+
+void Renderer::render_into(image::Image& out, std::span<const MeshVertex> background,
+                           std::span<const MeshVertex> triangles, const DrawList& overlay, const GlyphAtlas& atlas,
+                           const RenderOptions& options) {
   const int w = options.width_px;
   const int h = options.height_px;
   if (w <= 0 || h <= 0) throw InternalError(fmt::format("renderer: bad image size {}x{}", w, h));
   impl_->context->make_current();
-  const int samples = options.samples > 1 ? std::min(options.samples, max_samples()) : 1;
+  const bool fxaa = options.antialias == Antialias::kFxaa;
+  const int samples = !fxaa && options.samples > 1 ? std::min(options.samples, max_samples()) : 1;
   Impl& m = *impl_;
   const GlFunctions& g = m.gl();
   const bool three_d = !background.empty() || !triangles.empty();
@@ -335,11 +371,28 @@ image::Image Renderer::render(std::span<const MeshVertex> background, std::span<
       g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size_bytes()), vertices.data(), GL_STREAM_DRAW);
       g.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
     };
-    draw_mesh(background);
+    // Opaque vertices are drawn without blending: the same pixels (source alpha 1 gives the
+    // source exactly), but llvmpipe then neither reads the target back nor keeps the work of
+    // tiles that a full-screen opaque background covers. Translucent triangles come last
+    // (scene_renderer.hpp), so the opaque ones are a prefix.
+    const auto opaque_prefix = [](std::span<const MeshVertex> v) {
+      std::size_t n = 0;
+      while (n < v.size() && v[n].color[3] == 255) ++n;
+      return n - n % 3;
+    };
+    const std::size_t opaque_background = opaque_prefix(background);
+    const std::size_t opaque_triangles = opaque_prefix(triangles);
+    g.Disable(GL_BLEND);
+    draw_mesh(background.first(opaque_background));
+    g.Enable(GL_BLEND);
+    draw_mesh(background.subspan(opaque_background));
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LESS);
     g.DepthMask(GL_TRUE);
-    draw_mesh(triangles);
+    g.Disable(GL_BLEND);
+    draw_mesh(triangles.first(opaque_triangles));
+    g.Enable(GL_BLEND);
+    draw_mesh(triangles.subspan(opaque_triangles));
     g.Disable(GL_DEPTH_TEST);
   }
   g.UseProgram(m.program);
@@ -365,7 +418,6 @@ image::Image Renderer::render(std::span<const MeshVertex> background, std::span<
   // Straight into the image (no second page-sized buffer), then GL's bottom-up rows are
   // turned top-down in place through one row of scratch.
   const std::size_t row = 4 * static_cast<std::size_t>(w);
-  image::Image out;
   out.width = w;
   out.height = h;
   image::resize_for_overwrite(out.rgba, row * static_cast<std::size_t>(h));
@@ -373,15 +425,19 @@ image::Image Renderer::render(std::span<const MeshVertex> background, std::span<
   if (const GLenum err = g.GetError(); err != GL_NO_ERROR) {
     throw InternalError(fmt::format("renderer: GL error 0x{:04x} while drawing", err));
   }
-  std::vector<std::uint8_t> scratch(row);
+  m.row_scratch.resize(row);
   for (int y = 0; y < h / 2; ++y) {
     std::uint8_t* top = out.rgba.data() + row * static_cast<std::size_t>(y);
     std::uint8_t* bottom = out.rgba.data() + row * static_cast<std::size_t>(h - 1 - y);
-    std::memcpy(scratch.data(), top, row);
+    std::memcpy(m.row_scratch.data(), top, row);
     std::memcpy(top, bottom, row);
-    std::memcpy(bottom, scratch.data(), row);
+    std::memcpy(bottom, m.row_scratch.data(), row);
   }
-  return out;
+  if (fxaa) {
+    // After the text, on the CPU (fxaa.cpp says why); the glyphs' pixels are left as drawn.
+    m.mark_glyphs(overlay.glyphs(), w, h);
+    fxaa_in_place(out, m.glyph_mask, m.fxaa);
+  }
 }
 
 std::string Renderer::gl_renderer() const {

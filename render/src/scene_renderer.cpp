@@ -116,6 +116,12 @@ SceneRenderer::SceneRenderer(Renderer& renderer, TextEngine& text, const MeshLib
     : renderer_(renderer), text_(text), library_(library) {}
 
 image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& options) {
+  image::Image out;
+  render_into(out, scene, options);
+  return out;
+}
+
+void SceneRenderer::render_into(image::Image& frame, const Scene& scene, const FrameOptions& options) {
   const int w = options.width_px, h = options.height_px;
   const double aspect = static_cast<double>(w) / h;
   const SceneCamera& cam = scene.camera;
@@ -238,8 +244,9 @@ image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& optio
   ro.width_px = w;
   ro.height_px = h;
   ro.samples = options.samples;
+  ro.antialias = options.antialias;
   ro.background = to_color(scene.background);
-  return renderer_.render(background_, triangles_, hud, text_.atlas(), ro);
+  renderer_.render_into(frame, background_, triangles_, hud, text_.atlas(), ro);
 }
 
 }  // namespace tres::render

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tres/image/image.hpp"
+#include "tres/render/antialias.hpp"
 #include "tres/render/draw_list.hpp"
 #include "tres/render/gl_context.hpp"
 
@@ -19,6 +20,9 @@ struct RenderOptions {
   /// 1: analytic antialiasing only (the sheets' default, fastest). 2 or 4: geometry is drawn
   /// into a multisampled FBO and resolved before the text is drawn on top.
   int samples = 1;
+  /// kFxaa ignores `samples`: everything is drawn single-sampled, then the FXAA pass smooths
+  /// the edges it finds except inside the glyphs' quads (their coverage stays FreeType's).
+  Antialias antialias = Antialias::kMsaa;
   Color background = rgb(0xFFFFFF);
 };
 
@@ -45,6 +49,10 @@ class Renderer {
   /// then the 2-D `overlay` on top (its text after any MSAA resolve, as for the sheets).
   [[nodiscard]] image::Image render(std::span<const MeshVertex> background, std::span<const MeshVertex> triangles,
                                     const DrawList& overlay, const GlyphAtlas& atlas, const RenderOptions& options);
+  /// The same into `out`, reusing its pixel buffer when it already has the capacity: a frame
+  /// loop that hands back its images pays no fresh pages (about 500 page faults at 960 x 540).
+  void render_into(image::Image& out, std::span<const MeshVertex> background, std::span<const MeshVertex> triangles,
+                   const DrawList& overlay, const GlyphAtlas& atlas, const RenderOptions& options);
 
   /// GL_RENDERER and GL_VERSION: they carry the Mesa and LLVM versions.
   [[nodiscard]] std::string gl_renderer() const;

@@ -39,6 +39,7 @@ void add_model_parts(SceneSetup& setup, const assets::Model& model);
 struct FrameOptions {
   int width_px = 1280, height_px = 720;
   int samples = 4;   ///< MSAA samples (1: none)
+  Antialias antialias = Antialias::kMsaa;  ///< kFxaa: one sample and a post pass (renderer.hpp)
 };
 
 class SceneRenderer {
@@ -47,6 +48,8 @@ class SceneRenderer {
   SceneRenderer(Renderer& renderer, TextEngine& text, const MeshLibrary& library);
   /// Throws tres::InternalError when the scene names a mesh the library lacks.
   [[nodiscard]] image::Image render(const Scene& scene, const FrameOptions& options);
+  /// The same into `out`, reusing its pixel buffer (a frame loop's images: no fresh pages).
+  void render_into(image::Image& frame, const Scene& scene, const FrameOptions& options);
   /// Triangles drawn by the last render (after projection), for tests and benchmarks.
   [[nodiscard]] std::size_t last_triangle_count() const noexcept { return triangles_.size() / 3; }
 
