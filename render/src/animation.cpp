@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "tres/render/scene.hpp"
 #include "tres/render/scene_renderer.hpp"
 #include "tres/render/sheets.hpp"
+#include "frame_writer.hpp"
 #include "video_pipe.hpp"
 
 namespace fs = std::filesystem;
@@ -189,18 +191,29 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
 
   FigureMaker maker;
   SceneRenderer scene_renderer(maker.renderer(), maker.text(), library);
-  const FrameOptions frame{options.width, options.height, options.samples};
+  const FrameOptions frame{options.width, options.height, options.samples, options.antialias};
   const bool tty = options.progress && ::isatty(STDERR_FILENO) != 0;
   const auto started = std::chrono::steady_clock::now();
   auto last_report = started;
   // PNG encoding (about a third of a frame's cost) runs on a second thread, one frame behind
-  // the renderer; an exception from it surfaces at the next get().
+  // the renderer; an exception from it surfaces at the next get(). The pipe writes run on a
+  // third, at most two frames behind, so the renderer draws the next frame while ffmpeg takes
+  // this one. Three frame buffers in turn serve both without fresh pages: frame k draws into
+  // the one frame k - 3 used, whose writes and PNG are done by then.
   std::future<void> png_pending;
+  FrameWriter writer(2);
+  std::array<std::shared_ptr<image::Image>, 3> buffers;
+  for (auto& b : buffers) b = std::make_shared<image::Image>();
   for (std::size_t k = 0; k < times.size(); ++k) {
     const Scene scene = build_scene(track.at(times[k]), setup);
-    auto img = std::make_shared<const image::Image>(scene_renderer.render(scene, frame));
-    for (Encoder* e : {mp4.get(), gif.get()}) {
-      if (e != nullptr && !e->failed) e->failed = !e->pipe->write(img->rgba.data(), img->rgba.size());
+    const std::shared_ptr<image::Image>& img = buffers[k % buffers.size()];
+    scene_renderer.render_into(*img, scene, frame);
+    if (mp4 || gif) {
+      writer.submit([img, encoders = std::array<Encoder*, 2>{mp4.get(), gif.get()}] {
+        for (Encoder* e : encoders) {
+          if (e != nullptr && !e->failed) e->failed = !e->pipe->write(img->rgba.data(), img->rgba.size());
+        }
+      });
     }
     if (options.write_frames) {
       if (png_pending.valid()) png_pending.get();
@@ -229,6 +242,7 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
     }
   }
   if (png_pending.valid()) png_pending.get();
+  writer.wait();
   if (mp4) {
     const std::string why = finish_encoder(*mp4);
     result.video_written = why.empty();

@@ -60,6 +60,9 @@ FfmpegPipe::FfmpegPipe(const std::filesystem::path& exe, const std::vector<std::
   }
   fd_ = fds[1];
   pid_ = pid;
+  // A frame is megabytes; the default 64 KiB pipe makes a write 30-odd wake-ups of ffmpeg.
+  // The system's ceiling (fs.pipe-max-size, 1 MiB by default) cuts that; refused is harmless.
+  (void)::fcntl(fd_, F_SETPIPE_SZ, 1 << 20);
 }
 
 FfmpegPipe::~FfmpegPipe() {

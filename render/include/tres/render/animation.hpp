@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "tres/render/antialias.hpp"
+
 namespace tres::render {
 
 struct AnimationOptions {
@@ -19,7 +21,10 @@ struct AnimationOptions {
   double t_start_s = 0.0;           ///< first simulated instant
   double t_end_s = -1.0;            ///< last simulated instant (< 0: the run's end)
   bool progress = false;            ///< frames done, rate, time left on stderr
-  int samples = 4;                  ///< MSAA samples per pixel (1: none)
+  /// kFxaa: one sample per pixel and a post pass, about a quarter of 4x MSAA's cost on
+  /// llvmpipe (docs/performance.md, "Animation"); kMsaa: `samples` per pixel, as the stills.
+  Antialias antialias = Antialias::kFxaa;
+  int samples = 4;                  ///< MSAA samples per pixel (1: none), with kMsaa
   std::string ffmpeg = "ffmpeg";    ///< the encoder: a name looked up on PATH, or a path
   std::vector<std::string> warnings;  ///< drawn on every frame (a damaged run drawn with --accept-damaged)
 };
