@@ -10,9 +10,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <future>
+#include <optional>
 #include <memory>
 #include <regex>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -195,36 +196,39 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
   const bool tty = options.progress && ::isatty(STDERR_FILENO) != 0;
   const auto started = std::chrono::steady_clock::now();
   auto last_report = started;
-  // PNG encoding (about a third of a frame's cost) runs on a second thread, one frame behind
-  // the renderer; an exception from it surfaces at the next get(). The pipe writes run on a
-  // third, at most two frames behind, so the renderer draws the next frame while ffmpeg takes
-  // this one. Three frame buffers in turn serve both without fresh pages: frame k draws into
-  // the one frame k - 3 used, whose writes and PNG are done by then.
-  std::future<void> png_pending;
-  FrameWriter writer(2);
-  std::array<std::shared_ptr<image::Image>, 3> buffers;
-  for (auto& b : buffers) b = std::make_shared<image::Image>();
+  // The renderer only draws. Everything after the read-back runs on a writer thread, at most
+  // two frames behind, so that it overlaps the drawing of the next frames: the FXAA pass
+  // (deferred from the renderer), the pipe writes to ffmpeg, the PNG. Three frame buffers
+  // (each with its FXAA pass) in turn serve it without fresh pages: frame k draws into the one
+  // frame k - 3 used, whose job is done by then. A job's exception surfaces at the next submit.
+  struct Slot {
+    image::Image image;
+    DeferredFxaa fxaa;
+  };
+  std::array<Slot, 3> slots;
+  FrameWriter writer(2);  // after the slots: destroyed (its jobs finished) before them
   for (std::size_t k = 0; k < times.size(); ++k) {
     const Scene scene = build_scene(track.at(times[k]), setup);
-    const std::shared_ptr<image::Image>& img = buffers[k % buffers.size()];
-    scene_renderer.render_into(*img, scene, frame);
-    if (mp4 || gif) {
-      writer.submit([img, encoders = std::array<Encoder*, 2>{mp4.get(), gif.get()}] {
-        for (Encoder* e : encoders) {
-          if (e != nullptr && !e->failed) e->failed = !e->pipe->write(img->rgba.data(), img->rgba.size());
-        }
-      });
-    }
+    Slot& slot = slots[k % slots.size()];
+    FrameOptions frame_k = frame;
+    frame_k.deferred_fxaa = options.antialias == Antialias::kFxaa ? &slot.fxaa : nullptr;
+    scene_renderer.render_into(slot.image, scene, frame_k);
+    std::optional<std::pair<fs::path, image::Metadata>> png;
     if (options.write_frames) {
-      if (png_pending.valid()) png_pending.get();
-      image::Metadata meta = {{"camera", options.camera},
-                              {"frame", std::to_string(k)},
-                              {"stack_fingerprint", maker.fingerprint()},
-                              {"t_s", fmt::format("{:.6f}", times[k])}};
-      png_pending = std::async(std::launch::async, [img, meta = std::move(meta), path = out_dir / fmt::format("frame-{:05d}.png", k)] {
-        image::write_png(path, *img, meta);
-      });
+      png.emplace(out_dir / fmt::format("frame-{:05d}.png", k),
+                  image::Metadata{{"camera", options.camera},
+                                  {"frame", std::to_string(k)},
+                                  {"stack_fingerprint", maker.fingerprint()},
+                                  {"t_s", fmt::format("{:.6f}", times[k])}});
     }
+    const bool smooth = frame_k.deferred_fxaa != nullptr;
+    writer.submit([&slot, smooth, png = std::move(png), encoders = std::array<Encoder*, 2>{mp4.get(), gif.get()}] {
+      if (smooth) slot.fxaa.run(slot.image);
+      for (Encoder* e : encoders) {
+        if (e != nullptr && !e->failed) e->failed = !e->pipe->write(slot.image.rgba.data(), slot.image.rgba.size());
+      }
+      if (png) image::write_png(png->first, slot.image, png->second);
+    });
     ++result.frames;
     if (options.progress) {
       const auto now = std::chrono::steady_clock::now();
@@ -241,7 +245,6 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
       }
     }
   }
-  if (png_pending.valid()) png_pending.get();
   writer.wait();
   if (mp4) {
     const std::string why = finish_encoder(*mp4);

@@ -172,7 +172,7 @@ struct Renderer::Impl {
 
   /// One byte per pixel, non-zero inside a glyph quad of `glyphs` (two triangles per glyph,
   /// positions in top-down pixels), which the FXAA pass leaves alone.
-  void mark_glyphs(const std::vector<Vertex>& glyphs, int w, int h) {
+  static void mark_glyphs(std::vector<std::uint8_t>& glyph_mask, const std::vector<Vertex>& glyphs, int w, int h) {
     glyph_mask.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
     for (std::size_t q = 0; q + 6 <= glyphs.size(); q += 6) {
       float x0 = glyphs[q].x, x1 = x0, y0 = glyphs[q].y, y1 = y0;
@@ -435,10 +435,18 @@ void Renderer::render_into(image::Image& out, std::span<const MeshVertex> backgr
   }
   if (fxaa) {
     // After the text, on the CPU (fxaa.cpp says why); the glyphs' pixels are left as drawn.
-    m.mark_glyphs(overlay.glyphs(), w, h);
+    if (options.deferred_fxaa != nullptr) {
+      Impl::mark_glyphs(options.deferred_fxaa->keep_, overlay.glyphs(), w, h);
+      return;
+    }
+    Impl::mark_glyphs(m.glyph_mask, overlay.glyphs(), w, h);
     fxaa_in_place(out, m.glyph_mask, m.fxaa);
   }
 }
+
+DeferredFxaa::DeferredFxaa() : scratch_(std::make_unique<FxaaScratch>()) {}
+DeferredFxaa::~DeferredFxaa() = default;
+void DeferredFxaa::run(image::Image& frame) { fxaa_in_place(frame, keep_, *scratch_); }
 
 std::string Renderer::gl_renderer() const {
   impl_->context->make_current();

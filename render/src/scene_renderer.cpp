@@ -245,6 +245,7 @@ void SceneRenderer::render_into(image::Image& frame, const Scene& scene, const F
   ro.height_px = h;
   ro.samples = options.samples;
   ro.antialias = options.antialias;
+  ro.deferred_fxaa = options.deferred_fxaa;
   ro.background = to_color(scene.background);
   renderer_.render_into(frame, background_, triangles_, hud, text_.atlas(), ro);
 }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "tres/image/image.hpp"
 #include "tres/render/antialias.hpp"
@@ -13,6 +14,9 @@
 #include "tres/render/gl_context.hpp"
 
 namespace tres::render {
+
+struct FxaaScratch;
+class DeferredFxaa;
 
 struct RenderOptions {
   int width_px = 1700;
@@ -23,6 +27,10 @@ struct RenderOptions {
   /// kFxaa ignores `samples`: everything is drawn single-sampled, then the FXAA pass smooths
   /// the edges it finds except inside the glyphs' quads (their coverage stays FreeType's).
   Antialias antialias = Antialias::kMsaa;
+  /// With kFxaa: when set, the frame comes back unsmoothed and the pass is left to
+  /// `deferred_fxaa->run(frame)`, which the caller may run on another thread (tres animate
+  /// smooths frame k there while the next one is drawn).
+  DeferredFxaa* deferred_fxaa = nullptr;
   Color background = rgb(0xFFFFFF);
 };
 
@@ -33,6 +41,23 @@ struct RenderOptions {
 struct MeshVertex {
   float clip[4];
   std::uint8_t color[4];
+};
+
+/// Antialias::kFxaa's post pass, held back from render_into (RenderOptions::deferred_fxaa):
+/// the frame's glyph mask and the pass's buffers. One per frame in flight; run() on any thread.
+class DeferredFxaa {
+ public:
+  DeferredFxaa();
+  DeferredFxaa(const DeferredFxaa&) = delete;
+  DeferredFxaa& operator=(const DeferredFxaa&) = delete;
+  ~DeferredFxaa();
+  /// Smooths `frame` (the image render_into filled with this pass deferred) in place.
+  void run(image::Image& frame);
+
+ private:
+  friend class Renderer;
+  std::vector<std::uint8_t> keep_;  ///< one byte per pixel: inside a glyph quad
+  std::unique_ptr<FxaaScratch> scratch_;
 };
 
 class Renderer {
