@@ -11,7 +11,7 @@
 # own video decoded to raw RGBA beforehand (not timed: a raw file in the page cache), and the
 # encoder settings are animate's (libx264 -preset veryfast, yuv420p, +faststart), so the
 # difference is what tres spends drawing and handing over the frames. Prints each repetition
-# with `uptime`, then the medians and their ratio.
+# with `uptime`, then the medians, their ratio, and the median of the paired ratios.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -48,7 +48,7 @@ seconds() {  # wall seconds of "$@", output discarded
   t1=$(date +%s.%N)
   echo "$t1 - $t0" | bc -l
 }
-tres_s=() ffmpeg_s=()
+tres_s=() ffmpeg_s=() ratios=()
 for ((i = 1; i <= repeats; i++)); do
   load=$(uptime | sed 's/.*load average: //')
   # Alternate which goes first, so neither always follows the other's page-cache traffic.
@@ -60,10 +60,14 @@ for ((i = 1; i <= repeats; i++)); do
   [[ -f $work/a$i/animation.mp4 && -f $work/f$i.mp4 ]] || { echo "repetition $i wrote no video" >&2; exit 1; }
   printf 'run %d: tres animate %.2f s, ffmpeg alone %.2f s, ratio %.2f (load %s)\n' "$i" "$t" "$f" \
     "$(echo "$t / $f" | bc -l)" "$load"
-  tres_s+=("$t") ffmpeg_s+=("$f")
+  tres_s+=("$t") ffmpeg_s+=("$f") ratios+=("$(echo "$t / $f" | bc -l)")
   rm -rf "$work/a$i" "$work/f$i.mp4"
 done
 median() { printf '%s\n' "$@" | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 mt=$(median "${tres_s[@]}") mf=$(median "${ffmpeg_s[@]}")
-printf 'median: tres animate %.2f s, ffmpeg alone %.2f s, ratio %.2f (goal <= 2.5)\n' "$mt" "$mf" "$(echo "$mt / $mf" | bc -l)"
+printf 'median: tres animate %.2f s, ffmpeg alone %.2f s, ratio of the medians %.2f (goal <= 2.5)\n' "$mt" "$mf" \
+  "$(echo "$mt / $mf" | bc -l)"
+# Each pair ran back to back, so its ratio saw one load; the median of those resists a load
+# that changed between repetitions.
+printf 'median of the %d paired ratios: %.2f\n' "$repeats" "$(median "${ratios[@]}")"
 echo "end: $(uptime)"
