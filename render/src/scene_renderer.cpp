@@ -117,6 +117,12 @@ SceneRenderer::SceneRenderer(Renderer& renderer, TextEngine& text, const MeshLib
     : renderer_(renderer), text_(text), library_(library) {}
 
 image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& options) {
+  image::Image out;
+  render_into(out, scene, options);
+  return out;
+}
+
+void SceneRenderer::render_into(image::Image& frame, const Scene& scene, const FrameOptions& options) {
   const int W = options.width_px, H = options.height_px;
   // The 3-D view's rectangle (the whole image unless the scene leaves room for insets); the
   // projection and the ribbons work in its pixels, and the clip coordinates are mapped into
@@ -285,8 +291,10 @@ image::Image SceneRenderer::render(const Scene& scene, const FrameOptions& optio
   ro.width_px = W;
   ro.height_px = H;
   ro.samples = options.samples;
+  ro.antialias = options.antialias;
+  ro.deferred_fxaa = options.deferred_fxaa;
   ro.background = to_color(scene.background);
-  return renderer_.render(background_, triangles_, hud, text_.atlas(), ro);
+  renderer_.render_into(frame, background_, triangles_, hud, text_.atlas(), ro);
 }
 
 }  // namespace tres::render

@@ -6,12 +6,17 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "tres/image/image.hpp"
+#include "tres/render/antialias.hpp"
 #include "tres/render/draw_list.hpp"
 #include "tres/render/gl_context.hpp"
 
 namespace tres::render {
+
+struct FxaaScratch;
+class DeferredFxaa;
 
 struct RenderOptions {
   int width_px = 1700;
@@ -19,6 +24,13 @@ struct RenderOptions {
   /// 1: analytic antialiasing only (the sheets' default, fastest). 2 or 4: geometry is drawn
   /// into a multisampled FBO and resolved before the text is drawn on top.
   int samples = 1;
+  /// kFxaa ignores `samples`: everything is drawn single-sampled, then the FXAA pass smooths
+  /// the edges it finds except inside the glyphs' quads (their coverage stays FreeType's).
+  Antialias antialias = Antialias::kMsaa;
+  /// With kFxaa: when set, the frame comes back unsmoothed and the pass is left to
+  /// `deferred_fxaa->run(frame)`, which the caller may run on another thread (tres animate
+  /// smooths frame k there while the next one is drawn).
+  DeferredFxaa* deferred_fxaa = nullptr;
   Color background = rgb(0xFFFFFF);
 };
 
@@ -29,6 +41,23 @@ struct RenderOptions {
 struct MeshVertex {
   float clip[4];
   std::uint8_t color[4];
+};
+
+/// Antialias::kFxaa's post pass, held back from render_into (RenderOptions::deferred_fxaa):
+/// the frame's glyph mask and the pass's buffers. One per frame in flight; run() on any thread.
+class DeferredFxaa {
+ public:
+  DeferredFxaa();
+  DeferredFxaa(const DeferredFxaa&) = delete;
+  DeferredFxaa& operator=(const DeferredFxaa&) = delete;
+  ~DeferredFxaa();
+  /// Smooths `frame` (the image render_into filled with this pass deferred) in place.
+  void run(image::Image& frame);
+
+ private:
+  friend class Renderer;
+  std::vector<std::uint8_t> keep_;  ///< one byte per pixel: inside a glyph quad
+  std::unique_ptr<FxaaScratch> scratch_;
 };
 
 class Renderer {
@@ -45,6 +74,10 @@ class Renderer {
   /// then the 2-D `overlay` on top (its text after any MSAA resolve, as for the sheets).
   [[nodiscard]] image::Image render(std::span<const MeshVertex> background, std::span<const MeshVertex> triangles,
                                     const DrawList& overlay, const GlyphAtlas& atlas, const RenderOptions& options);
+  /// The same into `out`, reusing its pixel buffer when it already has the capacity: a frame
+  /// loop that hands back its images pays no fresh pages (about 500 page faults at 960 x 540).
+  void render_into(image::Image& out, std::span<const MeshVertex> background, std::span<const MeshVertex> triangles,
+                   const DrawList& overlay, const GlyphAtlas& atlas, const RenderOptions& options);
 
   /// GL_RENDERER and GL_VERSION: they carry the Mesa and LLVM versions.
   [[nodiscard]] std::string gl_renderer() const;
