@@ -116,6 +116,27 @@ std::string clock_text(double seconds) {
   return fmt::format("{}:{:02d}", s / 60, s % 60);
 }
 
+// Removes the frames this call wrote unless it completes: a failure (a full disk, a file-size
+// limit) leaves no frame of an unfinished animation under its final name (docs/reliability.md).
+class FramesUnlessDone {
+ public:
+  explicit FramesUnlessDone(fs::path dir) : dir_(std::move(dir)) {}
+  FramesUnlessDone(const FramesUnlessDone&) = delete;
+  FramesUnlessDone& operator=(const FramesUnlessDone&) = delete;
+  ~FramesUnlessDone() {
+    if (done_) return;
+    std::error_code ec;
+    for (std::size_t k = 0; k < count_; ++k) fs::remove(dir_ / fmt::format("frame-{:05d}.png", k), ec);
+  }
+  void started(std::size_t k) noexcept { count_ = k + 1; }
+  void done() noexcept { done_ = true; }
+
+ private:
+  fs::path dir_;
+  std::size_t count_ = 0;
+  bool done_ = false;
+};
+
 // Frames of a previous run in the same folder would mix with this run's: remove ours only.
 void remove_old_frames(const fs::path& dir) {
   static const std::regex frame_name(R"(frame-\d{5}\.png)");
@@ -222,6 +243,7 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
     image::Image image;
     DeferredFxaa fxaa;
   };
+  FramesUnlessDone frames_guard(out_dir);  // before the writer: outlives its last job
   std::array<Slot, 3> slots;
   FrameWriter writer(2);  // after the slots: destroyed (its jobs finished) before them
   for (std::size_t k = 0; k < times.size(); ++k) {
@@ -234,6 +256,7 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
     scene_renderer.render_into(slot.image, scene, frame_k);
     std::optional<std::pair<fs::path, image::Metadata>> png;
     if (options.write_frames) {
+      frames_guard.started(k);
       png.emplace(out_dir / fmt::format("frame-{:05d}.png", k),
                   image::Metadata{{"camera", options.camera},
                                   {"frame", std::to_string(k)},
@@ -265,6 +288,7 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
     }
   }
   writer.wait();
+  frames_guard.done();
   if (mp4) {
     const std::string why = finish_encoder(*mp4);
     result.video_written = why.empty();

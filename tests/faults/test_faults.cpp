@@ -580,6 +580,21 @@ TEST(FaultsWrites, AFileInPlaceOfAFolderAndAFullDisk) {
   EXPECT_EQ(r.err, (mnt / "r").string() + "/history.csv: cannot write: No space left on device\n");
   EXPECT_EQ(names_in(mnt), std::vector<std::string>{});  // nothing left, not even the staging folder
   if (r.exit_code == 4) ++counts.failed_writes;
+#ifdef TRES_TEST_HAVE_RENDER
+  {
+    // Frames fill the disk partway: the ones already written go too (no part of an animation
+    // under a final name), and OUT is left empty.
+    set_environment();
+    const auto a = run_tres("animate " + pristine_run().string() + " -o " + (mnt / "a").string() +
+                                " --size 320x180 --fps 10 --slowmo 1 --no-video",
+                            tmp);
+    ++counts.tried;
+    EXPECT_EQ(a.exit_code, 4) << a.err;
+    EXPECT_TRUE(a.err.ends_with(": cannot write: No space left on device\n")) << a.err;
+    EXPECT_EQ(names_in(mnt / "a"), std::vector<std::string>{});
+    if (a.exit_code == 4) ++counts.failed_writes;
+  }
+#endif
   ::umount2(mnt.c_str(), MNT_DETACH);
 }
 
