@@ -2,7 +2,9 @@ cmake_minimum_required(VERSION 3.25)
 project(tres VERSION 0.1.0 DESCRIPTION "Tractor-rocket escape simulator" LANGUAGES CXX)
 
 # Options are prefixed TRES_; tests and benchmarks only when tres is the top-level project.
-option(TRES_WERROR "Treat compiler warnings as errors" ON)
+# Off for users (a newer compiler may warn where ours does not); ./test.sh, CI and the check
+# builds turn it on.
+option(TRES_WERROR "Treat compiler warnings as errors" OFF)
 option(TRES_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(TRES_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(TRES_BUILD_RENDER "Build the OSMesa renderer (render/, tres plot, tres animate)" ON)
