@@ -46,9 +46,6 @@ std::string with_unit(const std::optional<double>& v, int decimals, std::string_
 std::string at_s(const std::optional<double>& v) { return v ? format_number(*v, 3) : std::string(); }
 
 /// The aircraft's box when no model is loaded: docs/aircraft.md's overall dimensions.
-Eigen::AlignedBox3d fallback_aircraft_box() {
-  return {Eigen::Vector3d(-24.85, -7.25, -25.0), Eigen::Vector3d(14.0, 6.5, 25.0)};
-}
 
 struct ViewPanel {
   View view;

@@ -7,7 +7,7 @@
 
 namespace tres::render {
 
-/// The linear RGB colours of a scene as the overlay's 8-bit sRGB.
+/// A scene's linear RGB as 8-bit sRGB-ish (gamma 2.2), for the 3-D pass and the overlay alike.
 [[nodiscard]] Color overlay_color(const Eigen::Vector3f& linear, double alpha = 1.0);
 
 /// `scale`: the image height / 720 (the sizes are given at 720 px).

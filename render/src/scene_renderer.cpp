@@ -23,17 +23,9 @@ std::string key(std::string_view model, std::string_view part) {
   return k;
 }
 
-// Linear RGB to 8-bit sRGB-ish (gamma 2.2): the models' baseColorFactor is linear.
-std::uint8_t encode(double linear) {
-  const double c = std::pow(std::clamp(linear, 0.0, 1.0), 1.0 / 2.2);
-  return static_cast<std::uint8_t>(std::lround(255.0 * c));
-}
-
-Color to_color(const Eigen::Vector3f& linear_f, double alpha = 1.0) {
-  const Eigen::Vector3d linear = linear_f.cast<double>();
-  return {encode(linear.x()), encode(linear.y()), encode(linear.z()),
-          static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(alpha, 0.0, 1.0)))};
-}
+// Linear RGB to 8-bit sRGB-ish (gamma 2.2): the models' baseColorFactor is linear. One
+// conversion for the 3-D pass and the overlay (scene_overlay.cpp).
+Color to_color(const Eigen::Vector3f& linear, double alpha = 1.0) { return overlay_color(linear, alpha); }
 
 MeshVertex vertex(const Eigen::Vector4d& clip, Color c) {
   return {{static_cast<float>(clip.x()), static_cast<float>(clip.y()), static_cast<float>(clip.z()),

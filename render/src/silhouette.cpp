@@ -92,4 +92,8 @@ Eigen::AlignedBox3d model_bounds_ft(const assets::Model& model) {
   return box;
 }
 
+Eigen::AlignedBox3d fallback_aircraft_box() {
+  return {Eigen::Vector3d(-24.85, -7.25, -25.0), Eigen::Vector3d(14.0, 6.5, 25.0)};
+}
+
 }  // namespace tres::render

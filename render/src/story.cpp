@@ -24,9 +24,6 @@ constexpr double kFadeSpan_s = 1.5;    // a trail point this old is drawn at the
 constexpr double kFadeFloor = 0.25;
 constexpr double kCameraSmooth_s = 0.15;
 
-Eigen::AlignedBox3d fallback_aircraft_box() {
-  return {Eigen::Vector3d(-24.85, -7.25, -25.0), Eigen::Vector3d(14.0, 6.5, 25.0)};
-}
 
 double fade(double age_s) { return std::clamp(1.0 - age_s / kFadeSpan_s, kFadeFloor, 1.0); }
 

@@ -29,5 +29,8 @@ struct SilhouettePart {
 [[nodiscard]] std::vector<SilhouettePart> silhouette(const assets::Model& model, View view);
 /// Bounds over every part's vertices (does not need the assets library's code).
 [[nodiscard]] Eigen::AlignedBox3d model_bounds_ft(const assets::Model& model);
+/// The aircraft's overall box (docs/aircraft.md), A axes, ft: the views' frame when the model
+/// file is absent.
+[[nodiscard]] Eigen::AlignedBox3d fallback_aircraft_box();
 
 }  // namespace tres::render
