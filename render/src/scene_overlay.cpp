@@ -73,7 +73,8 @@ void draw_inset(DrawList& list, TextEngine& text, const SceneInset& in, const Pl
 
 }  // namespace
 
-Color overlay_color(const Eigen::Vector3f& linear, double alpha) {
+Color overlay_color(const Eigen::Vector3f& linear_f, double alpha) {
+  const Eigen::Vector3d linear = linear_f.cast<double>();
   return {encode(linear.x()), encode(linear.y()), encode(linear.z()),
           static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(alpha, 0.0, 1.0)))};
 }
