@@ -55,8 +55,6 @@ void check_options(const AnimationOptions& o) {
   if (o.pace != "review" && o.pace != "constant") throw InputError("pace", "", fmt::format("'{}' is not review or constant", o.pace));
 }
 
-constexpr std::array<std::string_view, 2> kLayouts = {"single", "review"};
-
 // One encoder: ffmpeg writing to a temporary sibling of `final_path`, renamed on success.
 struct Encoder {
   fs::path final_path, partial_path, log_path;
@@ -149,16 +147,9 @@ void remove_old_frames(const fs::path& dir) {
 
 }  // namespace
 
-std::span<const std::string_view> layout_names() { return kLayouts; }
-
 std::vector<double> frame_times(double t_start_s, double t_end_s, int fps, double slowmo) {
-  // One simulated second lasts `slowmo` seconds of video, so frames are 1 / (fps slowmo)
-  // simulated seconds apart; each instant is computed from k (no accumulated rounding).
-  const double rate = fps * slowmo;
-  const auto n = static_cast<long>(std::floor((t_end_s - t_start_s) * rate + 1e-9)) + 1;
   std::vector<double> t;
-  t.reserve(static_cast<std::size_t>(std::max(0L, n)));
-  for (long k = 0; k < n; ++k) t.push_back(t_start_s + static_cast<double>(k) / rate);
+  for (const FrameTime& f : constant_schedule(t_start_s, t_end_s, fps, slowmo)) t.push_back(f.t_s);
   return t;
 }
 

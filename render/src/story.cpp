@@ -282,9 +282,11 @@ Story make_story(const RunData& run, const StateTrack& track, const BodySizes& s
   s.key = key_instant(run.summary.outcome);
   const bool have_aircraft = aircraft != nullptr && !aircraft->parts.empty();
   const Eigen::AlignedBox3d box = have_aircraft ? model_bounds_ft(*aircraft) : fallback_aircraft_box();
-  if (s.key && have_aircraft) {
+  // The crewman at the key instant: the part's point nearest him, and the camera's side.
+  const std::optional<SceneState> at_key = s.key ? std::optional<SceneState>(track.at(s.key->t_s)) : std::nullopt;
+  if (at_key && have_aircraft) {
     if (const assets::MeshPart* part = aircraft->find(s.key->part)) {
-      const SceneState st = track.at(s.key->t_s);
+      const SceneState& st = *at_key;
       const Eigen::Vector3d up_A = st.R_AM().col(1);
       s.key_point_A = nearest_point(*part, st.p_AM_A - sizes.hmf_ft * up_A, st.p_AM_A + sizes.hmh_ft * up_A);
     }
@@ -295,8 +297,8 @@ Story make_story(const RunData& run, const StateTrack& track, const BodySizes& s
   // The side of the key part (or of him at the key instant), and from above unless he passes
   // under the part there (a wing struck from below is seen from below).
   double side = 1.0, elevation = 0.55;
-  if (s.key) {
-    const Eigen::Vector3d crew_A = track.at(s.key->t_s).p_AM_A;
+  if (at_key) {
+    const Eigen::Vector3d& crew_A = at_key->p_AM_A;
     if (s.key->part.ends_with("_left")) {
       side = -1.0;
     } else if (!s.key->part.ends_with("_right") && crew_A.z() < 0.0) {

@@ -549,8 +549,11 @@ ReportSummary make_report(const ReportOptions& options) {
     for (const SequenceItem& item : sequence_todo) {
       const auto t0 = Clock::now();
       const fs::path dir = out / "runs" / *item.run;
-      drawer->draw_sequence(dir, out / item.files.front(), {}, note);
-      if (item.files.size() > 1) drawer->draw_sequence(dir, out / "fig-01.png", out / "thumbs" / "fig-01.png", note);
+      // Run 1's still is Fig. 1 too: drawn once, written to both.
+      const bool fig1 = item.files.size() > 1;
+      std::vector<fs::path> pngs = {out / item.files.front()};
+      if (fig1) pngs.push_back(out / "fig-01.png");
+      drawer->draw_sequence(dir, pngs, fig1 ? out / "thumbs" / "fig-01.png" : fs::path(), note);
       manifest.set("sequences", *item.run, item.hash, hash_files(out, item.files));
       progress.figure_done(seconds_since(t0));
       ++summary.sequences_drawn;

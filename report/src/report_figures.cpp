@@ -77,10 +77,13 @@ class RenderFigureDrawer final : public FigureDrawer {
                      {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kThumbFactor});
   }
 
-  void draw_sequence(const fs::path& run_dir, const fs::path& png, const fs::path& thumb, const std::string& note) override {
+  void draw_sequence(const fs::path& run_dir, const std::vector<fs::path>& pngs, const fs::path& thumb,
+                     const std::string& note) override {
     render::Figure fig = render::sequence_figure(maker_, render::read_run(run_dir));
     fig.metadata["reconstruction_note"] = note;
-    image::write_png(png, fig.image, fig.metadata, {.compression_level = 6, .filter = image::PngFilter::kSub});
+    for (const fs::path& png : pngs) {
+      image::write_png(png, fig.image, fig.metadata, {.compression_level = 6, .filter = image::PngFilter::kSub});
+    }
     if (!thumb.empty()) {
       image::write_png(thumb, shrink(fig.image, kThumbFactor), {{"Title", "Fig. 1 (thumbnail)"}, {"reconstruction_note", note}},
                        {.compression_level = 6, .filter = image::PngFilter::kSub});

@@ -3,7 +3,6 @@
 // history (positions interpolated, attitudes slerped), drawn from plain scene descriptions,
 // written as numbered PNGs and piped to the ffmpeg command line for MP4 (and GIF).
 #include <filesystem>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -43,10 +42,8 @@ struct AnimationResult {
 
 /// The simulated instants of the frames: t_start + k / (fps * slowmo) for k = 0, 1, ... up to
 /// and including t_end (one frame when t_end == t_start). Independent of the history's rows.
+/// The instants of constant_schedule() (schedule.hpp).
 [[nodiscard]] std::vector<double> frame_times(double t_start_s, double t_end_s, int fps, double slowmo);
-
-/// The layouts `--layout` accepts.
-[[nodiscard]] std::span<const std::string_view> layout_names();
 
 /// Renders the run in `run_dir` into `out_dir` (created). Throws tres::InputError for a bad run
 /// directory or options.

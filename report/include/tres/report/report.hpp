@@ -169,9 +169,10 @@ class FigureDrawer {
   /// into `out`/`file_name` and `out`/thumbs/`file_name`, `note` in the PNG's metadata.
   virtual void draw_sweep(const std::filesystem::path& sweep_dir, const std::filesystem::path& out,
                           const std::string& file_name, const std::string& note) = 0;
-  /// Draws the sequence still of `run_dir` (tres::render::sequence_figure) into `png`, and,
-  /// when `thumb` is not empty, its thumbnail there.
-  virtual void draw_sequence(const std::filesystem::path& run_dir, const std::filesystem::path& png,
+  /// Draws the sequence still of `run_dir` (tres::render::sequence_figure) once and writes it
+  /// to each of `pngs` (a run's sequence.png, and fig-01.png for run 1) and, when `thumb` is not
+  /// empty, its thumbnail there.
+  virtual void draw_sequence(const std::filesystem::path& run_dir, const std::vector<std::filesystem::path>& pngs,
                              const std::filesystem::path& thumb, const std::string& note) = 0;
 };
 /// A drawer owning its GL context (make one per drawing thread, in that thread); null when
