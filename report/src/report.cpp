@@ -23,6 +23,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "parallel_for.hpp"
 #include "report_pages.hpp"
 #include "tres/assets/model.hpp"
 #include "tres/common/atomic_file.hpp"
@@ -238,36 +239,6 @@ class Progress {
   bool printed_ = false;
 };
 
-/// Calls work(i) for i in [0, n) over `threads` threads; the first exception stops the others
-/// taking new items and is rethrown here.
-template <class Work>
-void parallel_for(int n, int threads, Work&& work) {
-  std::atomic<int> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    for (int i = next++; i < n && !failed; i = next++) {
-      try {
-        work(i);
-      } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  const int count = std::clamp(threads, 1, std::max(1, n));
-  if (count == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < count; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
-  if (error) std::rethrow_exception(error);
-}
-
 /// Removes the temporaries (".NAME.tmp-PID-N", tres::temporary_sibling) that a killed tres
 /// left behind: those of processes that no longer exist.
 void remove_dead_temporaries(const fs::path& dir) {
@@ -443,7 +414,7 @@ ReportSummary make_report(const ReportOptions& options) {
   if (!todo.empty()) {
     const assets::Model aircraft = assets::load_aircraft();
     const Judge judge(aircraft);
-    parallel_for(static_cast<int>(todo.size()), jobs, [&](int i) {
+    detail::parallel_for(static_cast<int>(todo.size()), jobs, [&](int i) {
       const auto t0 = Clock::now();
       const RunItem& r = *todo[static_cast<std::size_t>(i)];
       const JudgedRun jr = run_and_judge(judge, r.scenario, sim::RunOptions{});
