@@ -148,8 +148,11 @@ void draw_panel(DrawList& list, TextEngine& text, const LaunchFigureData& data, 
   const Rect& f = panel.frame;
   const bool last = p + 1 == layout.panels.size();
   const Axes axes(f, 0.0, layout.period_s, panel.y_ticks.lo, panel.y_ticks.hi);
-  const std::string x_label =
-      last ? fmt::format("ejection instant T\u2080 (s into the manoeuvre; period P = {:g} s)", layout.period_s) : "";
+  std::string x_label;
+  if (last) {
+    x_label = !data.x_label.empty() ? data.x_label
+                                    : fmt::format("ejection instant T\u2080 (s into the manoeuvre; period P = {:g} s)", layout.period_s);
+  }
   const AxisDecor decor{.title = !s.label.empty() ? s.label : (!s.run.empty() ? "run " + s.run : ""),
                         .x_label = x_label,
                         .y_label = "margin (ft)", .x_ticks = layout.x_ticks, .y_ticks = panel.y_ticks,

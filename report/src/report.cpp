@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <mutex>
@@ -23,6 +24,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "launch_study.hpp"
 #include "parallel_for.hpp"
 #include "report_pages.hpp"
 #include "tres/assets/model.hpp"
@@ -92,7 +94,8 @@ class Manifest {
     }
     if (!j_.is_object()) j_ = nlohmann::json::object();
     j_["format"] = kFormat;
-    for (const char* k : {"runs", "figures", "sequences", "animations", "sweeps", "sweep_figures"}) {
+    for (const char* k : {"runs", "figures", "sequences", "animations", "sweeps", "sweep_figures", "launch", "launch_figures",
+                          "claims"}) {
       if (!j_.contains(k) || !j_[k].is_object()) j_[k] = nlohmann::json::object();
     }
   }
@@ -188,6 +191,11 @@ class Progress {
     sweep_runs_done_ = done;
     print_locked();
   }
+  /// More runs of the appendix to do (the launch-instant study's).
+  void add_sweep_runs(std::int64_t runs) {
+    const std::lock_guard lock(mutex_);
+    sweep_runs_total_ += runs;
+  }
   void sweep_figure_done(double wall_s) { done(sweep_figures_done_, figure_cost_s_, wall_s); }
   void run_done(double wall_s) { done(runs_done_, run_cost_s_, wall_s); }
   void figure_done(double wall_s) { done(figures_done_, figure_cost_s_, wall_s); }
@@ -270,6 +278,137 @@ struct SweepItem {
   std::string figure_hash;                 ///< its figure's (manifest "sweep_figures")
 };
 
+/// One run of the report: its plan entry, its scenario, its input hash (the resolved scenario
+/// and the tres version) and whether it must be redone.
+struct RunItem {
+  const PlannedRun* plan;
+  sim::Scenario scenario;
+  std::string hash;
+  bool stale;
+};
+
+/// Whether an item other than a run is fresh: (kind, key, input hash, files it must have).
+using FreshTest = std::function<bool(const char*, const std::string&, const std::string&, const std::vector<std::string>&)>;
+
+std::string launch_file(const std::string& run) { return "launch/" + run + ".json"; }
+
+/// 4b. The launch-instant study of every run (docs/report.md, "The launch instant"): its 24
+/// instants judged over `jobs` threads, each run's result in launch/<run>.json. A run's study
+/// depends on the run's input hash, the number of instants and the tres version. Returns the
+/// studies in run order; `runs_done` the runs simulated now.
+struct LaunchItem {
+  const RunItem* run;
+  std::string hash;
+  detail::LaunchStudy study;
+};
+std::vector<LaunchItem> launch_stage(const std::vector<RunItem>& runs, const fs::path& out, Manifest& manifest,
+                                     const FreshTest& fresh, bool force, int jobs, std::int64_t& runs_done,
+                                     const std::function<void(std::int64_t)>& progress) {
+  using Item = LaunchItem;
+  std::vector<Item> items, todo;
+  for (const auto& r : runs) {
+    Item item{&r, hash_hex(fmt::format("launch\n{}\n{}\n{}\n", r.hash, detail::kLaunchInstants, version())), {}};
+    item.study.run = r.plan->run;
+    item.study.rotating = detail::rotating(r.scenario);
+    item.study.period_s = detail::launch_period_s(r.scenario);
+    const std::string file = launch_file(r.plan->run);
+    if (force || !fresh("launch", r.plan->run, item.hash, {file})) {
+      todo.push_back(std::move(item));
+      continue;
+    }
+    const auto text = read_text(out / file);
+    try {
+      item.study = detail::launch_study_from_json(nlohmann::json::parse(text.value_or("")), (out / file).string());
+      items.push_back(std::move(item));
+    } catch (const std::exception&) {  // verified by its hash, so only an older tres's layout
+      todo.push_back(std::move(item));
+    }
+  }
+  if (!todo.empty()) {
+    fs::create_directories(out / "launch");
+    const auto n = static_cast<int>(todo.size()) * detail::kLaunchInstants;
+    std::vector<std::vector<detail::LaunchPoint>> points(todo.size(), std::vector<detail::LaunchPoint>(detail::kLaunchInstants));
+    const Judge judge;
+    std::atomic<std::int64_t> done{0};
+    detail::parallel_for(n, jobs, [&](int i) {
+      const auto r = static_cast<std::size_t>(i / detail::kLaunchInstants);
+      const auto k = static_cast<std::size_t>(i % detail::kLaunchInstants);
+      const double t0_s = detail::launch_instants(todo[r].study.period_s)[k];
+      const JudgedRun jr = run_and_judge(judge, detail::at_instant(todo[r].run->scenario, t0_s), sim::RunOptions{});
+      points[r][k] = detail::launch_point(t0_s, jr.outcome);
+      if (const auto d = ++done; d % detail::kLaunchInstants == 0) progress(d);
+    });
+    for (std::size_t r = 0; r < todo.size(); ++r) {
+      todo[r].study.points = std::move(points[r]);
+      const std::string file = launch_file(todo[r].study.run);
+      write_file_atomic(out / file, detail::to_json(todo[r].study).dump(2) + "\n");
+      manifest.set("launch", todo[r].study.run, todo[r].hash, hash_files(out, {file}));
+    }
+    runs_done = n;
+    progress(n);
+    for (auto& t : todo) items.push_back(std::move(t));
+  }
+  // In run order, whichever were read and whichever simulated.
+  std::vector<Item> ordered;
+  for (const auto& r : runs) {
+    for (auto& it : items) {
+      if (it.run == &r) ordered.push_back(std::move(it));
+    }
+  }
+  return ordered;
+}
+
+/// The launch-instant figures: one per flight-condition figure (Figs. 2-9) that shows a rotating
+/// condition, a panel per selected run of its rotating conditions: fig-launch-NN.png. A figure's
+/// inputs: its runs' study hashes, the stack fingerprint, the note and the tres version.
+std::vector<detail::LaunchFigurePage> launch_figure_stage(const Plan& plan, const std::vector<LaunchItem>& studies,
+                                                          const fs::path& out, Manifest& manifest, const FreshTest& fresh,
+                                                          bool force, FigureDrawer* drawer, const std::string& fingerprint,
+                                                          int& drawn) {
+  std::vector<detail::LaunchFigurePage> pages;
+  for (const auto& cf : plan.conditions_figures) {
+    detail::LaunchFigurePage page{cf.figure, fmt::format("fig-launch-{:02}.png", cf.figure), "", {}, false, false};
+    LaunchPlot plot;
+    std::string inputs = fmt::format("launch figure\n{}\n{}\n{}\n{}\n", cf.figure, fingerprint, kCaptionNote, version());
+    std::vector<std::string> conditions;
+    for (const auto& item : studies) {
+      const PlannedRun& p = *item.run->plan;
+      if (!item.study.rotating || std::find(cf.conditions.begin(), cf.conditions.end(), p.condition) == cf.conditions.end()) {
+        continue;
+      }
+      if (std::find(conditions.begin(), conditions.end(), p.condition) == conditions.end()) conditions.push_back(p.condition);
+      LaunchPlot::Series series{p.run, fmt::format("Run {}: condition {}, THARV {:g}°", p.run, p.condition, p.THARV_deg),
+                                item.study.period_s, {}};
+      for (const auto& pt : item.study.points) {
+        series.points.push_back({pt.start_s, pt.success.value_or(false), pt.margin_ft().value_or(std::nan(""))});
+      }
+      plot.series.push_back(std::move(series));
+      page.runs.push_back(p.run);
+      inputs += p.run + "=" + item.hash + "\n";
+    }
+    if (plot.series.empty()) continue;
+    std::string list;
+    for (std::size_t i = 0; i < conditions.size(); ++i) {
+      list += (i == 0 ? "" : i + 1 == conditions.size() ? " and " : ", ") + conditions[i];
+    }
+    page.title = fmt::format("Launch instant, {} {} (Fig. {})", conditions.size() == 1 ? "condition" : "conditions", list, cf.figure);
+    plot.title = page.title;
+    if (drawer) {
+      const std::string h = hash_hex(inputs);
+      if (force || !fresh("launch_figures", page.file, h, {page.file, "thumbs/" + page.file})) {
+        fs::create_directories(out / "thumbs");
+        drawer->draw_launch(plot, out, page.file, std::string(kCaptionNote));
+        manifest.set("launch_figures", page.file, h, hash_files(out, {page.file, "thumbs/" + page.file}));
+        ++drawn;
+      }
+      page.exists = fs::exists(out / page.file);
+      page.thumb = fs::exists(out / "thumbs" / page.file);
+    }
+    pages.push_back(std::move(page));
+  }
+  return pages;
+}
+
 /// True when `dir` holds a sweep other than the one with `fingerprint` (tres sweep would
 /// refuse to resume it): a changed sweep file, base scenario or tres version.
 bool holds_other_sweep(const fs::path& dir, const std::string& fingerprint) {
@@ -297,6 +436,10 @@ std::string ReportSummary::line() const {
   if (sweeps > 0) {
     s += fmt::format("; appendix: {} sweeps, {} runs ({} simulated)", sweeps, sweep_runs, sweep_runs_done);
     if (figures_available) s += fmt::format(", {} sweep figures ({} drawn)", sweeps, sweep_figures_drawn);
+  }
+  if (launch_runs > 0) {
+    s += fmt::format("; launch instants: {} runs ({} simulated)", launch_runs, launch_runs_done);
+    if (figures_available) s += fmt::format(", {} figures ({} drawn)", launch_figures, launch_figures_drawn);
   }
   if (animations > 0) s += fmt::format("; {} animations ({} made)", animations, animations_done);
   s += fmt::format("; {:.1f} s (simulation {:.1f} s, sheets {:.1f} s", total_s, simulation_s, sheets_s);
@@ -373,12 +516,6 @@ ReportSummary make_report(const ReportOptions& options) {
   Progress progress(options.progress.value_or(tty), jobs);
 
   // 1. Scenarios and their input hashes (the resolved scenario and the tres version).
-  struct RunItem {
-    const PlannedRun* plan;
-    sim::Scenario scenario;
-    std::string hash;
-    bool stale;
-  };
   std::vector<RunItem> runs;
   for (const auto& label : selected) {
     const PlannedRun* p = plan.find(label);
@@ -550,7 +687,7 @@ ReportSummary make_report(const ReportOptions& options) {
       sweep_todo_runs += s.sweep->info().runs;
     }
     if (!drawer) continue;
-    const std::string file = detail::sweep_figure_file(s.name);
+    const std::string file = detail::sweep_figure_file(s.name, s.sweep->info().sampling);
     s.figure_hash = hash_hex(fmt::format("sweep figure\n{}\n{}\n{}\n{}\n", s.hash, fingerprint, kSweepNote, version()));
     if (options.force || !item_is_fresh("sweep_figures", file, s.figure_hash, {file, "thumbs/" + file})) {
       sweep_figure_todo.push_back(&s);
@@ -574,12 +711,24 @@ ReportSummary make_report(const ReportOptions& options) {
   if (!sweep_figure_todo.empty()) fs::create_directories(out / "thumbs");
   for (SweepItem* s : sweep_figure_todo) {
     const auto t0 = Clock::now();
-    const std::string file = detail::sweep_figure_file(s->name);
+    const std::string file = detail::sweep_figure_file(s->name, s->sweep->info().sampling);
     drawer->draw_sweep(out / "sweeps" / s->name, out, file, std::string(kSweepNote));
     manifest.set("sweep_figures", file, s->figure_hash, hash_files(out, {file, "thumbs/" + file}));
     progress.sweep_figure_done(seconds_since(t0));
   }
   summary.sweep_figures_drawn = static_cast<int>(sweep_figure_todo.size());
+  std::vector<LaunchItem> launch;
+  std::vector<detail::LaunchFigurePage> launch_figures;
+  if (options.sweeps) {
+    summary.launch_runs = static_cast<std::int64_t>(runs.size()) * detail::kLaunchInstants;
+    progress.add_sweep_runs(summary.launch_runs);
+    launch = launch_stage(runs, out, manifest, item_is_fresh, options.force, jobs, summary.launch_runs_done,
+                          [&](std::int64_t d) { progress.sweep_runs_done(sweep_runs_before + d); });
+    progress.sweep_runs_done(sweep_runs_before + summary.launch_runs);
+    launch_figures = launch_figure_stage(plan, launch, out, manifest, item_is_fresh, options.force, drawer.get(), fingerprint,
+                                         summary.launch_figures_drawn);
+    summary.launch_figures = static_cast<int>(launch_figures.size());
+  }
   summary.sweeps_s = seconds_since(t_sweeps);
 
   // 5. Animations (one at a time: the animator renders with its own context and ffmpeg).
@@ -635,8 +784,12 @@ ReportSummary make_report(const ReportOptions& options) {
       (we ? (they ? summary.both_success : summary.ours_success_report_failure)
           : (they ? summary.ours_failure_report_success : summary.both_failure)) += 1;
     }
+    for (auto& l : launch) {
+      if (l.run == &r) rp.launch = l.study;
+    }
     page.runs.push_back(std::move(rp));
   }
+  page.launch_figures = std::move(launch_figures);
   if (drawer) {
     for (const auto& f : figures) {
       page.figures.push_back({f, fs::exists(out / f.file_name()), fs::exists(out / "thumbs" / f.file_name())});

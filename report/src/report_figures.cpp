@@ -13,6 +13,7 @@
 #include "tres/common/error.hpp"
 #include "tres/image/image.hpp"
 #include "tres/render/animation.hpp"
+#include "tres/render/launch_plot.hpp"
 #include "tres/render/renderer.hpp"
 #include "tres/render/sequence.hpp"
 #include "tres/render/sheets.hpp"
@@ -102,6 +103,27 @@ class RenderFigureDrawer final : public FigureDrawer {
     image::write_png(out / file_name, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = kDpi});
     image::write_png(out / "thumbs" / file_name, shrink(fig.image, kSweepThumbFactor),
                      {{"Title", fmt::format("{} (thumbnail)", fig.metadata["Title"])}, {"reconstruction_note", note}},
+                     {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kSweepThumbFactor});
+  }
+
+  /// The panels' conditions have periods of their own (2 to 3 s in one group), so the shared x
+  /// axis is the instant as a fraction of its period, T0/P from 0 to 1; each panel's title says P.
+  void draw_launch(const LaunchPlot& plot, const fs::path& out, const std::string& file_name, const std::string& note) override {
+    render::LaunchFigureData data;
+    data.title = plot.title;
+    data.note = note;
+    data.period_s = 1.0;
+    data.x_label = "ejection instant as a fraction of the condition's period, T\u2080/P";
+    for (const auto& s : plot.series) {
+      render::LaunchSeries series{s.run, fmt::format("{} (P = {:g} s)", s.label, s.period_s), {}};
+      for (const auto& p : s.points) series.instants.push_back({p.start_s / s.period_s, p.success, p.margin_ft});
+      data.series.push_back(std::move(series));
+    }
+    render::Figure fig = render::launch_figure(maker_, data, kDpi);
+    fig.metadata["reconstruction_note"] = note;
+    image::write_png(out / file_name, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = kDpi});
+    image::write_png(out / "thumbs" / file_name, shrink(fig.image, kSweepThumbFactor),
+                     {{"Title", fmt::format("{} (thumbnail)", plot.title)}, {"reconstruction_note", note}},
                      {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kSweepThumbFactor});
   }
 

@@ -135,6 +135,52 @@ Json appendix_json(const std::vector<SweepPage>& sweeps) {
   return j;
 }
 
+/// The launch-instant study's figures, for report.json's appendix.
+Json launch_figures_json(const std::vector<LaunchFigurePage>& figures) {
+  Json list = Json::array();
+  for (const auto& f : figures) {
+    list.push_back({{"conditions_figure", f.conditions_figure},
+                    {"title", f.title},
+                    {"runs", f.runs},
+                    {"figure", f.exists ? Json(f.file) : Json(nullptr)},
+                    {"thumbnail", f.thumb ? Json("thumbs/" + f.file) : Json(nullptr)}});
+  }
+  return list;
+}
+
+/// The run table's launch-instant cell: "0.25 (0.12-0.45), 3.1 / 5.2 ft".
+std::string launch_cell(const RunPage& r) {
+  if (!r.launch || r.launch->points.empty()) return "&mdash;";
+  const LaunchStudy& l = *r.launch;
+  const Interval ci = l.interval_95();
+  const auto p = static_cast<double>(l.successes()) / static_cast<double>(l.points.size());
+  std::string miss = "no miss";
+  if (const auto lo = l.miss_min_ft(), med = l.miss_median_ft(); lo && med) miss = fmt::format("{:.1f} / {:.1f} ft", *lo, *med);
+  return fmt::format("{}/{}: {:.2f} ({:.2f}&ndash;{:.2f}); {}", l.successes(), l.points.size(), p, ci.lo, ci.hi, miss);
+}
+
+/// The appendix's section on the launch instant: what was done, and the figures.
+std::string launch_html(const PageInput& in) {
+  std::string h = "<h2 id=\"launch\">Appendix: the launch instant</h2>\n";
+  h += fmt::format("<p>Each run above starts its manoeuvre at one invented instant. Here every run is judged again with the "
+                   "ejection entered at {} instants spread evenly over the first period P of its condition&#39;s rotation "
+                   "(T0 = k&middot;P/{}, k = 0 to {}; P = 1 s for a non-rotating condition; k = 0 is the run above). The run "
+                   "table gives the successes, P(success) with its 95 % Wilson score interval, and the least and median miss "
+                   "distance over the instants. Each figure shows, for the rotating conditions of one flight-condition "
+                   "figure, the miss distance (or the clearance when struck) against the instant, successful instants "
+                   "shaded.</p>\n",
+                   kLaunchInstants, kLaunchInstants, kLaunchInstants - 1);
+  h += "<div class=\"figs\">\n";
+  for (const auto& f : in.launch_figures) {
+    if (!f.exists) continue;
+    h += fmt::format("<figure id=\"{0}\"><a href=\"{1}\"><img src=\"{2}\" width=\"212\" alt=\"{3}\"></a>"
+                     "<figcaption>{3}</figcaption></figure>\n",
+                     html_escape(f.file.substr(0, f.file.size() - 4)), html_escape(f.file),
+                     html_escape(f.thumb ? "thumbs/" + f.file : f.file), html_escape(f.title));
+  }
+  return h + "</div>\n";
+}
+
 std::string appendix_html(const std::vector<SweepPage>& sweeps) {
   std::string h = "<h2 id=\"appendix\">Appendix: envelope sweeps</h2>\n";
   h += "<p>Each sweep runs one base scenario many times with some of its values varied, and judges every run as above "
@@ -166,10 +212,14 @@ std::string our_outcome(const nlohmann::json& summary) {
   return *success ? "success" : "failure";
 }
 
-Confusion confusion(const std::vector<RunPage>& runs) {
+namespace {
+
+/// `ours(run)`: "success", "failure" or "" (not compared).
+template <class Ours>
+Confusion confusion_of(const std::vector<RunPage>& runs, Ours&& ours_of) {
   Confusion c;
   for (const auto& r : runs) {
-    const std::string ours = our_outcome(r.summary);
+    const std::string ours = ours_of(r);
     if (ours.empty() || !has_reference(*r.plan)) {
       ++c.not_compared;
       continue;
@@ -181,6 +231,26 @@ Confusion confusion(const std::vector<RunPage>& runs) {
     else ++c.ours_failure_report_success;
   }
   return c;
+}
+
+Json confusion_json(const Confusion& m) {
+  return {{"both_success", m.both_success},
+          {"both_failure", m.both_failure},
+          {"ours_success_report_failure", m.ours_success_report_failure},
+          {"ours_failure_report_success", m.ours_failure_report_success}};
+}
+
+}  // namespace
+
+Confusion confusion(const std::vector<RunPage>& runs) {
+  return confusion_of(runs, [](const RunPage& r) { return our_outcome(r.summary); });
+}
+
+Confusion launch_confusion(const std::vector<RunPage>& runs) {
+  return confusion_of(runs, [](const RunPage& r) -> std::string {
+    if (!r.launch || r.launch->points.empty()) return "";
+    return r.launch->majority_success() ? "success" : "failure";
+  });
 }
 
 std::string report_json(const PageInput& in) {
@@ -219,6 +289,7 @@ std::string report_json(const PageInput& in) {
     e["animation"] = r.animation ? Json(animation_path(r.plan->run, "animation.mp4")) : Json(nullptr);
     e["poster"] = r.poster ? Json(animation_path(r.plan->run, "poster.png")) : Json(nullptr);
     e["sequence"] = r.sequence ? Json("runs/" + r.plan->run + "/sequence.png") : Json(nullptr);
+    if (in.appendix) e["launch_instants"] = r.launch ? launch_instants_json(*r.launch) : Json(nullptr);
     runs.push_back(std::move(e));
   }
   const Confusion matrix = confusion(in.runs);
@@ -226,11 +297,14 @@ std::string report_json(const PageInput& in) {
   counts["runs"] = in.runs.size();
   counts["successes"] = successes;
   counts["agreements"] = matrix.agreements();
-  counts["confusion"] = {{"both_success", matrix.both_success},
-                         {"both_failure", matrix.both_failure},
-                         {"ours_success_report_failure", matrix.ours_success_report_failure},
-                         {"ours_failure_report_success", matrix.ours_failure_report_success}};
+  counts["confusion"] = confusion_json(matrix);
   counts["not_compared"] = matrix.not_compared;  // no stated outcome, or not judged
+  if (in.appendix) {
+    // "Success at the majority of the launch instants" against the report's outcomes.
+    const Confusion launch = launch_confusion(in.runs);
+    counts["confusion_majority_of_instants"] = confusion_json(launch);
+    counts["confusion_majority_of_instants"]["not_compared"] = launch.not_compared;
+  }
   j["counts"] = std::move(counts);
   j["runs"] = std::move(runs);
   Json figures = Json::array();
@@ -249,7 +323,10 @@ std::string report_json(const PageInput& in) {
     figures.push_back(std::move(e));
   }
   j["figures"] = std::move(figures);
-  if (in.appendix) j["appendix"] = appendix_json(in.sweeps);
+  if (in.appendix) {
+    j["appendix"] = appendix_json(in.sweeps);
+    j["appendix"]["launch_instants"] = {{"instants_per_run", kLaunchInstants}, {"figures", launch_figures_json(in.launch_figures)}};
+  }
   return j.dump(2) + "\n";
 }
 
@@ -340,6 +417,18 @@ std::string index_html(const PageInput& in) {
   }
   add(agreement_text + "</p>\n");
   if (in.appendix) {
+    const Confusion launch = launch_confusion(in.runs);
+    add(fmt::format("<p>The same for success at the majority of the {} launch instants of each run (at least {}; <a "
+                    "href=\"#launch\">the launch instant</a>):</p>\n",
+                    kLaunchInstants, kLaunchInstants / 2 + 1));
+    add(fmt::format("<table id=\"confusion-launch\">\n<thead><tr><th></th><th>report: success</th><th>report: failure</th></tr>"
+                    "</thead>\n<tbody>\n<tr><th>ours: success at most instants</th><td class=\"num\">{}</td><td class=\"num\">{}"
+                    "</td></tr>\n<tr><th>ours: failure at most instants</th><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+                    "</tr>\n</tbody>\n</table>\n<p id=\"agreement-launch\">On the diagonal, {} of {} agree.</p>\n",
+                    launch.both_success, launch.ours_success_report_failure, launch.ours_failure_report_success,
+                    launch.both_failure, launch.agreements(), runs_of(launch.compared())));
+  }
+  if (in.appendix) {
     std::int64_t sweep_runs = 0;
     for (const auto& sw : in.sweeps) sweep_runs += sw.finding.runs;
     add(fmt::format("<p><a href=\"#appendix\">Appendix: envelope sweeps</a>: {} sweeps, {} runs, set against the report&#39;s "
@@ -349,7 +438,9 @@ std::string index_html(const PageInput& in) {
   add("<h2>Runs</h2>\n<table id=\"runs\">\n<thead><tr><th>run</th><th>condition: what it represents</th>"
       "<th>THARV</th><th>extracted</th><th>clearance (strike test)</th><th>miss (part)</th><th>tail clearance</th>"
       "<th>envelope</th><th>snatch g</th><th>pull g</th><th>recontact</th><th>DRI</th><th>our outcome</th>"
-      "<th>report&#39;s outcome</th><th>agreement</th><th>figures</th><th>animation</th></tr></thead>\n<tbody>\n");
+      "<th>report&#39;s outcome</th><th>agreement</th>");
+  if (in.appendix) add("<th>launch instants: successes, P(success) (95 %), least / median miss</th>");
+  add("<th>figures</th><th>animation</th></tr></thead>\n<tbody>\n");
   for (const auto& r : in.runs) {
     const auto& p = *r.plan;
     const auto& o = outcome_of(r.summary);
@@ -378,12 +469,13 @@ std::string index_html(const PageInput& in) {
     add(fmt::format("<tr id=\"run-{0}\"><td>{0}</td><td>{1}: {2}</td><td class=\"num\">{3:g}&deg;</td><td class=\"nw\">{4}</td>"
                     "<td>{5}</td><td class=\"nw\">{6}</td><td class=\"num\">{7}</td><td class=\"num\">{8}</td>"
                     "<td class=\"num\">{9}</td><td class=\"num\">{10}</td><td>{11}</td><td class=\"num\">{12}</td>"
-                    "<td>{13}</td><td>{14}</td><td>{15}</td><td>{16}</td><td>{17}</td></tr>\n",
+                    "<td>{13}</td><td>{14}</td><td>{15}</td>{18}<td>{16}</td><td>{17}</td></tr>\n",
                     html_escape(p.run), html_escape(p.condition), html_escape(p.description), p.THARV_deg, extracted,
                     clearance_cell(o), miss_cell(o), tail_cell(o), envelope_cell(o),
                     fixed(number(member(o, "snatch"), "peak_g"), 1), fixed(number(member(o, "tow"), "mean_gmm2_g"), 1),
                     recontact_cell(o), fixed(number(o, "dri"), 1), ours.empty() ? "not judged" : ours,
-                    html_escape(p.reference_outcome), agreement, figs, anim));
+                    html_escape(p.reference_outcome), agreement, figs, anim,
+                    in.appendix ? "<td class=\"nw\">" + launch_cell(r) + "</td>" : std::string()));
   }
   add("</tbody>\n</table>\n");
   add("<p>Clearance (the strike test, which decides the outcome): the least distance between the crewman and the aircraft "
@@ -450,7 +542,10 @@ std::string index_html(const PageInput& in) {
                     defaults.*(c->field) / sim::bare_scale(c->unit), html_escape(c->unit.bare_unit), html_escape(c->meaning)));
   }
   add("</ul>\n");
-  if (in.appendix) add(appendix_html(in.sweeps));
+  if (in.appendix) {
+    add(launch_html(in));
+    add(appendix_html(in.sweeps));
+  }
   add(fmt::format("<footer>tres {} &middot; run-directory format {} &middot; stack fingerprint: {}</footer>\n", html_escape(version()),
                   format_version(), in.fingerprint.empty() ? "none (built without the renderer)" : html_escape(in.fingerprint)));
   add("</body>\n</html>\n");

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "launch_study.hpp"
 #include "tres/common/sweep_results.hpp"
 #include "tres/report/report.hpp"
 
@@ -22,6 +23,15 @@ struct RunPage {
   bool animation = false;   ///< animations/<run>/animation.mp4 exists
   bool poster = false;      ///< animations/<run>/poster.png exists
   bool sequence = false;    ///< runs/<run>/sequence.png exists
+  std::optional<LaunchStudy> launch;  ///< its launch-instant study (with --sweeps)
+};
+
+/// One launch-instant figure: fig-launch-NN.png for the rotating conditions of Fig. NN.
+struct LaunchFigurePage {
+  int conditions_figure = 0;
+  std::string file, title;
+  std::vector<std::string> runs;
+  bool exists = false, thumb = false;
 };
 
 struct FigurePage {
@@ -41,8 +51,11 @@ struct SweepFinding {
 /// From the folder's results (tres::read_sweep_results).
 [[nodiscard]] SweepFinding sweep_finding(const SweepData& table, const SweepInfo& info);
 
-/// "fig-sweep-<name>.png": the figure of the appendix's sweep <name> (and its thumbnail's name).
-[[nodiscard]] inline std::string sweep_figure_file(const std::string& name) { return "fig-sweep-" + name + ".png"; }
+/// "fig-sweep-<name>.png": the figure of the appendix's sweep <name> (and its thumbnail's name);
+/// a one-at-a-time sweep's is its tornado chart, "fig-<name>.png" (tornado-01: fig-tornado-01.png).
+[[nodiscard]] inline std::string sweep_figure_file(const std::string& name, const std::string& sampling) {
+  return (sampling == "one_at_a_time" ? "fig-" : "fig-sweep-") + name + ".png";
+}
 
 /// One sweep of the appendix.
 struct SweepPage {
@@ -52,7 +65,7 @@ struct SweepPage {
   SweepFinding finding;
   bool figure = false;       ///< fig-sweep-<name>.png is there
   bool thumb = false;        ///< thumbs/fig-sweep-<name>.png is there
-  [[nodiscard]] std::string figure_file() const { return sweep_figure_file(name); }
+  [[nodiscard]] std::string figure_file() const { return sweep_figure_file(name, info.sampling); }
   [[nodiscard]] std::string dir() const { return "sweeps/" + name; }
 };
 
@@ -64,6 +77,7 @@ struct PageInput {
   bool fig01 = false, fig01_thumb = false;  ///< fig-01.png (run 1's sequence still) and its thumbnail
   bool appendix = false;    ///< --sweeps: the page and report.json have the appendix
   std::vector<SweepPage> sweeps;
+  std::vector<LaunchFigurePage> launch_figures;
 };
 
 /// Our outcome of a run from its summary: "success", "failure" or "" (not judged).
@@ -81,6 +95,9 @@ struct Confusion {
   [[nodiscard]] int report_successes() const { return both_success + ours_failure_report_success; }
 };
 [[nodiscard]] Confusion confusion(const std::vector<RunPage>& runs);
+/// The same for "success at the majority of the launch instants" (at least 13 of 24); runs
+/// without a study are not compared.
+[[nodiscard]] Confusion launch_confusion(const std::vector<RunPage>& runs);
 
 [[nodiscard]] std::string report_json(const PageInput& in);
 [[nodiscard]] std::string index_html(const PageInput& in);

@@ -8,9 +8,13 @@
 #include <set>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "../cli/cli_harness.hpp"
 
 namespace tres::test {
+
+inline nlohmann::json read_json(const std::filesystem::path& p) { return nlohmann::json::parse(slurp(p)); }
 
 /// Final files (not temporaries: no path component starting with '.') under `root`, by relative path.
 inline std::map<std::string, std::filesystem::path> final_files(const std::filesystem::path& root) {

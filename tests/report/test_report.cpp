@@ -51,7 +51,6 @@ Invocation report(const TempDir& tmp, const fs::path& out, const fs::path& condi
   return run_tres(std::string("report --no-animations ") + kSmall + " -o " + out.string() + " --conditions " + conditions.string() + " " + extra, tmp);
 }
 
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 
 /// Every final file under `root` is whole: PNGs decode, JSON parses, CSV rows are complete.
 void expect_no_truncated_file(const fs::path& root) {

@@ -32,7 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 
 /// A value as the findings write it (up to six significant digits: "180", "0.05").
 std::string fmt_like(double v) {

@@ -30,6 +30,9 @@ struct LaunchFigureData {
   std::string note;         ///< a line under the title (the reconstruction note), may be empty
   double period_s = 1.0;    ///< the x axis runs 0..period_s
   std::vector<LaunchSeries> series;  ///< one panel each, in this order
+  /// The x axis' label; empty: "ejection instant T₀ (s into the manoeuvre; period P = … s)". The
+  /// report, whose panels have periods of their own, draws T₀/P from 0 to 1 and says so here.
+  std::string x_label;
 };
 
 /// An interval of the instant axis, s.

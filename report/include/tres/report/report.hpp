@@ -10,6 +10,9 @@
 //   animations/<run>/           animation.mp4 and poster.png (with --animations)
 //   sweeps/<name>/              the appendix's sweep folders (with --sweeps; docs/sweeps.md)
 //   fig-sweep-<name>.png        their figures (thumbs/fig-sweep-<name>.png: small copies)
+//   launch/<run>.json           with --sweeps: each run judged at 24 launch instants
+//   fig-launch-NN.png           their figures, one per group of rotating conditions (Fig. NN's)
+//   claims.json                 with --sweeps: the report's three claims, tested
 //   index.html, report.json     the page and its numbers
 //   manifest.json               the input hash of every finished item (incremental reruns)
 // Every file appears under its final name only when complete (temporary sibling + rename),
@@ -120,9 +123,10 @@ struct ReportOptions {
   /// Threads drawing sheets, each with its own GL context (0: the measured default, one;
   /// docs/performance.md). Output bytes do not depend on it.
   int figure_threads = 0;
-  /// The appendix of envelope sweeps (--sweeps): every sweep of sweeps_dir/appendix.txt run
-  /// into OUT/sweeps/<name>/, its figure, and a sentence on what it shows against the report's
-  /// claims. Needs load_sweep.
+  /// The appendix (--sweeps): every sweep of sweeps_dir/appendix.txt run into OUT/sweeps/<name>/,
+  /// its figure, and a sentence on what it shows against the report's claims; the launch-instant
+  /// study of every selected run (OUT/launch/, fig-launch-NN.png); the report's three claims
+  /// tested by simulation. Needs load_sweep.
   bool sweeps = false;
   std::filesystem::path sweeps_dir;       ///< empty: default_sweeps_dir()
   SweepLoader load_sweep;
@@ -140,6 +144,10 @@ struct ReportSummary {
   int sweeps = 0, sweeps_done = 0;        ///< the appendix's sweeps; run (or resumed) this time
   std::int64_t sweep_runs = 0, sweep_runs_done = 0;  ///< their runs; simulated this time
   int sweep_figures_drawn = 0;
+  /// The launch-instant study (with --sweeps): runs judged at 24 instants each; simulated now.
+  std::int64_t launch_runs = 0, launch_runs_done = 0;
+  int launch_figures = 0, launch_figures_drawn = 0;
+  bool claims_done = false;               ///< the report's three claims simulated this time
   double simulation_s = 0.0, sheets_s = 0.0, sweeps_s = 0.0, animations_s = 0.0, html_s = 0.0, total_s = 0.0;
   std::vector<std::string> notes;         ///< e.g. why no animation video
   [[nodiscard]] std::string line() const; ///< the one-line summary printed at the end
@@ -151,6 +159,23 @@ struct ReportSummary {
 
 /// Escapes &, <, >, " and ' for HTML text and attribute values.
 using tres::html_escape;  // one implementation, in tres::common
+
+/// A launch-instant figure (docs/report.md, "The launch instant"): per run of a group of rotating
+/// conditions, the margin at each of its instants. Plain data; the drawer hands it to the renderer.
+struct LaunchPlot {
+  struct Point {
+    double start_s = 0.0;
+    bool success = false;
+    double margin_ft = 0.0;  ///< the miss distance when clear, else the strike's clearance; NaN when neither
+  };
+  struct Series {
+    std::string run, label;  ///< "8b", "8b: THARV 63°"
+    double period_s = 1.0;   ///< the x axis of its panel runs 0..period_s
+    std::vector<Point> points;
+  };
+  std::string title;
+  std::vector<Series> series;
+};
 
 // The drawing side, implemented in report_figures.cpp when tres is built with the renderer
 // (report_figures_none.cpp otherwise).
@@ -174,6 +199,9 @@ class FigureDrawer {
   /// empty, its thumbnail there.
   virtual void draw_sequence(const std::filesystem::path& run_dir, const std::vector<std::filesystem::path>& pngs,
                              const std::filesystem::path& thumb, const std::string& note) = 0;
+  /// Draws a launch-instant figure into `out`/`file_name` and `out`/thumbs/`file_name`.
+  virtual void draw_launch(const LaunchPlot& plot, const std::filesystem::path& out, const std::string& file_name,
+                           const std::string& note) = 0;
 };
 /// A drawer owning its GL context (make one per drawing thread, in that thread); null when
 /// tres was built without the renderer.
