@@ -234,7 +234,10 @@ TEST(Claims, RealClaimsAgreeWithTheirNumbersAndNotWithJobs) {
       std::fclose(f);
     }
   }
+  const auto t1 = std::chrono::steady_clock::now();
   const auto one = test_claims(judge, dir, 1);
+  std::printf("test_claims with 1 thread: %.2f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
   EXPECT_EQ(to_json(one).dump(), to_json(two).dump());
 
   ASSERT_EQ(two.size(), 3u);
