@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "claims.hpp"
 #include "launch_study.hpp"
 #include "parallel_for.hpp"
 #include "report_pages.hpp"
@@ -409,6 +410,34 @@ std::vector<detail::LaunchFigurePage> launch_figure_stage(const Plan& plan, cons
   return pages;
 }
 
+/// 4c. The report's three claims tested by simulation (docs/claims.md), kept in claims.json and
+/// redone when what they depend on (claims::claims_fingerprint: the three scenarios as resolved,
+/// the tres version, the module's definitions) changes. Needs condition-01, -08 and -09 in the
+/// conditions folder; without them the appendix says so instead.
+std::optional<std::vector<claims::ClaimResult>> claims_stage(const fs::path& conditions_dir, const fs::path& out,
+                                                             Manifest& manifest, const FreshTest& fresh, bool force, int jobs,
+                                                             ReportSummary& summary) {
+  for (const char* f : {"condition-01.yaml", "condition-08.yaml", "condition-09.yaml"}) {
+    if (!fs::exists(conditions_dir / f)) {
+      summary.notes.push_back(fmt::format("the report's claims are not tested: {} is missing", (conditions_dir / f).string()));
+      return std::nullopt;
+    }
+  }
+  const std::string hash = hash_hex(fmt::format("claims\n{}\n{}\n", claims::claims_fingerprint(conditions_dir), version()));
+  if (!force && fresh("claims", "claims", hash, {"claims.json"})) {
+    try {
+      return claims::from_json(nlohmann::ordered_json::parse(read_text(out / "claims.json").value_or("")));
+    } catch (const std::exception&) {  // verified by its hash, so only an older tres's layout: redone
+    }
+  }
+  const Judge judge;
+  auto result = claims::test_claims(judge, conditions_dir, jobs);
+  write_file_atomic(out / "claims.json", claims::to_json(result).dump(2) + "\n");
+  manifest.set("claims", "claims", hash, hash_files(out, {"claims.json"}));
+  summary.claims_done = true;
+  return result;
+}
+
 /// True when `dir` holds a sweep other than the one with `fingerprint` (tres sweep would
 /// refuse to resume it): a changed sweep file, base scenario or tres version.
 bool holds_other_sweep(const fs::path& dir, const std::string& fingerprint) {
@@ -440,6 +469,7 @@ std::string ReportSummary::line() const {
   if (launch_runs > 0) {
     s += fmt::format("; launch instants: {} runs ({} simulated)", launch_runs, launch_runs_done);
     if (figures_available) s += fmt::format(", {} figures ({} drawn)", launch_figures, launch_figures_drawn);
+    s += claims_done ? "; claims tested" : "; claims unchanged";
   }
   if (animations > 0) s += fmt::format("; {} animations ({} made)", animations, animations_done);
   s += fmt::format("; {:.1f} s (simulation {:.1f} s, sheets {:.1f} s", total_s, simulation_s, sheets_s);
@@ -719,6 +749,7 @@ ReportSummary make_report(const ReportOptions& options) {
   summary.sweep_figures_drawn = static_cast<int>(sweep_figure_todo.size());
   std::vector<LaunchItem> launch;
   std::vector<detail::LaunchFigurePage> launch_figures;
+  std::optional<std::vector<claims::ClaimResult>> page_claims;
   if (options.sweeps) {
     summary.launch_runs = static_cast<std::int64_t>(runs.size()) * detail::kLaunchInstants;
     progress.add_sweep_runs(summary.launch_runs);
@@ -728,6 +759,7 @@ ReportSummary make_report(const ReportOptions& options) {
     launch_figures = launch_figure_stage(plan, launch, out, manifest, item_is_fresh, options.force, drawer.get(), fingerprint,
                                          summary.launch_figures_drawn);
     summary.launch_figures = static_cast<int>(launch_figures.size());
+    page_claims = claims_stage(plan.conditions_dir, out, manifest, item_is_fresh, options.force, jobs, summary);
   }
   summary.sweeps_s = seconds_since(t_sweeps);
 
@@ -790,6 +822,7 @@ ReportSummary make_report(const ReportOptions& options) {
     page.runs.push_back(std::move(rp));
   }
   page.launch_figures = std::move(launch_figures);
+  page.claims = std::move(page_claims);
   if (drawer) {
     for (const auto& f : figures) {
       page.figures.push_back({f, fs::exists(out / f.file_name()), fs::exists(out / "thumbs" / f.file_name())});

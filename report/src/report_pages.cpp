@@ -159,6 +159,23 @@ std::string launch_cell(const RunPage& r) {
   return fmt::format("{}/{}: {:.2f} ({:.2f}&ndash;{:.2f}); {}", l.successes(), l.points.size(), p, ci.lo, ci.hi, miss);
 }
 
+/// The appendix's section on the report's three claims: each with its verdict and sentence.
+std::string claims_html(const std::optional<std::vector<claims::ClaimResult>>& list) {
+  std::string h = "<h2 id=\"claims\">Appendix: the report&#39;s claims, tested</h2>\n";
+  h += "<p>The report states three relationships it inferred from physical reasoning, not from its simulations. Each is "
+       "tested here by simulation; the verdict is &ldquo;holds&rdquo; when the stated direction holds at every step of the "
+       "range, &ldquo;holds only where&rdquo; (naming the part) when it holds on part of it, else &ldquo;does not "
+       "hold&rdquo; (docs/claims.md).</p>\n";
+  if (!list) return h + "<p>Not tested: the conditions folder lacks condition 1, 8 or 9.</p>\n";
+  h += "<ol id=\"claims-list\">\n";
+  for (const auto& c : *list) {
+    h += fmt::format("<li><strong>{}</strong><br><span class=\"{}\">{}</span>: {}</li>\n", html_escape(c.claim),
+                     c.verdict == claims::Verdict::holds ? "agree" : "differ", claims::to_string(c.verdict),
+                     html_escape(c.sentence));
+  }
+  return h + "</ol>\n";
+}
+
 /// The appendix's section on the launch instant: what was done, and the figures.
 std::string launch_html(const PageInput& in) {
   std::string h = "<h2 id=\"launch\">Appendix: the launch instant</h2>\n";
@@ -326,6 +343,7 @@ std::string report_json(const PageInput& in) {
   if (in.appendix) {
     j["appendix"] = appendix_json(in.sweeps);
     j["appendix"]["launch_instants"] = {{"instants_per_run", kLaunchInstants}, {"figures", launch_figures_json(in.launch_figures)}};
+    j["appendix"]["claims"] = in.claims ? claims::to_json(*in.claims) : Json(nullptr);
   }
   return j.dump(2) + "\n";
 }
@@ -544,6 +562,7 @@ std::string index_html(const PageInput& in) {
   add("</ul>\n");
   if (in.appendix) {
     add(launch_html(in));
+    add(claims_html(in.claims));
     add(appendix_html(in.sweeps));
   }
   add(fmt::format("<footer>tres {} &middot; run-directory format {} &middot; stack fingerprint: {}</footer>\n", html_escape(version()),

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "claims.hpp"
 #include "launch_study.hpp"
 #include "tres/common/sweep_results.hpp"
 #include "tres/report/report.hpp"
@@ -78,6 +79,8 @@ struct PageInput {
   bool appendix = false;    ///< --sweeps: the page and report.json have the appendix
   std::vector<SweepPage> sweeps;
   std::vector<LaunchFigurePage> launch_figures;
+  /// The report's three claims tested (with --sweeps; none when their conditions are missing).
+  std::optional<std::vector<claims::ClaimResult>> claims;
 };
 
 /// Our outcome of a run from its summary: "success", "failure" or "" (not judged).
