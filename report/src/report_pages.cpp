@@ -156,7 +156,7 @@ std::string launch_cell(const RunPage& r) {
   const auto p = static_cast<double>(l.successes()) / static_cast<double>(l.points.size());
   std::string miss = "no miss";
   if (const auto lo = l.miss_min_ft(), med = l.miss_median_ft(); lo && med) miss = fmt::format("{:.1f} / {:.1f} ft", *lo, *med);
-  return fmt::format("{}/{}: {:.2f} ({:.2f}&ndash;{:.2f}); {}", l.successes(), l.points.size(), p, ci.lo, ci.hi, miss);
+  return fmt::format("{}/{}, {:.2f}<br>({:.2f}&ndash;{:.2f})<br>{}", l.successes(), l.points.size(), p, ci.lo, ci.hi, miss);
 }
 
 /// The appendix's section on the report's three claims: each with its verdict and sentence.
@@ -449,15 +449,16 @@ std::string index_html(const PageInput& in) {
   if (in.appendix) {
     std::int64_t sweep_runs = 0;
     for (const auto& sw : in.sweeps) sweep_runs += sw.finding.runs;
-    add(fmt::format("<p><a href=\"#appendix\">Appendix: envelope sweeps</a>: {} sweeps, {} runs, set against the report&#39;s "
-                    "claims on rotation rates and launcher tilt.</p>\n",
-                    in.sweeps.size(), sweep_runs));
+    add(fmt::format("<p>Appendix: <a href=\"#launch\">the launch instant</a> (every run at {} instants), <a "
+                    "href=\"#claims\">the report&#39;s claims, tested</a>, and <a href=\"#appendix\">envelope sweeps</a>: {} "
+                    "sweeps, {} runs, set against the report&#39;s claims on rotation rates and launcher tilt.</p>\n",
+                    kLaunchInstants, in.sweeps.size(), sweep_runs));
   }
   add("<h2>Runs</h2>\n<table id=\"runs\">\n<thead><tr><th>run</th><th>condition: what it represents</th>"
       "<th>THARV</th><th>extracted</th><th>clearance (strike test)</th><th>miss (part)</th><th>tail clearance</th>"
       "<th>envelope</th><th>snatch g</th><th>pull g</th><th>recontact</th><th>DRI</th><th>our outcome</th>"
       "<th>report&#39;s outcome</th><th>agreement</th>");
-  if (in.appendix) add("<th>launch instants: successes, P(success) (95 %), least / median miss</th>");
+  if (in.appendix) add("<th>launch instants</th>");
   add("<th>figures</th><th>animation</th></tr></thead>\n<tbody>\n");
   for (const auto& r : in.runs) {
     const auto& p = *r.plan;
@@ -493,7 +494,7 @@ std::string index_html(const PageInput& in) {
                     fixed(number(member(o, "snatch"), "peak_g"), 1), fixed(number(member(o, "tow"), "mean_gmm2_g"), 1),
                     recontact_cell(o), fixed(number(o, "dri"), 1), ours.empty() ? "not judged" : ours,
                     html_escape(p.reference_outcome), agreement, figs, anim,
-                    in.appendix ? "<td class=\"nw\">" + launch_cell(r) + "</td>" : std::string()));
+                    in.appendix ? "<td class=\"num\">" + launch_cell(r) + "</td>" : std::string()));
   }
   add("</tbody>\n</table>\n");
   add("<p>Clearance (the strike test, which decides the outcome): the least distance between the crewman and the aircraft "
@@ -505,6 +506,12 @@ std::string index_html(const PageInput& in) {
       "Recontact: a re-entry into the aircraft&#39;s box after he left it, with the part it came nearest to, flagged as a "
       "late strike when it touched. DRI: the dynamic response index. THARV 77&deg; is the rocket 13&deg; ahead of "
       "vertical, 63&deg; is 27&deg; ahead.</p>\n");
+  if (in.appendix) {
+    add(fmt::format("<p>Launch instants: the run judged again at {} ejection instants over its manoeuvre&#39;s period (<a "
+                    "href=\"#launch\">below</a>): the successes, P(success) with its 95 % Wilson interval, and the least and "
+                    "median miss distance over the instants.</p>\n",
+                    kLaunchInstants));
+  }
 
   add(gallery_html(in));
 

@@ -3,7 +3,7 @@
 // miss, the JSON round trip; and `tres report --sweeps --only 8` end to end: launch/8.json's 24
 // instants against an independent `tres run --set start=...` of three of them, k = 0 equal to the
 // standard run, report.json's launch_instants and the second confusion matrix computed from the
-// file, the figure, and a rerun that simulates nothing.
+// file, the figure, the three claims on the page and in report.json, and a rerun that simulates nothing.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -156,6 +156,18 @@ TEST(ReportLaunch, EveryRunAt24InstantsAgreesWithTresRunAndIsIncremental) {
   EXPECT_EQ(m["ours_success_report_failure"], majority ? 1 : 0);
   const std::string html = slurp(out / "index.html");
   EXPECT_NE(html.find("id=\"confusion-launch\""), std::string::npos);
+  // The three claims: report.json's are claims.json's, each verdict one of the three, on the page.
+  const auto& claims = rj["appendix"]["claims"];
+  ASSERT_EQ(claims.size(), 3U);
+  EXPECT_EQ(claims, read_json(out / "claims.json"));
+  for (const auto& c : claims) {
+    const std::string v = c["verdict"].get<std::string>();
+    EXPECT_TRUE(v == "holds" || v == "does not hold" || v == "holds only where") << v;
+    EXPECT_NE(html.find(c["verdict"].get<std::string>() + "</span>: "), std::string::npos) << v;
+    EXPECT_FALSE(c["numbers"].empty());
+  }
+  EXPECT_NE(html.find("id=\"claims\""), std::string::npos);
+  EXPECT_NE(first.err.find("claims tested"), std::string::npos) << first.err;
   EXPECT_NE(html.find("id=\"launch\""), std::string::npos);
 #ifdef TRES_TEST_HAVE_RENDER
   const auto& figs = rj["appendix"]["launch_instants"]["figures"];
@@ -172,6 +184,7 @@ TEST(ReportLaunch, EveryRunAt24InstantsAgreesWithTresRunAndIsIncremental) {
   const auto again = run_tres(cmd, tmp);
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.err.find("launch instants: 24 runs (0 simulated)"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("claims unchanged"), std::string::npos) << again.err;
   EXPECT_EQ(mtimes(out), before);
 }
 
