@@ -1,6 +1,7 @@
 # tres::common: what every module shares and nothing physical: input errors with file and line,
 # bounded reading of input files and their UTF-8 check, atomic file writing, content hashing,
-# self-checking run directories (XXH3-64, libxxhash-dev), shortest round-trip number formatting, a sweep folder's results, the version.
+# self-checking run directories (XXH3-64, libxxhash-dev), shortest round-trip number formatting, a sweep folder's results
+# and a one_at_a_time sweep's sensitivity, the version.
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(tres_common
   src/error.cpp
@@ -9,6 +10,7 @@ add_library(tres_common
   src/html.cpp
   src/input_file.cpp
   src/numfmt.cpp
+  src/sensitivity.cpp
   src/sweep_results.cpp
   src/verify.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)

@@ -52,7 +52,34 @@ std::optional<bool> optional_boolean(const std::string& text, const std::string&
   return boolean(text, where, field);
 }
 
+/// A choice's level name as its index into `names`.
+double level_index(const std::vector<std::string>& names, const std::string& text, const std::string& where,
+                   const std::string& field) {
+  const auto it = std::find(names.begin(), names.end(), text);
+  if (it == names.end())
+    throw InputError(where, field, fmt::format("'{}' is not one of its levels ({})", text, fmt::join(names, ", ")));
+  return static_cast<double>(it - names.begin());
+}
+
+/// sweep.json's low, high or base of a one_at_a_time variable: a number, or a level's name.
+double factor_value(const nlohmann::json& v, const SweepVariable& sv, const char* key, const std::string& where) {
+  if (!v.contains(key)) return kNaN;
+  const auto& x = v.at(key);
+  if (x.is_string())
+    return level_index(sv.names, x.get<std::string>(), where, fmt::format("variables.{}.{}", sv.name, key));
+  return x.get<double>();
+}
+
 }  // namespace
+
+std::string SweepVariable::text(double value) const {
+  if (!names.empty()) {
+    const auto k = static_cast<std::size_t>(value);
+    return value >= 0.0 && k < names.size() && static_cast<double>(k) == value ? names[k] : "?";
+  }
+  std::string s = std::isnan(value) ? std::string("n/a") : fmt::format("{}", value);
+  return unit.empty() ? s : s + " " + unit;
+}
 
 Interval wilson_interval(std::int64_t k, std::int64_t n) {
   if (n <= 0) return {0.0, 1.0};
@@ -66,6 +93,7 @@ Interval wilson_interval(std::int64_t k, std::int64_t n) {
 
 SweepData read_sweep_results(const fs::path& dir) {
   SweepData d;
+  d.dir = dir;
   const fs::path jf = dir / "sweep.json";
   nlohmann::json j;
   try {
@@ -87,6 +115,12 @@ SweepData read_sweep_results(const fs::path& dir) {
       sv.unit = v.value("unit", "");
       sv.column = v.value("column", sv.name);
       if (v.contains("values")) sv.values = v["values"].get<std::vector<double>>();
+      if (v.contains("levels")) sv.names = v["levels"].get<std::vector<std::string>>();
+      if (d.sampling == "one_at_a_time") {
+        sv.low = factor_value(v, sv, "low", jf.string());
+        sv.high = factor_value(v, sv, "high", jf.string());
+        sv.base = factor_value(v, sv, "base", jf.string());
+      }
       d.variables.push_back(sv);
     }
     if (j.contains("plot") && j["plot"].is_object())
@@ -130,7 +164,12 @@ SweepData read_sweep_results(const fs::path& dir) {
     if (f.size() != head.size()) throw InputError(where, "", fmt::format("{} fields; the header has {}", f.size(), head.size()));
     SweepRow r;
     r.run = static_cast<std::int64_t>(number(f[c_run], where, "run"));
-    for (const auto c : c_vars) r.values.push_back(number(f[c], where, head[c]));
+    for (std::size_t v = 0; v < c_vars.size(); ++v) {
+      const std::string& cell = f[c_vars[v]];
+      const auto& names = d.variables[v].names;
+      r.values.push_back(names.empty() ? number(cell, where, head[c_vars[v]])
+                                       : level_index(names, cell, where, head[c_vars[v]]));
+    }
     r.extracted = boolean(f[c_ext], where, "extracted");
     r.clear = f[c_clear].empty() ? false : boolean(f[c_clear], where, "clear");  // empty: never extracted
     r.success = boolean(f[c_ok], where, "success");

@@ -4,9 +4,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <string>
 
 #include <fmt/format.h>
 
+#include "tres/common/numfmt.hpp"
 #include "tres/sim/constants.hpp"
 
 namespace tres::sim {
@@ -177,6 +179,25 @@ std::optional<double> parse_quantity(std::string_view text, const FieldUnit& fie
   error = fmt::format("unit '{}' is a {}, expected a {} such as {}", unit_text,
                       dimension_name(unit->dimension), dimension_name(field.dimension), field.bare_unit);
   return std::nullopt;
+}
+
+std::optional<double> number_in_unit(double internal, const FieldUnit& field, std::string_view unit_text) {
+  const std::string suffix = unit_text.empty() ? std::string() : fmt::format(" {}", unit_text);
+  std::string error;
+  const auto per_unit = parse_quantity(fmt::format("1{}", suffix), field, error);
+  if (!per_unit || *per_unit == 0.0) return std::nullopt;
+  const double quotient = internal / *per_unit;
+  if (!std::isfinite(quotient)) return quotient;
+  // Read back through the same text path as a file's value: a weight given in a mass unit is
+  // scaled twice (unit, then g0), which one division does not undo to the last bit.
+  for (int digits = 1; digits <= 17; ++digits) {
+    const std::string text = fmt::format("{:.{}g}", quotient, digits);
+    double candidate = 0.0;
+    (void)std::from_chars(text.data(), text.data() + text.size(), candidate);
+    const auto back = parse_quantity(shortest(candidate) + suffix, field, error);
+    if (back && *back == internal) return candidate;
+  }
+  return quotient;
 }
 
 }  // namespace tres::sim

@@ -173,9 +173,14 @@ void append_cell(std::string& out, const Json& v, const char* column) {
 std::string result_row(const Sweep& sw, std::int64_t index, const report::Outcome& o, const sim::RunResult& /*result*/) {
   const Json& j = o.json;
   std::string row = std::to_string(index);
-  for (const double v : run_values(sw, index)) {
+  const std::vector<double> values = run_values(sw, index);
+  for (std::size_t v = 0; v < values.size(); ++v) {
     row += ',';
-    append_shortest(row, v);
+    // A choice's level by name (cg, distributed); numbers in their shortest text.
+    if (sw.variables[v].levels.empty())
+      append_shortest(row, values[v]);
+    else
+      append_text(row, sw.variables[v].cell(values[v]));
   }
   for (const char* key : {"extracted", "clear", "success", "clearance_ft", "peak_gees", "dri", "emergence_s", "egress_s", "miss_ft",
                           "miss_part", "tail_clearance_ft", "envelope_ft", "inside_envelope"}) {

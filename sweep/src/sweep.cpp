@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -23,8 +24,13 @@ namespace fs = std::filesystem;
 namespace tres::sweep {
 namespace {
 
-constexpr std::string_view kTopKeys[] = {"title", "base", "set", "grid", "latin_hypercube", "monte_carlo", "plot"};
+constexpr std::string_view kTopKeys[] = {"title", "base", "set", "grid", "latin_hypercube", "monte_carlo",
+                                         "one_at_a_time", "plot"};
 constexpr std::string_view kSampleKeys[] = {"runs", "seed", "vary"};
+constexpr std::string_view kOneAtATimeKeys[] = {"vary"};
+// The model-variant choices one_at_a_time may vary, with their levels in sim::AeroLaw's order.
+constexpr std::string_view kChoices[] = {"ROCKET_AERO", "CREW_AERO"};
+constexpr std::string_view kAeroLevels[] = {"cg", "distributed"};
 constexpr std::string_view kRangeKeys[] = {"from", "to", "steps"};
 constexpr std::string_view kDistributions[] = {"uniform", "normal"};
 constexpr std::int64_t kMaxRuns = 100'000'000;
@@ -218,6 +224,91 @@ Variable read_sampled(const Ctx& c, const YAML::Node& key, const YAML::Node& n, 
   return v;
 }
 
+bool is_choice(std::string_view name) {
+  return std::find(std::begin(kChoices), std::end(kChoices), name) != std::end(kChoices);
+}
+
+/// Why `name` cannot be a one_at_a_time factor (it is neither a parameter nor a choice).
+std::string not_a_factor(const std::string& name) {
+  constexpr std::string_view only =
+      "one_at_a_time varies parameters only (docs/model.md §9, tres params) and ROCKET_AERO, CREW_AERO";
+  if (variable_unit(name) || name == "ignition" || name == "interpolation" || name == "dt" || name == "JUDGE_HORIZON")
+    return fmt::format("not an escape-system parameter; {}; vary it in a grid or fix it under set:", only);
+  std::vector<std::string_view> names(std::begin(kChoices), std::end(kChoices));
+  for (const auto& p : sim::parameter_table()) names.push_back(p.name);
+  const std::string hint = sim::nearest_name(name, names);
+  return hint.empty() ? fmt::format("unknown parameter; {}", only)
+                      : fmt::format("unknown parameter; did you mean '{}'? ({})", hint, only);
+}
+
+/// One factor of one_at_a_time: NAME: [LOW, HIGH], a parameter in its units or a choice by its
+/// level names, and the base scenario's value in the same display unit.
+Variable read_factor(const Ctx& c, const YAML::Node& key, const YAML::Node& n, const sim::Scenario& base) {
+  Variable v;
+  v.name = key.Scalar();
+  v.where = c.at(key);
+  v.field = "one_at_a_time.vary." + v.name;
+  const bool choice = is_choice(v.name);
+  const sim::ParameterInfo* info = choice ? nullptr : sim::find_parameter(v.name);
+  if (!choice && !info) c.fail(key, v.field, not_a_factor(v.name));
+  if (choice) v.levels.assign(std::begin(kAeroLevels), std::end(kAeroLevels));
+  if (!n.IsSequence() || n.size() != 2)
+    c.fail(n, v.field,
+           !n.IsSequence()
+               ? std::string("expected two values, [LOW, HIGH]")
+               : fmt::format("{} given; expected exactly two, [LOW, HIGH]",
+                             n.size() == 1 ? std::string("one value") : fmt::format("{} values", n.size())));
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string field = fmt::format("{}[{}]", v.field, i);
+    if (choice) {
+      const auto it = n[i].IsScalar() ? std::find(std::begin(kAeroLevels), std::end(kAeroLevels), trim(n[i].Scalar()))
+                                      : std::end(kAeroLevels);
+      if (it == std::end(kAeroLevels))
+        c.fail(n[i], field, fmt::format("'{}' is not a drag law; expected cg or distributed",
+                                        n[i].IsScalar() ? n[i].Scalar() : "?"));
+      v.values.push_back(static_cast<double>(it - std::begin(kAeroLevels)));
+    } else {
+      const Quantity q = read_quantity(c, n[i], field, info->unit);
+      same_unit(c, n[i], field, v, q, i == 0);
+      v.values.push_back(q.number);
+    }
+  }
+  if (v.values[0] == v.values[1])
+    c.fail(n, v.field, fmt::format("LOW and HIGH are both {}; expected two different values", v.text(v.values[0])));
+  if (choice) {
+    const sim::AeroLaw law = v.name == "ROCKET_AERO" ? base.params.ROCKET_AERO : base.params.CREW_AERO;
+    v.base = static_cast<double>(std::find(v.levels.begin(), v.levels.end(), sim::to_string(law)) - v.levels.begin());
+  } else {
+    const auto shown = sim::number_in_unit(base.params.*(info->field), info->unit, v.unit);
+    if (!shown) throw InternalError(fmt::format("{}: the base's {} cannot be shown in '{}'", v.where, v.name, v.unit));
+    v.base = *shown;
+  }
+  return v;
+}
+
+/// one_at_a_time: {vary: {NAME: [LOW, HIGH], ...}}; the run count follows from the factors.
+void read_one_at_a_time(const Ctx& c, const YAML::Node& o, Sweep& sw) {
+  sw.sampling = Sampling::one_at_a_time;
+  if (!o.IsMap()) c.fail(o, "one_at_a_time", "expected a mapping with vary:");
+  for (const auto& kv : o) {
+    const std::string key = kv.first.Scalar();
+    if (key == "runs")
+      c.fail(kv.first, "one_at_a_time.runs",
+             "not for one_at_a_time: the runs follow from the factors (1 + 2 per factor)");
+    if (key == "seed") c.fail(kv.first, "one_at_a_time.seed", "not for one_at_a_time: nothing in it is random");
+  }
+  check_keys(c, o, kOneAtATimeKeys, "one_at_a_time.");
+  const YAML::Node& vary = o["vary"];
+  if (!vary || !vary.IsMap() || vary.size() == 0)
+    c.fail(vary ? vary : o, "one_at_a_time.vary", "expected a mapping of parameters to [LOW, HIGH]");
+  for (const auto& kv : vary) {
+    for (const auto& v : sw.variables)
+      if (v.name == kv.first.Scalar()) c.fail(kv.first, "one_at_a_time.vary." + v.name, "given twice");
+    sw.variables.push_back(read_factor(c, kv.first, kv.second, sw.base));
+  }
+  sw.runs = 1 + 2 * static_cast<std::int64_t>(sw.variables.size());
+}
+
 // plot: is copied into sweep.json as it is, within the bounds of the scenario's meta
 // (sim/src/scenario.cpp): YAML aliases can make a short file expand into billions of values or
 // gigabytes of text, or refer to themselves ('plot: &p {x: *p}' recursed until the stack
@@ -259,14 +350,17 @@ nlohmann::ordered_json to_json(const Ctx& c, const YAML::Node& n, PlotBudget& bu
   return nullptr;
 }
 
-std::string value_text(const Variable& v, double value) {
-  return v.unit.empty() ? shortest(value) : shortest(value) + " " + v.unit;
+/// one_at_a_time: the factor run `index` varies; none for run 0, the base.
+std::optional<std::size_t> one_at_a_time_factor(const Sweep& sw, std::int64_t index) {
+  if (index < 0 || index >= sw.runs) throw InternalError(fmt::format("run {} of a sweep of {} runs", index, sw.runs));
+  if (index == 0) return std::nullopt;
+  return static_cast<std::size_t>((index - 1) / 2);
 }
 
 /// Applies one variable, rethrowing apply_setting's complaint at the variable's place.
 void apply_variable(sim::Scenario& s, const Variable& v, double value, const std::string& what) {
   try {
-    sim::apply_setting(s, v.name, value_text(v, value), v.where);
+    sim::apply_setting(s, v.name, v.text(value), v.where);
   } catch (const InputError& e) {
     throw InputError(v.where, e.field() == v.name ? v.field : e.field(), what.empty() ? e.message() : fmt::format("{}: {}", what, e.message()));
   }
@@ -279,11 +373,22 @@ const char* to_string(Sampling s) {
     case Sampling::grid: return "grid";
     case Sampling::latin_hypercube: return "latin_hypercube";
     case Sampling::monte_carlo: return "monte_carlo";
+    case Sampling::one_at_a_time: return "one_at_a_time";
   }
   return "?";
 }
 
 std::string Variable::header() const { return unit.empty() ? name : fmt::format("{} [{}]", name, unit); }
+
+std::string Variable::cell(double value) const {
+  if (levels.empty()) return shortest(value);
+  const auto k = static_cast<std::size_t>(value);
+  if (!(value >= 0.0) || k >= levels.size() || static_cast<double>(k) != value)
+    throw InternalError(fmt::format("{}: level index {} of {} levels", name, shortest(value), levels.size()));
+  return levels[k];
+}
+
+std::string Variable::text(double value) const { return unit.empty() ? cell(value) : cell(value) + " " + unit; }
 
 Sweep parse_sweep(const std::string& text, const fs::path& file) {
   const Ctx c{file.string()};
@@ -295,7 +400,8 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
     throw InputError(location(c.file, e.mark.line + 1), "", "YAML syntax error: " + e.msg);
   }
   if (!root || !root.IsMap())
-    throw InputError(location(c.file, 1), "", "expected a mapping with base: and one of grid:, latin_hypercube:, monte_carlo:");
+    throw InputError(location(c.file, 1), "",
+                     "expected a mapping with base: and one of grid:, latin_hypercube:, monte_carlo:, one_at_a_time:");
   check_keys(c, root, kTopKeys, "");
 
   Sweep sw;
@@ -330,10 +436,12 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
     sw.plot = to_json(c, root["plot"], budget, 0);
   }
 
-  const int sections = (root["grid"] ? 1 : 0) + (root["latin_hypercube"] ? 1 : 0) + (root["monte_carlo"] ? 1 : 0);
+  const int sections = (root["grid"] ? 1 : 0) + (root["latin_hypercube"] ? 1 : 0) + (root["monte_carlo"] ? 1 : 0) +
+                       (root["one_at_a_time"] ? 1 : 0);
   if (sections != 1)
     c.fail(root, sections == 0 ? "grid" : "monte_carlo",
-           sections == 0 ? "missing; give one of grid:, latin_hypercube:, monte_carlo:" : "give only one of grid:, latin_hypercube:, monte_carlo:");
+           sections == 0 ? "missing; give one of grid:, latin_hypercube:, monte_carlo:, one_at_a_time:"
+                         : "give only one of grid:, latin_hypercube:, monte_carlo:, one_at_a_time:");
   auto check_duplicate = [&](const YAML::Node& key, const std::string& field) {
     for (const auto& v : sw.variables)
       if (v.name == key.Scalar()) c.fail(key, field, "given twice");
@@ -349,6 +457,8 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
       if (runs > kMaxRuns) c.fail(kv.first, "grid", fmt::format("more than {} runs", kMaxRuns));
     }
     sw.runs = runs;
+  } else if (const auto& o = root["one_at_a_time"]) {
+    read_one_at_a_time(c, o, sw);
   } else {
     const bool lhs = static_cast<bool>(root["latin_hypercube"]);
     const std::string section = lhs ? "latin_hypercube" : "monte_carlo";
@@ -410,6 +520,12 @@ std::vector<double> run_values(const Sweep& sw, std::int64_t index) {
     }
     return out;
   }
+  if (sw.sampling == Sampling::one_at_a_time) {
+    for (const auto& v : sw.variables) out.push_back(v.base);
+    if (const auto factor = one_at_a_time_factor(sw, index))
+      out[*factor] = sw.variables[*factor].values[static_cast<std::size_t>((index - 1) % 2)];
+    return out;
+  }
   Xoshiro256 g(stream_key(sw.seed, static_cast<std::uint64_t>(index)));
   for (std::size_t v = 0; v < sw.variables.size(); ++v) {
     double u = g.uniform();
@@ -424,8 +540,16 @@ std::vector<double> run_values(const Sweep& sw, std::int64_t index) {
 sim::Scenario run_scenario(const Sweep& sw, std::int64_t index) {
   sim::Scenario s = sw.base;
   const auto values = run_values(sw, index);
+  if (sw.sampling == Sampling::one_at_a_time) {
+    // Only the varied factor: the others keep the base's own values, not their display text.
+    if (const auto f = one_at_a_time_factor(sw, index))
+      apply_variable(s, sw.variables[*f], values[*f],
+                     fmt::format("run {} ({} = {})", index, sw.variables[*f].name, sw.variables[*f].text(values[*f])));
+    return s;
+  }
   for (std::size_t v = 0; v < values.size(); ++v)
-    apply_variable(s, sw.variables[v], values[v], fmt::format("run {} ({} = {})", index, sw.variables[v].name, value_text(sw.variables[v], values[v])));
+    apply_variable(s, sw.variables[v], values[v],
+                   fmt::format("run {} ({} = {})", index, sw.variables[v].name, sw.variables[v].text(values[v])));
   return s;
 }
 
@@ -464,12 +588,13 @@ nlohmann::ordered_json sweep_json(const Sweep& sw, const Shard& shard) {
   j["fingerprint"] = sweep_fingerprint(sw);
   j["sampling"] = to_string(sw.sampling);
   j["runs"] = sw.runs;
-  if (sw.sampling == Sampling::grid) j["seed"] = nullptr;
+  const bool random = sw.sampling == Sampling::latin_hypercube || sw.sampling == Sampling::monte_carlo;
+  if (!random) j["seed"] = nullptr;
   else j["seed"] = sw.seed;
-  j["random"] = sw.sampling == Sampling::grid
-                    ? nlohmann::ordered_json(nullptr)
-                    : nlohmann::ordered_json("xoshiro256** per run, keyed by mix64(mix64(seed) ^ mix64(0x9E3779B97F4A7C15 (i + 1))); "
-                                             "uniform ((x >> 11) + 0.5) 2^-53; normal by AS 241 (docs/sweeps.md)");
+  j["random"] = !random ? nlohmann::ordered_json(nullptr)
+                        : nlohmann::ordered_json(
+                              "xoshiro256** per run, keyed by mix64(mix64(seed) ^ mix64(0x9E3779B97F4A7C15 (i + 1))); "
+                              "uniform ((x >> 11) + 0.5) 2^-53; normal by AS 241 (docs/sweeps.md)");
   auto& vars = j["variables"] = nlohmann::ordered_json::array();
   for (const auto& v : sw.variables) {
     nlohmann::ordered_json jv;
@@ -478,6 +603,15 @@ nlohmann::ordered_json sweep_json(const Sweep& sw, const Shard& shard) {
     jv["column"] = v.header();
     if (sw.sampling == Sampling::grid) {
       jv["values"] = v.values;
+    } else if (sw.sampling == Sampling::one_at_a_time) {
+      // Numbers in the display unit, or a choice's level names (with every level it has).
+      auto value = [&](double x) {
+        return v.levels.empty() ? nlohmann::ordered_json(x) : nlohmann::ordered_json(v.cell(x));
+      };
+      jv["low"] = value(v.values[0]);
+      jv["high"] = value(v.values[1]);
+      jv["base"] = value(v.base);
+      if (!v.levels.empty()) jv["levels"] = v.levels;
     } else {
       const bool uni = v.distribution.kind == Distribution::Kind::uniform;
       jv["distribution"] = uni ? "uniform" : "normal";

@@ -275,7 +275,12 @@ TEST_F(ReportSweeps, BadSweepFilesAreInputErrorsBeforeAnythingRuns) {
 tres::SweepData table(const std::vector<std::pair<std::string, std::string>>& vars,
                       const std::vector<std::vector<double>>& values, const std::vector<bool>& ok) {
   tres::SweepData t;
-  for (const auto& [name, unit] : vars) t.variables.push_back({name, unit, name, {}});
+  for (const auto& [name, unit] : vars) {
+    tres::SweepVariable v;
+    v.name = v.column = name;
+    v.unit = unit;
+    t.variables.push_back(v);
+  }
   for (std::size_t i = 0; i < values.size(); ++i) {
     tres::SweepRow r;
     r.values = values[i];

@@ -2,6 +2,8 @@
 // definitions are exact, dimension checks, and the messages users see.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "tres/sim/constants.hpp"
 #include "tres/sim/units.hpp"
 
@@ -57,4 +59,20 @@ TEST(Units, ErrorsSayWhatIsWrongAndWhatWasExpected) {
   EXPECT_NE(error_of("ten", kLen).find("'ten' is not a number"), std::string::npos);
   EXPECT_NE(error_of("nan", kLen).find("not a finite number"), std::string::npos);
   EXPECT_NE(error_of("inf ft", kLen).find("not a finite number"), std::string::npos);
+}
+
+TEST(Units, NumberInUnitIsTheShortestTextThatReadsBack) {
+  const FieldUnit angle{dim::angle, "deg"}, weight{dim::force, "lbf", true}, length{dim::length, "ft"};
+  // 77 deg in rad is not 77 times a round number: the division alone gives 77.00000000000001.
+  EXPECT_EQ(number_in_unit(77.0 * kDegToRad, angle, "deg"), 77.0);
+  EXPECT_EQ(number_in_unit(77.0 * kDegToRad, angle, ""), 77.0);  // bare: the field's unit
+  EXPECT_EQ(number_in_unit(77.0 * kDegToRad, angle, "rad"), 77.0 * kDegToRad);
+  EXPECT_EQ(number_in_unit(10.0, length, "in"), 120.0);
+  // A weight in a mass unit: whatever the digits, they read back as the same lbf.
+  const auto kg = number_in_unit(200.0, weight, "kg");
+  ASSERT_TRUE(kg.has_value());
+  EXPECT_NEAR(*kg, 90.7186, 1e-4);
+  EXPECT_EQ(q(fmt::format("{} kg", *kg).c_str(), weight), 200.0);
+  EXPECT_FALSE(number_in_unit(10.0, length, "kg").has_value());
+  EXPECT_FALSE(number_in_unit(10.0, length, "parsec").has_value());
 }

@@ -4,6 +4,7 @@
 // report's appendix sentences (report/), which must not depend on each other.
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -11,9 +12,18 @@
 
 namespace tres {
 
+constexpr double kSweepNaN = std::numeric_limits<double>::quiet_NaN();
+
 struct SweepVariable {
   std::string name, unit, column;  ///< "airspeed", "kt", "airspeed [kt]"
   std::vector<double> values;      ///< grid axis values (empty for sampled variables)
+  /// A choice (one_at_a_time's ROCKET_AERO, CREW_AERO): its level names; its results.csv
+  /// cells ("cg") are read as indices into them. Empty for a number.
+  std::vector<std::string> names;
+  /// one_at_a_time: the low, high and base values, display unit (a choice: indices into names).
+  double low = kSweepNaN, high = kSweepNaN, base = kSweepNaN;
+  /// "1600 lbf", "0.1", "cg": a value as the sweep file writes it.
+  [[nodiscard]] std::string text(double value) const;
 };
 
 /// One judged run of results.csv. Numbers are NaN where the cell is empty (null) or the
@@ -40,6 +50,7 @@ struct SweepRow {
 
 struct SweepData {
   std::string title, sampling, tres_version, fingerprint;
+  std::filesystem::path dir;  ///< the folder read (empty for data made in memory), for messages
   std::int64_t runs = 0;
   std::optional<std::uint64_t> seed;
   std::vector<SweepVariable> variables;

@@ -60,4 +60,10 @@ struct FieldUnit {
 /// Scale of a field's bare unit (e.g. pi/180 for "deg"): internal = bare * scale.
 [[nodiscard]] double bare_scale(const FieldUnit& field);
 
+/// The inverse of parse_quantity for one unit: the number that, written as "NUMBER UNIT" (a bare
+/// number when `unit_text` is empty), parse_quantity reads back as exactly `internal`, with the
+/// fewest significant digits ("77" deg for THARV's default, not 77.00000000000001); when no
+/// decimal reads back exactly, the quotient itself. nullopt when the unit does not fit the field.
+[[nodiscard]] std::optional<double> number_in_unit(double internal, const FieldUnit& field, std::string_view unit_text);
+
 }  // namespace tres::sim
