@@ -45,8 +45,9 @@ std::string duration_text(double s) {
 
 void add_sweep_commands(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SweepArgs>();
-  auto* sweep = app.add_subcommand("sweep", "Envelope sweeps and Monte Carlo: run a sweep file (docs/sweeps.md)");
-  sweep->add_option("SWEEP", args->file, "Sweep file (YAML): base scenario and grid, latin_hypercube or monte_carlo");
+  auto* sweep = app.add_subcommand("sweep", "Envelope sweeps, Monte Carlo and sensitivity: run a sweep file (docs/sweeps.md)");
+  sweep->add_option("SWEEP", args->file,
+                    "Sweep file (YAML): base scenario and grid, latin_hypercube, monte_carlo or one_at_a_time");
   sweep->add_option("-o,--out", args->out, "Results folder (a rerun into it resumes)");
   sweep->add_option("-j,--jobs", args->jobs, "Worker threads")->check(CLI::Range(1, 1024));
   sweep->add_option("--shard", args->shard, "Run only the I-th of N deterministic slices (I/N, 1 <= I <= N)");
@@ -100,7 +101,8 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
     plot = nullptr;
   }
   if (plot) {
-    auto* ps = plot->add_subcommand("sweep", "A sweep's figure: success maps (grid) or the Monte Carlo page");
+    auto* ps = plot->add_subcommand(
+        "sweep", "A sweep's figure: success maps (grid), the tornado page (one_at_a_time) or the Monte Carlo page");
     ps->add_option("DIR", args->plot_dir, "Sweep results folder (sweep.json, results.csv)")->required();
     ps->add_option("-o,--out", args->plot_out, "Output PNG file")->required();
     ps->add_option("--x", args->x, "Map: variable along x (default: the sweep file's plot: x, else the first)");

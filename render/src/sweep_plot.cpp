@@ -1,4 +1,5 @@
-// Sweep figures (sweep_plot.hpp): success maps for grids, the Monte Carlo page otherwise.
+// Sweep figures (sweep_plot.hpp): success maps for grids, the tornado page for one_at_a_time
+// (tornado_plot.cpp), the Monte Carlo page otherwise.
 #include "tres/render/sweep_plot.hpp"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include "tres/common/error.hpp"
 #include "tres/common/version.hpp"
 #include "tres/render/plot.hpp"
+#include "tres/render/tornado_plot.hpp"
 
 namespace fs = std::filesystem;
 
@@ -566,7 +568,9 @@ SuccessMapContours success_map_contours(const SweepData& data, const SweepPlotOp
 }
 
 Figure sweep_figure(FigureMaker& maker, const SweepData& data, const SweepPlotOptions& options) {
-  return data.sampling == "grid" ? success_map(maker, data, options) : monte_carlo_page(maker, data, options);
+  if (data.sampling == "grid") return success_map(maker, data, options);
+  if (data.sampling == "one_at_a_time") return tornado_figure(maker, data, options);
+  return monte_carlo_page(maker, data, options);
 }
 
 Figure sweep_figure(FigureMaker& maker, const fs::path& sweep_dir, const SweepPlotOptions& options) {

@@ -9,7 +9,8 @@
 //  - Monte Carlo and Latin hypercube: the probability of success with its 95 % Wilson
 //    interval (as the sample grows), a scatter of the first two variables by outcome, and
 //    histograms of the miss distance (miss_ft; clearance_ft for older files, stated on the
-//    page), peak g and DRI split by outcome.
+//    page), peak g and DRI split by outcome;
+//  - one_at_a_time: the tornado page (tornado_plot.hpp).
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -57,7 +58,8 @@ struct SuccessMapContours {
 /// tres::InputError for an unknown variable in `options`.
 [[nodiscard]] SuccessMapContours success_map_contours(const SweepData& data, const SweepPlotOptions& options = {});
 
-/// The sweep's figure: a success map for a grid, the Monte Carlo page otherwise.
+/// The sweep's figure: a success map for a grid, the tornado page for one_at_a_time (tornado_plot.hpp),
+/// the Monte Carlo page otherwise.
 [[nodiscard]] Figure sweep_figure(FigureMaker& maker, const SweepData& data, const SweepPlotOptions& options = {});
 /// The same from a folder (for the report's appendix).
 [[nodiscard]] Figure sweep_figure(FigureMaker& maker, const std::filesystem::path& sweep_dir,
