@@ -86,6 +86,52 @@ Rect bar_of(const Axes& axes, double base, double value, double y0, double y1, d
   return {std::min(xb, xv), y0, std::max(xb, xv), y1};
 }
 
+/// The page's title, the legend and what the bars mean; returns the bottom of the text, px.
+/// The layout calls it on a scratch list to know where the panels may start.
+double draw_header(DrawList& list, TextEngine& text, const PlotStyle& style, const Page& pg, const std::string& title,
+                   const std::string& subtitle, double right) {
+  const double left = pg.px(60);
+  const int tsize = px_round(12.0 * style.px_per_pt);
+  list.text(text, {left, pg.px(50)}, title,
+            {.size_px = tsize, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
+  const Rect sub = list.text(text, {left, pg.px(50) + 1.5 * tsize}, subtitle,
+                             {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
+  const int size = style.label_font_px;
+  const double sw = 1.2 * size;
+  double x = left, y = std::max(pg.px(190), sub.y1 + 0.8 * size);
+  struct Item {
+    std::string label;
+    Color color;
+    bool line;
+  };
+  const Item items[] = {{"low: the factor at its low value", kLow, false},
+                        {"high: at its high value", kHigh, false},
+                        {"base run (every factor at the base's value)", kBase, true}};
+  for (const auto& it : items) {
+    const double w = sw + 0.4 * size + text.measure(it.label, size);
+    if (x > left && x + w > right) {  // on to the next line
+      x = left;
+      y += 1.8 * sw;
+    }
+    if (it.line)
+      list.segment({x + 0.5 * sw, y - 0.1 * sw}, {x + 0.5 * sw, y + 1.1 * sw}, 1.5 * style.frame_width_px, it.color);
+    else
+      list.fill_rect({x, y, x + sw, y + sw}, it.color);
+    list.text(text, {x + sw + 0.4 * size, y + 0.5 * sw}, it.label,
+              {.size_px = size, .color = style.text_color, .valign = VAlign::kMiddle});
+    x += w + 1.5 * size;
+  }
+  const std::string note =
+      "Each row: the output with one factor at its low value (upper bar) and at its high value (lower bar), "
+      "from the base run's value; rows sorted by |high \u2212 low|, the largest on top.";
+  double ny = y + 1.9 * sw;
+  for (const auto& line : wrap_text(text, note, style.tick_font_px, right - left)) {
+    list.text(text, {left, ny}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
+    ny += 1.35 * style.tick_font_px;
+  }
+  return ny;
+}
+
 }  // namespace
 
 TornadoLayout tornado_layout(TextEngine& text, const Sensitivity& s, double dpi) {
@@ -104,7 +150,11 @@ TornadoLayout tornado_layout(TextEngine& text, const Sensitivity& s, double dpi)
   const double pad = pg.px(6);
   const double row_h = std::max(pg.px(40), (pg.px(200) - 2.0 * pad) / static_cast<double>(std::max<std::size_t>(n, 1)));
   const double frame_h = row_h * static_cast<double>(n) + 2.0 * pad;
-  const double above = pg.px(110), below = pg.px(120), top = pg.px(300);
+  const double above = pg.px(110), below = pg.px(120);
+  // The panels start below the header; the first titles sit 52 px (at 200 dpi) above their frames.
+  DrawList scratch;
+  const double header_bottom = draw_header(scratch, text, style, pg, "", "", out.width_px - pg.px(60));
+  const double top = std::max(pg.px(300), header_bottom + pg.px(20) - (above - pg.px(52) - 1.2 * style.title_font_px));
   const double cell_h = above + frame_h + below;
   out.height_px = px_round(top + 3.0 * cell_h + pg.px(60));
   const double bar_h = std::min(0.36 * row_h, pg.px(24));
@@ -202,46 +252,6 @@ void draw_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const 
                .valign = VAlign::kMiddle});
 }
 
-/// The page's title, what the bars mean, and the legend.
-void draw_header(DrawList& list, TextEngine& text, const PlotStyle& style, const Page& pg, const SweepData& d,
-                 const Sensitivity& s, double right) {
-  const double left = pg.px(60);
-  const int tsize = px_round(12.0 * style.px_per_pt);
-  list.text(text, {left, pg.px(50)}, d.title.empty() ? std::string("Sensitivity") : d.title,
-            {.size_px = tsize, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
-  list.text(text, {left, pg.px(50) + 1.5 * tsize},
-            fmt::format("One factor at a time: {} factors, {} runs; tres {}", s.factors.size(), d.rows.size(),
-                        d.tres_version),
-            {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
-  const int size = style.label_font_px;
-  const double sw = 1.2 * size, y = pg.px(190);
-  double x = left;
-  struct Item {
-    std::string label;
-    Color color;
-    bool line;
-  };
-  const Item items[] = {{"low: the factor at its low value", kLow, false},
-                        {"high: at its high value", kHigh, false},
-                        {"base run (every factor at the base's value)", kBase, true}};
-  for (const auto& it : items) {
-    if (it.line)
-      list.segment({x + 0.5 * sw, y - 0.1 * sw}, {x + 0.5 * sw, y + 1.1 * sw}, 1.5 * style.frame_width_px, it.color);
-    else
-      list.fill_rect({x, y, x + sw, y + sw}, it.color);
-    const Rect box = list.text(text, {x + sw + 0.4 * size, y + 0.5 * sw}, it.label,
-                               {.size_px = size, .color = style.text_color, .valign = VAlign::kMiddle});
-    x = box.x1 + 1.5 * size;
-  }
-  const std::string note =
-      "Each row: the output with one factor at its low value (upper bar) and at its high value (lower bar), "
-      "from the base run's value; rows sorted by |high \u2212 low|, the largest on top.";
-  double ny = y + 1.9 * sw;
-  for (const auto& line : wrap_text(text, note, style.tick_font_px, right - left)) {
-    list.text(text, {left, ny}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
-    ny += 1.35 * style.tick_font_px;
-  }
-}
 
 /// The sixth cell: the base run's outputs and the factors' base values.
 void draw_notes(DrawList& list, TextEngine& text, const PlotStyle& style, const Sensitivity& s, const Rect& cell) {
@@ -283,7 +293,10 @@ Figure tornado_figure(FigureMaker& maker, const SweepData& d, const SweepPlotOpt
   const Page pg{o.dpi / 200.0};
   const TornadoLayout layout = tornado_layout(text, s, o.dpi);
   DrawList list;
-  draw_header(list, text, style, pg, d, s, layout.width_px - pg.px(60));
+  (void)draw_header(list, text, style, pg, d.title.empty() ? std::string("Sensitivity") : d.title,
+                    fmt::format("One factor at a time: {} factors, {} runs; tres {}", s.factors.size(), d.rows.size(),
+                                d.tres_version),
+                    layout.width_px - pg.px(60));
   for (const auto& p : layout.panels) draw_panel(list, text, style, pg, s, p);
   draw_notes(list, text, style, s, layout.notes);
   Figure fig;
