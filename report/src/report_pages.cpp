@@ -106,6 +106,7 @@ std::string animation_path(const std::string& run, const char* file) { return fm
 
 const char* sampling_text(const std::string& sampling) {
   if (sampling == "grid") return "grid";
+  if (sampling == "one_at_a_time") return "one factor at a time";
   if (sampling == "monte_carlo") return "Monte Carlo";
   if (sampling == "latin_hypercube") return "Latin hypercube";
   return "sample";
@@ -132,6 +133,18 @@ Json appendix_json(const std::vector<SweepPage>& sweeps) {
   }
   Json j;
   j["sweeps"] = std::move(list);
+  // The tornado charts (one-at-a-time sweeps): per chart the base run's outputs and per factor
+  // its name, low and high values and the outputs at each (the finding's numbers).
+  Json sensitivity = Json::array();
+  for (const auto& s : sweeps) {
+    if (s.info.sampling != "one_at_a_time" || s.finding.numbers.value("kind", "") != "sensitivity") continue;
+    sensitivity.push_back({{"name", s.name},
+                           {"title", s.info.title},
+                           {"figure", s.figure ? Json(s.figure_file()) : Json(nullptr)},
+                           {"base", s.finding.numbers["base"]},
+                           {"factors", s.finding.numbers["factors"]}});
+  }
+  j["sensitivity"] = std::move(sensitivity);
   return j;
 }
 

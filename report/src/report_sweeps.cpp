@@ -13,6 +13,7 @@
 
 #include "report_pages.hpp"
 #include "tres/common/error.hpp"
+#include "tres/common/sensitivity.hpp"
 
 namespace tres::report {
 namespace {
@@ -428,6 +429,62 @@ SweepFinding sampled_finding(const SweepData& t, const SweepInfo& info, SweepFin
 }
 
 /// Any other grid: the count, and the span of each variable over the failures.
+// ---- One factor at a time -----------------------------------------------------------------
+
+Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json outputs_json(const SensitivityOutputs& o) {
+  Json j = Json::object();
+  for (const auto& info : sensitivity_outputs()) j[std::string(info.column)] = number_or_null(o.*(info.field));
+  return j;
+}
+
+/// "8.9 ft", "23.4 g", "16.3" (the DRI), "n/a" for NaN.
+std::string output_text(double v, std::string_view unit) {
+  if (!std::isfinite(v)) return "n/a";
+  const int digits = unit == "s" ? 3 : unit == "ft" ? 2 : 1;
+  return unit.empty() ? fmt::format("{:.{}f}", v, digits) : fmt::format("{:.{}f} {}", v, digits, unit);
+}
+
+/// A tornado chart's sentence: per output its base value and the three factors that move it
+/// most (by |high - low|; a factor without both values last), with the output at each end.
+SweepFinding sensitivity_finding(const SweepData& t, SweepFinding f) {
+  const Sensitivity s = sensitivity_of(t);
+  Json factors = Json::array();
+  for (const auto& fa : s.factors) {
+    factors.push_back({{"name", fa.name},
+                       {"low", fa.low_text},
+                       {"high", fa.high_text},
+                       {"base", fa.base_text},
+                       {"at_low", outputs_json(fa.at_low)},
+                       {"at_high", outputs_json(fa.at_high)}});
+  }
+  std::vector<std::string> parts;
+  for (const auto& info : sensitivity_outputs()) {
+    std::vector<const SensitivityFactor*> order;
+    for (const auto& fa : s.factors) order.push_back(&fa);
+    const auto spread = [&](const SensitivityFactor* fa) {
+      const double d = std::abs(fa->at_high.*(info.field) - fa->at_low.*(info.field));
+      return std::isfinite(d) ? d : -1.0;
+    };
+    std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return spread(a) > spread(b); });
+    std::string top;
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, order.size()); ++i) {
+      const auto* fa = order[i];
+      top += fmt::format("{}{} ({} / {})", i == 0 ? "" : ", ", fa->label, output_text(fa->at_low.*(info.field), info.unit),
+                         output_text(fa->at_high.*(info.field), info.unit));
+    }
+    parts.push_back(fmt::format("{} (base {}): most moved by {}", info.title, output_text(s.base.*(info.field), info.unit), top));
+  }
+  f.text = fmt::format("{} of {} runs succeed (the base and each of {} factors at its low and high value). ", f.successes,
+                       f.runs, s.factors.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) f.text += parts[i] + (i + 1 == parts.size() ? "." : "; ");
+  f.numbers["kind"] = "sensitivity";
+  f.numbers["base"] = outputs_json(s.base);
+  f.numbers["factors"] = std::move(factors);
+  return f;
+}
+
 SweepFinding counts_finding(const SweepData& t, SweepFinding f) {
   f.text = fmt::format("{} of {} runs succeed", f.successes, f.runs);
   if (f.successes < f.runs) {
@@ -492,6 +549,7 @@ SweepFinding sweep_finding(const SweepData& t, const SweepInfo& info) {
     f.numbers["kind"] = "counts";
     return f;
   }
+  if (info.sampling == "one_at_a_time") return sensitivity_finding(t, std::move(f));
   if (info.sampling != "grid") return sampled_finding(t, info, std::move(f));
   for (std::size_t i = 0; i < t.variables.size(); ++i) {
     if (is_rate(t.variables[i])) return rate_finding(t, i, std::move(f));

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include <fmt/format.h>
@@ -91,14 +93,17 @@ TEST(LaunchStudy, MissMinimumMedianAndMarginAndTheFileRoundTrip) {
   EXPECT_THROW((void)report::detail::launch_study_from_json(nlohmann::json::parse(R"({"run": "8"})"), "x.json"), InputError);
 }
 
-/// An appendix folder with one two-run sweep (the list may not be empty); the launch-instant study
-/// comes with --sweeps.
+/// An appendix folder with a two-run grid and a five-run one-at-a-time sweep (a tornado chart);
+/// the launch-instant study and the claims come with --sweeps.
 fs::path small_appendix(const TempDir& tmp) {
   const fs::path dir = tmp / "sweeps";
   fs::create_directories(dir);
-  std::ofstream(dir / "appendix.txt") << "two.yaml\n";
+  std::ofstream(dir / "appendix.txt") << "two.yaml\ntornado-t.yaml\n";
   std::ofstream(dir / "two.yaml") << "base: " << source_path("report/conditions/condition-01.yaml")
                                   << "\ngrid:\n  airspeed: [200 kt, 250 kt]\n";
+  std::ofstream(dir / "tornado-t.yaml") << "title: \"Sensitivity, test\"\nbase: " << source_path("report/conditions/condition-01.yaml")
+                                        << "\none_at_a_time:\n  vary:\n    LJTMAX: [1600 lbf, 2400 lbf]\n"
+                                           "    ROCKET_AERO: [cg, distributed]\n";
   return dir;
 }
 
@@ -167,6 +172,42 @@ TEST(ReportLaunch, EveryRunAt24InstantsAgreesWithTresRunAndIsIncremental) {
     EXPECT_FALSE(c["numbers"].empty());
   }
   EXPECT_NE(html.find("id=\"claims\""), std::string::npos);
+  // The tornado chart's numbers: report.json's appendix.sensitivity against its results.csv.
+  {
+    const auto& sens = rj["appendix"]["sensitivity"];
+    ASSERT_EQ(sens.size(), 1U);
+    EXPECT_EQ(sens[0]["name"], "tornado-t");
+    const auto& factors = sens[0]["factors"];
+    ASSERT_EQ(factors.size(), 2U);
+    EXPECT_EQ(factors[0]["name"], "LJTMAX");
+    EXPECT_EQ(factors[0]["low"], "1600 lbf");
+    EXPECT_EQ(factors[1]["high"], "distributed");
+    std::istringstream csv(slurp(out / "sweeps/tornado-t/results.csv"));
+    std::string header, line;
+    std::getline(csv, header);
+    std::vector<std::string> cols, rows;
+    for (std::stringstream hs(header); std::getline(hs, line, ',');) cols.push_back(line);
+    const auto at = [&](const std::string& row, const std::string& col) {
+      std::stringstream rs(row);
+      std::string cell;
+      for (std::size_t i = 0; std::getline(rs, cell, ','); ++i) {
+        if (cols[i] == col) return std::stod(cell);
+      }
+      return std::nan("");
+    };
+    while (std::getline(csv, line)) rows.push_back(line);
+    ASSERT_EQ(rows.size(), 5U);  // the base and two factors at two values
+    EXPECT_DOUBLE_EQ(sens[0]["base"]["margin_ft"].get<double>(), at(rows[0], "margin_ft"));
+    EXPECT_DOUBLE_EQ(factors[0]["at_low"]["emergence_s"].get<double>(), at(rows[1], "emergence_s"));
+    EXPECT_DOUBLE_EQ(factors[0]["at_high"]["emergence_s"].get<double>(), at(rows[2], "emergence_s"));
+    EXPECT_DOUBLE_EQ(factors[1]["at_high"]["dri"].get<double>(), at(rows[4], "dri"));
+    // Less thrust, later emergence (a sanity check that low and high are not swapped).
+    EXPECT_GT(at(rows[1], "emergence_s"), at(rows[2], "emergence_s"));
+#ifdef TRES_TEST_HAVE_RENDER
+    EXPECT_EQ(sens[0]["figure"], "fig-tornado-t.png");
+    EXPECT_EQ(image::read_png(out / "fig-tornado-t.png").image.width, 1700);
+#endif
+  }
   EXPECT_NE(first.err.find("claims tested"), std::string::npos) << first.err;
   EXPECT_NE(html.find("id=\"launch\""), std::string::npos);
 #ifdef TRES_TEST_HAVE_RENDER
