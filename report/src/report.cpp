@@ -479,48 +479,45 @@ std::string ReportSummary::line() const {
   return s;
 }
 
-ReportSummary make_report(const ReportOptions& options) {
-  const auto t_start = Clock::now();
-  ReportSummary summary;
-  const Plan plan = load_plan(options.conditions_dir.empty() ? default_conditions_dir() : options.conditions_dir);
-  std::vector<std::string> selected;
-  if (options.only.empty()) {
-    for (const auto& r : plan.runs) selected.push_back(r.run);
-  } else {
-    std::string joined;
-    for (const auto& o : options.only) joined += (joined.empty() ? "" : ",") + o;
-    selected = parse_only(joined, plan);
-  }
-  const int hw = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  const int jobs = options.jobs > 0 ? options.jobs : hw;
-  if (options.jobs > 1024) throw InputError("--jobs", "", fmt::format("{} is out of range; expected 1 to 1024", options.jobs));
+namespace {
 
-  // The appendix's sweep files, read and checked before anything runs.
-  std::vector<SweepItem> sweeps;
-  if (options.sweeps) {
-    if (!options.load_sweep) throw std::logic_error("make_report: ReportOptions::sweeps needs load_sweep");
-    for (const auto& file : load_appendix_list(options.sweeps_dir.empty() ? default_sweeps_dir() : options.sweeps_dir)) {
-      SweepItem item{file.stem().string(), file.filename().string(), options.load_sweep(file), "", ""};
-      if (!item.sweep) throw std::logic_error("make_report: load_sweep returned nothing for " + file.string());
-      item.hash = hash_hex(fmt::format("sweep\n{}\n{}\n{}\n", item.sweep->info().fingerprint, version(), format_version()));
-      sweeps.push_back(std::move(item));
+/// What every stage of make_report shares: the options and plan, the output folder, the
+/// manifest, the progress line, the summary being filled, and the drawer (null without the
+/// renderer) with its stack fingerprint.
+struct Stages {
+  const ReportOptions& options;
+  const Plan& plan;
+  fs::path out;
+  int jobs;
+  ReportSummary& summary;
+  Manifest& manifest;
+  Progress& progress;
+  FigureDrawer* drawer = nullptr;
+  std::string fingerprint;
+
+  /// An item other than a run is fresh when its inputs match and its files have the hashes the
+  /// manifest recorded (`files`: what it must have; a missing entry is redone quietly).
+  bool item_is_fresh(const char* kind, const std::string& key, const std::string& input,
+                     const std::vector<std::string>& files) const {
+    const auto e = manifest.entry(kind, key);
+    if (!e || e->input != input) return false;
+    std::string why = files_problem(out, *e);
+    for (const auto& f : files) {
+      if (why.empty() && !e->files.contains(f)) why = fmt::format("{}: not in manifest.json", f);
     }
+    if (!why.empty()) summary.notes.push_back(fmt::format("{} {}: redone: {}", kind, key, why));
+    return why.empty();
   }
-  summary.sweeps = static_cast<int>(sweeps.size());
-  for (const auto& s : sweeps) summary.sweep_runs += s.sweep->info().runs;
+  [[nodiscard]] FreshTest fresh() const {
+    return [this](const char* kind, const std::string& key, const std::string& input, const std::vector<std::string>& files) {
+      return item_is_fresh(kind, key, input, files);
+    };
+  }
 
-  const fs::path out = options.out;
-  fs::create_directories(out / "runs");
-  for (const char* sub : {"", "runs", "thumbs", "animations", "sweeps"}) remove_dead_temporaries(out / sub);
-  for (const auto& s : sweeps) {
-    remove_dead_temporaries(out / "sweeps" / s.name);
-    remove_dead_temporaries(out / "sweeps" / s.name / "parts");
-  }
-  Manifest manifest(out / "manifest.json", summary.notes);
-  // A run is fresh when its inputs match the manifest's and its directory verifies with the
-  // files the manifest recorded; without an entry (a lost manifest), when its directory
-  // verifies and its summary.json names the same inputs. Anything else is redone, saying why.
-  auto run_is_fresh = [&](const std::string& label, const std::string& input) {
+  /// A run is fresh when its inputs match the manifest's and its directory verifies with the
+  /// files the manifest recorded; without an entry (a lost manifest), when its directory
+  /// verifies and its summary.json names the same inputs. Anything else is redone, saying why.
+  bool run_is_fresh(const std::string& label, const std::string& input) const {
     const fs::path dir = out / "runs" / label;
     const auto e = manifest.entry("runs", label);
     std::error_code ec;
@@ -541,19 +538,324 @@ ReportSummary make_report(const ReportOptions& options) {
     }
     if (!e) manifest.set("runs", label, input, run_files(c));  // rebuilt from what verifies
     return true;
-  };
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  Progress progress(options.progress.value_or(tty), jobs);
+  }
+};
 
-  // 1. Scenarios and their input hashes (the resolved scenario and the tres version).
+/// The runs --only selects, in the plan's order (all of them without --only).
+std::vector<std::string> selected_runs(const ReportOptions& options, const Plan& plan) {
+  std::vector<std::string> selected;
+  if (options.only.empty()) {
+    for (const auto& r : plan.runs) selected.push_back(r.run);
+    return selected;
+  }
+  std::string joined;
+  for (const auto& o : options.only) joined += (joined.empty() ? "" : ",") + o;
+  return parse_only(joined, plan);
+}
+
+/// The appendix's sweep files, read and checked before anything runs.
+std::vector<SweepItem> load_appendix_sweeps(const ReportOptions& options) {
+  std::vector<SweepItem> sweeps;
+  if (!options.sweeps) return sweeps;
+  if (!options.load_sweep) throw std::logic_error("make_report: ReportOptions::sweeps needs load_sweep");
+  for (const auto& file : load_appendix_list(options.sweeps_dir.empty() ? default_sweeps_dir() : options.sweeps_dir)) {
+    SweepItem item{file.stem().string(), file.filename().string(), options.load_sweep(file), "", ""};
+    if (!item.sweep) throw std::logic_error("make_report: load_sweep returned nothing for " + file.string());
+    item.hash = hash_hex(fmt::format("sweep\n{}\n{}\n{}\n", item.sweep->info().fingerprint, version(), format_version()));
+    sweeps.push_back(std::move(item));
+  }
+  return sweeps;
+}
+
+/// 1. Scenarios and their input hashes (the resolved scenario and the tres version).
+std::vector<RunItem> plan_runs(const Stages& st, const std::vector<std::string>& selected) {
   std::vector<RunItem> runs;
   for (const auto& label : selected) {
-    const PlannedRun* p = plan.find(label);
-    RunItem item{p, sim::load_scenario(plan.conditions_dir / p->file), "", false};
+    const PlannedRun* p = st.plan.find(label);
+    RunItem item{p, sim::load_scenario(st.plan.conditions_dir / p->file), "", false};
     item.hash = hash_hex(fmt::format("run\n{}\n{}\n{}\n", sim::scenario_hash(item.scenario), version(), format_version()));
-    item.stale = options.force || !run_is_fresh(label, item.hash);
+    item.stale = st.options.force || !st.run_is_fresh(label, item.hash);
     runs.push_back(std::move(item));
   }
+  return runs;
+}
+
+/// 2. The stale runs, over `jobs` threads (Judge is const and shared; each run writes its own folder).
+void run_stage(Stages& st, const std::vector<RunItem>& runs) {
+  const auto t_sim = Clock::now();
+  std::vector<const RunItem*> todo;
+  for (const auto& r : runs) {
+    if (r.stale) todo.push_back(&r);
+  }
+  if (!todo.empty()) {
+    const assets::Model aircraft = assets::load_aircraft();
+    const Judge judge(aircraft);
+    detail::parallel_for(static_cast<int>(todo.size()), st.jobs, [&](int i) {
+      const auto t0 = Clock::now();
+      const RunItem& r = *todo[static_cast<std::size_t>(i)];
+      const JudgedRun jr = run_and_judge(judge, r.scenario, sim::RunOptions{});
+      sim::write_run_directory(st.out / "runs" / r.plan->run, r.scenario, jr.result, jr.outcome.json);
+      st.manifest.set("runs", r.plan->run, r.hash, run_files(check_run_directory(st.out / "runs" / r.plan->run)));
+      st.progress.run_done(seconds_since(t0));
+    });
+  }
+  st.summary.runs_done = static_cast<int>(todo.size());
+  st.summary.simulation_s = seconds_since(t_sim);
+}
+
+/// 3. The sheets. A figure's inputs: the hashes of the runs it draws, the stack fingerprint,
+/// the note under its caption and the tres version. With figure_threads > 1 each thread draws
+/// with a drawer (a GL context) of its own, made in that thread.
+void sheets_stage(Stages& st, const std::vector<PlannedFigure>& figures, const std::map<std::string, std::string>& run_hash) {
+  struct FigureItem {
+    const PlannedFigure* figure;
+    std::string hash;
+  };
+  std::vector<FigureItem> todo;
+  for (const auto& f : figures) {
+    std::string inputs = fmt::format("figure\n{}\n{}\n{}\n{}\n{}\n", f.figure, f.conditions_sheet, st.fingerprint, kCaptionNote, version());
+    for (const auto& r : f.runs) inputs += r + "=" + run_hash.at(r) + "\n";
+    const std::string h = hash_hex(inputs);
+    if (st.options.force || !st.item_is_fresh("figures", f.file_name(), h, {f.file_name(), "thumbs/" + f.file_name()})) {
+      todo.push_back({&f, h});
+    }
+  }
+  fs::create_directories(st.out / "thumbs");
+  st.progress.set_totals(st.summary.runs_done, static_cast<int>(todo.size()), 0);
+  const std::string note(kCaptionNote);
+  const int threads = std::max(1, st.options.figure_threads);
+  if (!todo.empty()) {
+    detail::parallel_for_with(
+        static_cast<int>(todo.size()), threads,
+        [&]() -> std::unique_ptr<FigureDrawer> { return threads == 1 ? nullptr : make_figure_drawer(); },
+        [&](const std::unique_ptr<FigureDrawer>& own, int i) {
+          const auto t0 = Clock::now();
+          const FigureItem& item = todo[static_cast<std::size_t>(i)];
+          std::vector<fs::path> dirs;
+          for (const auto& r : item.figure->runs) dirs.push_back(st.out / "runs" / r);
+          (own ? *own : *st.drawer).draw(*item.figure, dirs, st.out, note);
+          const std::string file = item.figure->file_name();
+          st.manifest.set("figures", file, item.hash, hash_files(st.out, {file, "thumbs/" + file}));
+          st.progress.figure_done(seconds_since(t0));
+        });
+  }
+  st.summary.figures_drawn = static_cast<int>(todo.size());
+}
+
+/// 3b. The sequence stills: runs/<run>/sequence.png for every run, and run 1's as Fig. 1
+/// (fig-01.png and its thumbnail). Inputs: the run's hash, the stack, the note, the version.
+void sequences_stage(Stages& st, const std::vector<RunItem>& runs) {
+  struct SequenceItem {
+    const std::string* run;
+    std::string hash;
+    std::vector<std::string> files;
+  };
+  std::vector<SequenceItem> todo;
+  for (const auto& r : runs) {
+    SequenceItem item{&r.plan->run,
+                      hash_hex(fmt::format("sequence\n{}\n{}\n{}\n{}\n", r.hash, st.fingerprint, kCaptionNote, version())),
+                      {"runs/" + r.plan->run + "/sequence.png"}};
+    if (r.plan->run == "1") item.files.insert(item.files.end(), {"fig-01.png", "thumbs/fig-01.png"});
+    // A run redone now has a new directory (its still went with the old one): no note for that.
+    if (st.options.force || r.stale || !st.item_is_fresh("sequences", r.plan->run, item.hash, item.files)) {
+      todo.push_back(std::move(item));
+    }
+  }
+  st.progress.set_totals(st.summary.runs_done, st.summary.figures_drawn + static_cast<int>(todo.size()), 0);
+  for (const SequenceItem& item : todo) {
+    const auto t0 = Clock::now();
+    // Run 1's still is Fig. 1 too: drawn once, written to both.
+    const bool fig1 = item.files.size() > 1;
+    std::vector<fs::path> pngs = {st.out / item.files.front()};
+    if (fig1) pngs.push_back(st.out / "fig-01.png");
+    st.drawer->draw_sequence(st.out / "runs" / *item.run, pngs, fig1 ? st.out / "thumbs" / "fig-01.png" : fs::path(),
+                             std::string(kCaptionNote));
+    st.manifest.set("sequences", *item.run, item.hash, hash_files(st.out, item.files));
+    st.progress.figure_done(seconds_since(t0));
+    ++st.summary.sequences_drawn;
+  }
+}
+
+/// 4. The appendix's sweeps: each run into sweeps/<name>/ over `jobs` threads (tres sweep
+/// resumes a folder that a killed report left; one that holds another sweep is replaced), then
+/// its figure. A sweep's inputs: its fingerprint (the sweep file's text, the base scenario as
+/// resolved, the tres version) and the file-format version; its figure's: the sweep's hash, the
+/// stack fingerprint, the note and the tres version. Results do not depend on `jobs`. Returns
+/// the runs of the sweeps run now (the progress line's count before the launch study's).
+std::int64_t sweeps_stage(Stages& st, std::vector<SweepItem>& sweeps) {
+  std::vector<SweepItem*> todo, figure_todo;
+  std::int64_t todo_runs = 0;
+  for (auto& s : sweeps) {
+    const std::string rel = "sweeps/" + s.name + "/";
+    if (st.options.force || !st.item_is_fresh("sweeps", s.name, s.hash, {rel + "results.csv", rel + "sweep.json"})) {
+      // A damaged results.csv is not resumed from: the sweep checks it against
+      // results.check.json and runs again what does not verify (sweep/src/runner.cpp).
+      todo.push_back(&s);
+      todo_runs += s.sweep->info().runs;
+    }
+    if (!st.drawer) continue;
+    const std::string file = detail::sweep_figure_file(s.name, s.sweep->info().sampling);
+    s.figure_hash = hash_hex(fmt::format("sweep figure\n{}\n{}\n{}\n{}\n", s.hash, st.fingerprint, kSweepNote, version()));
+    if (st.options.force || !st.item_is_fresh("sweep_figures", file, s.figure_hash, {file, "thumbs/" + file})) {
+      figure_todo.push_back(&s);
+    }
+  }
+  st.progress.set_sweep_totals(todo_runs, static_cast<int>(figure_todo.size()));
+  std::int64_t runs_before = 0;
+  for (SweepItem* s : todo) {
+    const fs::path dir = st.out / "sweeps" / s->name;
+    if (st.options.force || holds_other_sweep(dir, s->sweep->info().fingerprint)) fs::remove_all(dir);
+    fs::create_directories(dir);
+    st.summary.sweep_runs_done += s->sweep->run(dir, st.jobs, [&](std::int64_t done, std::int64_t) {
+      st.progress.sweep_runs_done(runs_before + done);
+    });
+    runs_before += s->sweep->info().runs;
+    if (!fs::exists(dir / "results.csv")) throw std::runtime_error(fmt::format("{}: no results.csv after its sweep", dir.string()));
+    const std::string rel = "sweeps/" + s->name + "/";
+    st.manifest.set("sweeps", s->name, s->hash, hash_files(st.out, {rel + "results.csv", rel + "sweep.json"}));
+  }
+  st.summary.sweeps_done = static_cast<int>(todo.size());
+  if (!figure_todo.empty()) fs::create_directories(st.out / "thumbs");
+  for (SweepItem* s : figure_todo) {
+    const auto t0 = Clock::now();
+    const std::string file = detail::sweep_figure_file(s->name, s->sweep->info().sampling);
+    st.drawer->draw_sweep(st.out / "sweeps" / s->name, st.out, file, std::string(kSweepNote));
+    st.manifest.set("sweep_figures", file, s->figure_hash, hash_files(st.out, {file, "thumbs/" + file}));
+    st.progress.sweep_figure_done(seconds_since(t0));
+  }
+  st.summary.sweep_figures_drawn = static_cast<int>(figure_todo.size());
+  return runs_before;
+}
+
+/// 5. Animations (one at a time: the animator renders with its own context and ffmpeg).
+void animations_stage(Stages& st, const std::vector<RunItem>& runs) {
+  std::vector<const RunItem*> todo;
+  std::vector<std::string> hashes;
+  for (const auto& r : runs) {
+    const std::string h = hash_hex(fmt::format("animation\n{}\n{}\n{}\n", r.hash, st.fingerprint, version()));
+    if (st.options.force || !st.item_is_fresh("animations", r.plan->run, h, {"animations/" + r.plan->run + "/poster.png"})) {
+      todo.push_back(&r);
+      hashes.push_back(h);
+    }
+  }
+  st.progress.set_totals(st.summary.runs_done, st.summary.figures_drawn, static_cast<int>(todo.size()));
+  fs::create_directories(st.out / "animations");
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    const auto t0 = Clock::now();
+    const auto& r = *todo[i];
+    const AnimationOutcome a = write_animation(st.out / "runs" / r.plan->run, st.out / "animations" / r.plan->run);
+    if (!a.note.empty()) st.summary.notes.push_back(fmt::format("run {}: {}", r.plan->run, a.note));
+    const std::string rel = "animations/" + r.plan->run + "/";
+    st.manifest.set("animations", r.plan->run, hashes[i],
+                    hash_files(st.out, {rel + "poster.png", rel + "animation.mp4", rel + "animation.gif"}));
+    st.progress.animation_done(seconds_since(t0));
+  }
+  st.summary.animations_done = static_cast<int>(todo.size());
+}
+
+/// What the appendix's studies give the page: the launch-instant studies and figures, the claims.
+struct AppendixStudies {
+  std::vector<LaunchItem> launch;
+  std::vector<detail::LaunchFigurePage> launch_figures;
+  std::optional<std::vector<claims::ClaimResult>> claims;
+};
+
+/// 4b-4c. The launch-instant study with its figures and the report's claims (with --sweeps);
+/// `runs_before`: the appendix runs the progress line has counted so far.
+AppendixStudies studies_stage(Stages& st, const std::vector<RunItem>& runs, std::int64_t runs_before) {
+  AppendixStudies a;
+  if (!st.options.sweeps) return a;
+  st.summary.launch_runs = static_cast<std::int64_t>(runs.size()) * detail::kLaunchInstants;
+  st.progress.add_sweep_runs(st.summary.launch_runs);
+  a.launch = launch_stage(runs, st.out, st.manifest, st.fresh(), st.options.force, st.jobs, st.summary.launch_runs_done,
+                          [&](std::int64_t d) { st.progress.sweep_runs_done(runs_before + d); });
+  st.progress.sweep_runs_done(runs_before + st.summary.launch_runs);
+  a.launch_figures = launch_figure_stage(st.plan, a.launch, st.out, st.manifest, st.fresh(), st.options.force, st.drawer,
+                                         st.fingerprint, st.summary.launch_figures_drawn);
+  st.summary.launch_figures = static_cast<int>(a.launch_figures.size());
+  a.claims = claims_stage(st.plan.conditions_dir, st.out, st.manifest, st.fresh(), st.options.force, st.jobs, st.summary);
+  return a;
+}
+
+/// 6. The page and its numbers, from what is on disk; the run counts and the confusion matrix
+/// into the summary.
+detail::PageInput page_stage(Stages& st, const std::vector<RunItem>& runs, const std::vector<PlannedFigure>& figures,
+                             const std::vector<SweepItem>& sweeps, AppendixStudies studies) {
+  detail::PageInput page;
+  page.plan = &st.plan;
+  page.fingerprint = st.fingerprint;
+  ReportSummary& summary = st.summary;
+  for (const auto& r : runs) {
+    detail::RunPage rp;
+    rp.plan = r.plan;
+    const fs::path file = st.out / "runs" / r.plan->run / "summary.json";
+    const auto text = read_text(file);
+    if (!text) throw std::runtime_error(fmt::format("{}: missing after its run", file.string()));
+    rp.summary = nlohmann::json::parse(*text);
+    rp.animation = fs::exists(st.out / "animations" / r.plan->run / "animation.mp4");
+    rp.sequence = fs::exists(st.out / "runs" / r.plan->run / "sequence.png");
+    rp.poster = fs::exists(st.out / "animations" / r.plan->run / "poster.png");
+    for (auto& l : studies.launch) {
+      if (l.run == &r) rp.launch = l.study;
+    }
+    page.runs.push_back(std::move(rp));
+  }
+  const detail::Confusion matrix = detail::confusion(page.runs);
+  for (const auto& rp : page.runs) {
+    const std::string ours = detail::our_outcome(rp.summary);
+    summary.successes += ours == "success" ? 1 : 0;
+    summary.agreements += !ours.empty() && ours == rp.plan->reference_outcome ? 1 : 0;
+  }
+  summary.both_success = matrix.both_success;
+  summary.both_failure = matrix.both_failure;
+  summary.ours_success_report_failure = matrix.ours_success_report_failure;
+  summary.ours_failure_report_success = matrix.ours_failure_report_success;
+  page.launch_figures = std::move(studies.launch_figures);
+  page.claims = std::move(studies.claims);
+  if (st.drawer) {
+    for (const auto& f : figures) {
+      page.figures.push_back({f, fs::exists(st.out / f.file_name()), fs::exists(st.out / "thumbs" / f.file_name())});
+    }
+  }
+  page.fig01 = fs::exists(st.out / "fig-01.png");
+  page.fig01_thumb = fs::exists(st.out / "thumbs" / "fig-01.png");
+  page.appendix = st.options.sweeps;
+  for (const auto& s : sweeps) {
+    detail::SweepPage sp{s.name, s.file, s.sweep->info(), {}, false, false};
+    sp.finding = detail::sweep_finding(read_sweep_results(st.out / sp.dir()), sp.info);
+    sp.figure = st.drawer && fs::exists(st.out / sp.figure_file());
+    sp.thumb = st.drawer && fs::exists(st.out / "thumbs" / sp.figure_file());
+    page.sweeps.push_back(std::move(sp));
+  }
+  return page;
+}
+
+}  // namespace
+
+ReportSummary make_report(const ReportOptions& options) {
+  const auto t_start = Clock::now();
+  ReportSummary summary;
+  const Plan plan = load_plan(options.conditions_dir.empty() ? default_conditions_dir() : options.conditions_dir);
+  const std::vector<std::string> selected = selected_runs(options, plan);
+  const int hw = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0 ? options.jobs : hw;
+  if (options.jobs > 1024) throw InputError("--jobs", "", fmt::format("{} is out of range; expected 1 to 1024", options.jobs));
+  std::vector<SweepItem> sweeps = load_appendix_sweeps(options);
+  summary.sweeps = static_cast<int>(sweeps.size());
+  for (const auto& s : sweeps) summary.sweep_runs += s.sweep->info().runs;
+
+  const fs::path out = options.out;
+  fs::create_directories(out / "runs");
+  for (const char* sub : {"", "runs", "thumbs", "animations", "sweeps", "launch"}) remove_dead_temporaries(out / sub);
+  for (const auto& s : sweeps) {
+    remove_dead_temporaries(out / "sweeps" / s.name);
+    remove_dead_temporaries(out / "sweeps" / s.name / "parts");
+  }
+  Manifest manifest(out / "manifest.json", summary.notes);
+  Progress progress(options.progress.value_or(::isatty(STDERR_FILENO) != 0), jobs);
+  Stages st{options, plan, out, jobs, summary, manifest, progress, nullptr, ""};
+
+  const std::vector<RunItem> runs = plan_runs(st, selected);
   std::map<std::string, std::string> run_hash;
   for (const auto& r : runs) run_hash[r.plan->run] = r.hash;
   const auto figures = plan_figures(plan, selected);
@@ -563,281 +865,33 @@ ReportSummary make_report(const ReportOptions& options) {
 
   // The drawer is needed for the fingerprint (part of every figure's hash) even when nothing
   // is drawn; it costs one GL context.
-  std::unique_ptr<FigureDrawer> drawer = make_figure_drawer();
+  const std::unique_ptr<FigureDrawer> drawer = make_figure_drawer();
+  st.drawer = drawer.get();
   summary.figures_available = drawer != nullptr;
   if (!drawer) summary.figures = 0;
   if (options.animations && !animations_available()) {
     throw InputError("--animations", "", "this tres was built without the renderer; animations cannot be made");
   }
-  const std::string fingerprint = drawer ? drawer->fingerprint() : std::string();
+  st.fingerprint = drawer ? drawer->fingerprint() : std::string();
   progress.set_totals(static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.stale; })), 0, 0);
 
-  // 2. The runs, over `jobs` threads (Judge is const and shared; each run writes its own folder).
-  const auto t_sim = Clock::now();
-  std::vector<const RunItem*> todo;
-  for (const auto& r : runs) {
-    if (r.stale) todo.push_back(&r);
-  }
-  if (!todo.empty()) {
-    const assets::Model aircraft = assets::load_aircraft();
-    const Judge judge(aircraft);
-    detail::parallel_for(static_cast<int>(todo.size()), jobs, [&](int i) {
-      const auto t0 = Clock::now();
-      const RunItem& r = *todo[static_cast<std::size_t>(i)];
-      const JudgedRun jr = run_and_judge(judge, r.scenario, sim::RunOptions{});
-      sim::write_run_directory(out / "runs" / r.plan->run, r.scenario, jr.result, jr.outcome.json);
-      manifest.set("runs", r.plan->run, r.hash, run_files(check_run_directory(out / "runs" / r.plan->run)));
-      progress.run_done(seconds_since(t0));
-    });
-  }
-  summary.runs_done = static_cast<int>(todo.size());
-  summary.simulation_s = seconds_since(t_sim);
-
-  // 3. The sheets. A figure's inputs: the hashes of the runs it draws, the stack fingerprint,
-  // the note under its caption and the tres version.
+  run_stage(st, runs);
   const auto t_sheets = Clock::now();
-  struct FigureItem {
-    const PlannedFigure* figure;
-    std::string hash;
-  };
-  std::vector<FigureItem> figure_todo;
-  // An item other than a run is fresh when its inputs match and its files have the hashes the
-  // manifest recorded (`files`: what it must have; a missing entry is redone quietly).
-  auto item_is_fresh = [&](const char* kind, const std::string& key, const std::string& input,
-                           const std::vector<std::string>& files) {
-    const auto e = manifest.entry(kind, key);
-    if (!e || e->input != input) return false;
-    std::string why = files_problem(out, *e);
-    for (const auto& f : files) {
-      if (why.empty() && !e->files.contains(f)) why = fmt::format("{}: not in manifest.json", f);
-    }
-    if (!why.empty()) summary.notes.push_back(fmt::format("{} {}: redone: {}", kind, key, why));
-    return why.empty();
-  };
   if (drawer) {
-    for (const auto& f : figures) {
-      std::string inputs = fmt::format("figure\n{}\n{}\n{}\n{}\n{}\n", f.figure, f.conditions_sheet, fingerprint, kCaptionNote, version());
-      for (const auto& r : f.runs) inputs += r + "=" + run_hash.at(r) + "\n";
-      const std::string h = hash_hex(inputs);
-      if (options.force || !item_is_fresh("figures", f.file_name(), h, {f.file_name(), "thumbs/" + f.file_name()})) {
-        figure_todo.push_back({&f, h});
-      }
-    }
-    fs::create_directories(out / "thumbs");
-  }
-  progress.set_totals(summary.runs_done, static_cast<int>(figure_todo.size()), 0);
-  const std::string note(kCaptionNote);
-  auto draw_one = [&](FigureDrawer& d, const FigureItem& item) {
-    const auto t0 = Clock::now();
-    std::vector<fs::path> dirs;
-    for (const auto& r : item.figure->runs) dirs.push_back(out / "runs" / r);
-    d.draw(*item.figure, dirs, out, note);
-    manifest.set("figures", item.figure->file_name(), item.hash,
-                 hash_files(out, {item.figure->file_name(), "thumbs/" + item.figure->file_name()}));
-    progress.figure_done(seconds_since(t0));
-  };
-  const int figure_threads = std::max(1, options.figure_threads);
-  if (figure_threads == 1) {
-    for (const auto& item : figure_todo) draw_one(*drawer, item);
-  } else if (!figure_todo.empty()) {
-    // One drawer (one GL context, current in its own thread) per thread, made in that thread.
-    std::atomic<int> next{0};
-    std::vector<std::thread> pool;
-    std::exception_ptr error;
-    std::mutex error_mutex;
-    for (int t = 0; t < std::min<int>(figure_threads, static_cast<int>(figure_todo.size())); ++t) {
-      pool.emplace_back([&, t] {
-        try {
-          (void)t;
-          const std::unique_ptr<FigureDrawer> own = make_figure_drawer();
-          FigureDrawer& d = *own;
-          for (int i = next++; i < static_cast<int>(figure_todo.size()) && !error; i = next++) {
-            draw_one(d, figure_todo[static_cast<std::size_t>(i)]);
-          }
-        } catch (...) {
-          const std::lock_guard lock(error_mutex);
-          if (!error) error = std::current_exception();
-        }
-      });
-    }
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
-  }
-  summary.figures_drawn = static_cast<int>(figure_todo.size());
-  // 3b. The sequence stills: runs/<run>/sequence.png for every run, and run 1's as Fig. 1
-  // (fig-01.png and its thumbnail). Inputs: the run's hash, the stack, the note, the version.
-  if (drawer) {
-    struct SequenceItem {
-      const std::string* run;
-      std::string hash;
-      std::vector<std::string> files;
-    };
-    std::vector<SequenceItem> sequence_todo;
-    for (const auto& r : runs) {
-      SequenceItem item{&r.plan->run,
-                        hash_hex(fmt::format("sequence\n{}\n{}\n{}\n{}\n", r.hash, fingerprint, kCaptionNote, version())),
-                        {"runs/" + r.plan->run + "/sequence.png"}};
-      if (r.plan->run == "1") item.files.insert(item.files.end(), {"fig-01.png", "thumbs/fig-01.png"});
-      // A run redone now has a new directory (its still went with the old one): no note for that.
-      if (options.force || r.stale || !item_is_fresh("sequences", r.plan->run, item.hash, item.files)) {
-        sequence_todo.push_back(std::move(item));
-      }
-    }
-    progress.set_totals(summary.runs_done, summary.figures_drawn + static_cast<int>(sequence_todo.size()), 0);
-    for (const SequenceItem& item : sequence_todo) {
-      const auto t0 = Clock::now();
-      const fs::path dir = out / "runs" / *item.run;
-      // Run 1's still is Fig. 1 too: drawn once, written to both.
-      const bool fig1 = item.files.size() > 1;
-      std::vector<fs::path> pngs = {out / item.files.front()};
-      if (fig1) pngs.push_back(out / "fig-01.png");
-      drawer->draw_sequence(dir, pngs, fig1 ? out / "thumbs" / "fig-01.png" : fs::path(), note);
-      manifest.set("sequences", *item.run, item.hash, hash_files(out, item.files));
-      progress.figure_done(seconds_since(t0));
-      ++summary.sequences_drawn;
-    }
+    sheets_stage(st, figures, run_hash);
+    sequences_stage(st, runs);
   }
   summary.sheets_s = seconds_since(t_sheets);
-
-  // 4. The appendix: each sweep run into sweeps/<name>/ over `jobs` threads (tres sweep resumes
-  // a folder that a killed report left; one that holds another sweep is replaced), then its
-  // figure. A sweep's inputs: its fingerprint (the sweep file's text, the base scenario as
-  // resolved, the tres version) and the file-format version; its figure's: the sweep's hash,
-  // the stack fingerprint, the note and the tres version. Results do not depend on `jobs`.
   const auto t_sweeps = Clock::now();
-  std::vector<SweepItem*> sweep_todo, sweep_figure_todo;
-  std::int64_t sweep_todo_runs = 0;
-  for (auto& s : sweeps) {
-    const fs::path dir = out / "sweeps" / s.name;
-    const std::string rel = "sweeps/" + s.name + "/";
-    if (options.force || !item_is_fresh("sweeps", s.name, s.hash, {rel + "results.csv", rel + "sweep.json"})) {
-      // A damaged results.csv is not resumed from: the sweep checks it against
-      // results.check.json and runs again what does not verify (sweep/src/runner.cpp).
-      sweep_todo.push_back(&s);
-      sweep_todo_runs += s.sweep->info().runs;
-    }
-    if (!drawer) continue;
-    const std::string file = detail::sweep_figure_file(s.name, s.sweep->info().sampling);
-    s.figure_hash = hash_hex(fmt::format("sweep figure\n{}\n{}\n{}\n{}\n", s.hash, fingerprint, kSweepNote, version()));
-    if (options.force || !item_is_fresh("sweep_figures", file, s.figure_hash, {file, "thumbs/" + file})) {
-      sweep_figure_todo.push_back(&s);
-    }
-  }
-  progress.set_sweep_totals(sweep_todo_runs, static_cast<int>(sweep_figure_todo.size()));
-  std::int64_t sweep_runs_before = 0;
-  for (SweepItem* s : sweep_todo) {
-    const fs::path dir = out / "sweeps" / s->name;
-    if (options.force || holds_other_sweep(dir, s->sweep->info().fingerprint)) fs::remove_all(dir);
-    fs::create_directories(dir);
-    summary.sweep_runs_done += s->sweep->run(dir, jobs, [&](std::int64_t done, std::int64_t) {
-      progress.sweep_runs_done(sweep_runs_before + done);
-    });
-    sweep_runs_before += s->sweep->info().runs;
-    if (!fs::exists(dir / "results.csv")) throw std::runtime_error(fmt::format("{}: no results.csv after its sweep", dir.string()));
-    const std::string rel = "sweeps/" + s->name + "/";
-    manifest.set("sweeps", s->name, s->hash, hash_files(out, {rel + "results.csv", rel + "sweep.json"}));
-  }
-  summary.sweeps_done = static_cast<int>(sweep_todo.size());
-  if (!sweep_figure_todo.empty()) fs::create_directories(out / "thumbs");
-  for (SweepItem* s : sweep_figure_todo) {
-    const auto t0 = Clock::now();
-    const std::string file = detail::sweep_figure_file(s->name, s->sweep->info().sampling);
-    drawer->draw_sweep(out / "sweeps" / s->name, out, file, std::string(kSweepNote));
-    manifest.set("sweep_figures", file, s->figure_hash, hash_files(out, {file, "thumbs/" + file}));
-    progress.sweep_figure_done(seconds_since(t0));
-  }
-  summary.sweep_figures_drawn = static_cast<int>(sweep_figure_todo.size());
-  std::vector<LaunchItem> launch;
-  std::vector<detail::LaunchFigurePage> launch_figures;
-  std::optional<std::vector<claims::ClaimResult>> page_claims;
-  if (options.sweeps) {
-    summary.launch_runs = static_cast<std::int64_t>(runs.size()) * detail::kLaunchInstants;
-    progress.add_sweep_runs(summary.launch_runs);
-    launch = launch_stage(runs, out, manifest, item_is_fresh, options.force, jobs, summary.launch_runs_done,
-                          [&](std::int64_t d) { progress.sweep_runs_done(sweep_runs_before + d); });
-    progress.sweep_runs_done(sweep_runs_before + summary.launch_runs);
-    launch_figures = launch_figure_stage(plan, launch, out, manifest, item_is_fresh, options.force, drawer.get(), fingerprint,
-                                         summary.launch_figures_drawn);
-    summary.launch_figures = static_cast<int>(launch_figures.size());
-    page_claims = claims_stage(plan.conditions_dir, out, manifest, item_is_fresh, options.force, jobs, summary);
-  }
+  const std::int64_t sweep_runs_done_now = sweeps_stage(st, sweeps);
+  AppendixStudies studies = studies_stage(st, runs, sweep_runs_done_now);
   summary.sweeps_s = seconds_since(t_sweeps);
-
-  // 5. Animations (one at a time: the animator renders with its own context and ffmpeg).
   const auto t_anim = Clock::now();
-  if (options.animations) {
-    std::vector<const RunItem*> anim_todo;
-    std::vector<std::string> anim_hash;
-    for (const auto& r : runs) {
-      const std::string h = hash_hex(fmt::format("animation\n{}\n{}\n{}\n", r.hash, fingerprint, version()));
-      const bool stale = options.force || !item_is_fresh("animations", r.plan->run, h, {"animations/" + r.plan->run + "/poster.png"});
-      if (stale) {
-        anim_todo.push_back(&r);
-        anim_hash.push_back(h);
-      }
-    }
-    progress.set_totals(summary.runs_done, summary.figures_drawn, static_cast<int>(anim_todo.size()));
-    fs::create_directories(out / "animations");
-    for (std::size_t i = 0; i < anim_todo.size(); ++i) {
-      const auto t0 = Clock::now();
-      const auto& r = *anim_todo[i];
-      const AnimationOutcome a = write_animation(out / "runs" / r.plan->run, out / "animations" / r.plan->run);
-      if (!a.note.empty()) summary.notes.push_back(fmt::format("run {}: {}", r.plan->run, a.note));
-      const std::string rel = "animations/" + r.plan->run + "/";
-      manifest.set("animations", r.plan->run, anim_hash[i], hash_files(out, {rel + "poster.png", rel + "animation.mp4", rel + "animation.gif"}));
-      progress.animation_done(seconds_since(t0));
-    }
-    summary.animations_done = static_cast<int>(anim_todo.size());
-  }
+  if (options.animations) animations_stage(st, runs);
   summary.animations_s = seconds_since(t_anim);
 
-  // 6. The page and its numbers, from what is on disk.
   const auto t_html = Clock::now();
-  detail::PageInput page;
-  page.plan = &plan;
-  page.fingerprint = fingerprint;
-  for (const auto& r : runs) {
-    detail::RunPage rp;
-    rp.plan = r.plan;
-    const fs::path file = out / "runs" / r.plan->run / "summary.json";
-    const auto text = read_text(file);
-    if (!text) throw std::runtime_error(fmt::format("{}: missing after its run", file.string()));
-    rp.summary = nlohmann::json::parse(*text);
-    rp.animation = fs::exists(out / "animations" / r.plan->run / "animation.mp4");
-    rp.sequence = fs::exists(out / "runs" / r.plan->run / "sequence.png");
-    rp.poster = fs::exists(out / "animations" / r.plan->run / "poster.png");
-    const std::string ours = detail::our_outcome(rp.summary);
-    summary.successes += ours == "success" ? 1 : 0;
-    summary.agreements += !ours.empty() && ours == r.plan->reference_outcome ? 1 : 0;
-    const std::string& theirs = r.plan->reference_outcome;
-    if (!ours.empty() && (theirs == "success" || theirs == "failure")) {
-      const bool we = ours == "success";
-      const bool they = theirs == "success";
-      (we ? (they ? summary.both_success : summary.ours_success_report_failure)
-          : (they ? summary.ours_failure_report_success : summary.both_failure)) += 1;
-    }
-    for (auto& l : launch) {
-      if (l.run == &r) rp.launch = l.study;
-    }
-    page.runs.push_back(std::move(rp));
-  }
-  page.launch_figures = std::move(launch_figures);
-  page.claims = std::move(page_claims);
-  if (drawer) {
-    for (const auto& f : figures) {
-      page.figures.push_back({f, fs::exists(out / f.file_name()), fs::exists(out / "thumbs" / f.file_name())});
-    }
-  }
-  page.fig01 = fs::exists(out / "fig-01.png");
-  page.fig01_thumb = fs::exists(out / "thumbs" / "fig-01.png");
-  page.appendix = options.sweeps;
-  for (const auto& s : sweeps) {
-    detail::SweepPage sp{s.name, s.file, s.sweep->info(), {}, false, false};
-    sp.finding = detail::sweep_finding(read_sweep_results(out / sp.dir()), sp.info);
-    sp.figure = drawer && fs::exists(out / sp.figure_file());
-    sp.thumb = drawer && fs::exists(out / "thumbs" / sp.figure_file());
-    page.sweeps.push_back(std::move(sp));
-  }
+  const detail::PageInput page = page_stage(st, runs, figures, sweeps, std::move(studies));
   write_if_changed(out / "report.json", detail::report_json(page));
   write_if_changed(out / "index.html", detail::index_html(page));
   summary.html_s = seconds_since(t_html);
