@@ -11,7 +11,7 @@
 #include <string>
 
 #include "tres/report/report.hpp"
-#include "tres/report/run_and_judge.hpp"
+#include "tres/pipeline/run_and_judge.hpp"
 #include "tres/sim/run_directory.hpp"
 #include "tres/sim/scenario.hpp"
 
@@ -24,8 +24,8 @@ fs::path run_dir() {
     const char* env = std::getenv("TRES_BENCH_RUN_DIR");
     const fs::path d = env != nullptr ? fs::path(env) : fs::temp_directory_path() / "tres_bench_report_sheet_run";
     const auto s = tres::sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-01.yaml", {});
-    const tres::report::Judge judge;
-    const auto jr = tres::report::run_and_judge(judge, s, {});
+    const tres::pipeline::Judge judge;
+    const auto jr = tres::pipeline::run_and_judge(judge, s, {});
     fs::remove_all(d);
     tres::sim::write_run_directory(d, s, jr.result, jr.outcome.json);
     return d;

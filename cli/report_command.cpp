@@ -9,9 +9,6 @@
 #include "commands.hpp"
 #include "tres/common/error.hpp"
 #include "tres/report/report.hpp"
-#include "tres/report/run_and_judge.hpp"
-#include "tres/sweep/runner.hpp"
-#include "tres/sweep/sweep.hpp"
 
 namespace tres::cli {
 namespace {
@@ -26,37 +23,6 @@ struct ReportArgs {
   bool force = false;
   bool sweeps = false;
   std::string sweeps_dir;
-};
-
-/// The report's appendix sweeps, run by tres::sweep (which depends on tres::report, so the
-/// report cannot call it itself).
-class LibrarySweep final : public report::AppendixSweep {
- public:
-  explicit LibrarySweep(const std::filesystem::path& file) : sweep_(sweep::load_sweep(file)) {
-    info_.title = sweep_.base.title;
-    info_.sampling = sweep::to_string(sweep_.sampling);
-    info_.runs = sweep_.runs;
-    info_.fingerprint = sweep::sweep_fingerprint(sweep_);
-    const auto& meta = sweep_.base.meta;
-    if (meta.is_object() && meta.contains("reference_outcome") && meta["reference_outcome"].is_string()) {
-      info_.reference_outcome = meta["reference_outcome"].get<std::string>();
-    }
-  }
-  [[nodiscard]] const report::SweepInfo& info() const override { return info_; }
-  std::int64_t run(const std::filesystem::path& dir, int jobs,
-                   const std::function<void(std::int64_t, std::int64_t)>& progress) const override {
-    const report::Judge judge;
-    sweep::RunOptions o;
-    o.jobs = jobs;
-    if (progress) o.progress = [&progress](const sweep::Progress& p) { progress(p.done, p.total); };
-    const sweep::RunReport rep = sweep::run_sweep(sweep_, dir, judge, o);
-    for (const auto& why : rep.redone) fmt::print(stderr, "note: {}/{}\n", dir.string(), why);  // what its resume redid
-    return rep.computed;
-  }
-
- private:
-  sweep::Sweep sweep_;
-  report::SweepInfo info_;
 };
 
 }  // namespace
@@ -97,9 +63,6 @@ void add_report_command(CLI::App& app, int& exit_code) {
     options.figure_threads = args->figure_threads;
     options.sweeps = args->sweeps;
     options.sweeps_dir = args->sweeps_dir;
-    options.load_sweep = [](const std::filesystem::path& file) -> std::unique_ptr<report::AppendixSweep> {
-      return std::make_unique<LibrarySweep>(file);
-    };
     const report::ReportSummary s = report::make_report(options);
     for (const auto& n : s.notes) fmt::print(stderr, "note: {}\n", n);
     fmt::print(stderr, "{} -> {}\n", s.line(), (std::filesystem::path(args->out) / "index.html").string());

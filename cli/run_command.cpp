@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "model_cache.hpp"
 #include "tres/common/error.hpp"
-#include "tres/report/run_and_judge.hpp"
+#include "tres/pipeline/run_and_judge.hpp"
 #include "tres/sim/parameters.hpp"
 #include "tres/sim/run_directory.hpp"
 #include "tres/sim/scenario.hpp"
@@ -31,8 +31,8 @@ void run(const RunArgs& a) {
   if (!(a.rtol > 0.0 && a.rtol < 1e-2)) throw InputError("--rtol", "", fmt::format("{} is out of range; expected 0 < rtol < 0.01", a.rtol));
   sim::RunOptions options;
   options.rtol = a.rtol;
-  const report::Judge judge(aircraft_model());
-  const report::JudgedRun jr = report::run_and_judge(judge, s, options);
+  const pipeline::Judge judge(aircraft_model());
+  const pipeline::JudgedRun jr = pipeline::run_and_judge(judge, s, options);
   sim::write_run_directory(a.out, s, jr.result, jr.outcome.json);
   if (!a.quiet) {
     fmt::print("{}: {}\n", a.out, s.title);

@@ -13,7 +13,7 @@
 
 #include "commands.hpp"
 #include "tres/common/error.hpp"
-#include "tres/report/run_and_judge.hpp"
+#include "tres/pipeline/run_and_judge.hpp"
 #include "tres/sweep/runner.hpp"
 #include "tres/sweep/sweep.hpp"
 #ifdef TRES_HAVE_RENDER
@@ -70,7 +70,7 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
     if (args->out.empty()) throw InputError("sweep", "--out", "missing: the results folder");
     const sweep::Shard shard = sweep::parse_shard(args->shard);
     const sweep::Sweep sw = sweep::load_sweep(args->file);
-    const report::Judge judge;
+    const pipeline::Judge judge;
     sweep::RunOptions o;
     o.jobs = args->jobs;
     o.shard = shard;

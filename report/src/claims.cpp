@@ -16,6 +16,9 @@
 #include "tres/sim/constants.hpp"
 
 namespace tres::report::claims {
+
+using pipeline::JudgedRun;
+using pipeline::run_and_judge;
 namespace {
 
 namespace fs = std::filesystem;

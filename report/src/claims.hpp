@@ -13,9 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tres/report/run_and_judge.hpp"
+#include "tres/pipeline/run_and_judge.hpp"
 
 namespace tres::report::claims {
+
+using pipeline::Judge;
 
 enum class Verdict { holds, does_not_hold, holds_only_where };
 [[nodiscard]] const char* to_string(Verdict v);  // "holds", "does not hold", "holds only where"

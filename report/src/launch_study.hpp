@@ -10,10 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "tres/common/sweep_results.hpp"
-#include "tres/report/run_and_judge.hpp"
+#include "tres/pipeline/run_and_judge.hpp"
 #include "tres/sim/scenario.hpp"
 
 namespace tres::report::detail {
+
+using pipeline::Outcome;
 
 inline constexpr int kLaunchInstants = 24;
 

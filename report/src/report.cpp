@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "appendix_sweep.hpp"
 #include "claims.hpp"
 #include "launch_study.hpp"
 #include "parallel_for.hpp"
@@ -34,13 +35,16 @@
 #include "tres/common/hash.hpp"
 #include "tres/common/verify.hpp"
 #include "tres/common/version.hpp"
-#include "tres/report/run_and_judge.hpp"
+#include "tres/pipeline/run_and_judge.hpp"
 #include "tres/sim/run_directory.hpp"
 #include "tres/sim/scenario.hpp"
 
 namespace tres::report {
 namespace {
 
+using pipeline::Judge;
+using pipeline::JudgedRun;
+using pipeline::run_and_judge;
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
@@ -274,7 +278,7 @@ constexpr std::string_view kSweepNote =
 struct SweepItem {
   std::string name;                        ///< the file's stem
   std::string file;                        ///< the file's name
-  std::unique_ptr<AppendixSweep> sweep;
+  std::unique_ptr<detail::AppendixSweep> sweep;
   std::string hash;                        ///< its results' inputs (manifest "sweeps")
   std::string figure_hash;                 ///< its figure's (manifest "sweep_figures")
 };
@@ -557,10 +561,8 @@ std::vector<std::string> selected_runs(const ReportOptions& options, const Plan&
 std::vector<SweepItem> load_appendix_sweeps(const ReportOptions& options) {
   std::vector<SweepItem> sweeps;
   if (!options.sweeps) return sweeps;
-  if (!options.load_sweep) throw std::logic_error("make_report: ReportOptions::sweeps needs load_sweep");
   for (const auto& file : load_appendix_list(options.sweeps_dir.empty() ? default_sweeps_dir() : options.sweeps_dir)) {
-    SweepItem item{file.stem().string(), file.filename().string(), options.load_sweep(file), "", ""};
-    if (!item.sweep) throw std::logic_error("make_report: load_sweep returned nothing for " + file.string());
+    SweepItem item{file.stem().string(), file.filename().string(), std::make_unique<detail::AppendixSweep>(file), "", ""};
     item.hash = hash_hex(fmt::format("sweep\n{}\n{}\n{}\n", item.sweep->info().fingerprint, version(), format_version()));
     sweeps.push_back(std::move(item));
   }
@@ -706,9 +708,9 @@ std::int64_t sweeps_stage(Stages& st, std::vector<SweepItem>& sweeps) {
     const fs::path dir = st.out / "sweeps" / s->name;
     if (st.options.force || holds_other_sweep(dir, s->sweep->info().fingerprint)) fs::remove_all(dir);
     fs::create_directories(dir);
-    st.summary.sweep_runs_done += s->sweep->run(dir, st.jobs, [&](std::int64_t done, std::int64_t) {
-      st.progress.sweep_runs_done(runs_before + done);
-    });
+    st.summary.sweep_runs_done += s->sweep->run(
+        dir, st.jobs, [&](std::int64_t done, std::int64_t) { st.progress.sweep_runs_done(runs_before + done); },
+        st.summary.notes);
     runs_before += s->sweep->info().runs;
     if (!fs::exists(dir / "results.csv")) throw std::runtime_error(fmt::format("{}: no results.csv after its sweep", dir.string()));
     const std::string rel = "sweeps/" + s->name + "/";

@@ -12,6 +12,7 @@
 
 #include "claims.hpp"
 #include "launch_study.hpp"
+#include "sweep_info.hpp"
 #include "tres/common/sweep_results.hpp"
 #include "tres/report/report.hpp"
 

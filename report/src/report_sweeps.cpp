@@ -1,7 +1,7 @@
 // The report's appendix of envelope sweeps (docs/report.md, "Appendix"): the list of sweep
 // files, a finished sweep folder read back, and what it shows, measured from its rows and set
 // against the report's claims. Running and drawing the sweeps is the caller's (report.hpp,
-// AppendixSweep) and the drawer's (report_figures.cpp).
+// appendix_sweep.hpp) and the drawer's (report_figures.cpp).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using detail::SweepFinding;
+using detail::SweepInfo;
 
 std::string trim(std::string_view s) {
   const auto a = s.find_first_not_of(" \t\r");

@@ -170,7 +170,7 @@ void append_cell(std::string& out, const Json& v, const char* column) {
 
 // Every cell comes from the outcome object written to summary.json (docs/model.md §10), so a row and
 // its run's summary cannot disagree; docs/sweeps.md lists the columns.
-std::string result_row(const Sweep& sw, std::int64_t index, const report::Outcome& o, const sim::RunResult& /*result*/) {
+std::string result_row(const Sweep& sw, std::int64_t index, const pipeline::Outcome& o, const sim::RunResult& /*result*/) {
   const Json& j = o.json;
   std::string row = std::to_string(index);
   const std::vector<double> values = run_values(sw, index);
@@ -198,7 +198,7 @@ std::string result_row(const Sweep& sw, std::int64_t index, const report::Outcom
   return row;
 }
 
-RunReport run_sweep(const Sweep& sw, const fs::path& dir, const report::Judge& judge, const RunOptions& options) {
+RunReport run_sweep(const Sweep& sw, const fs::path& dir, const pipeline::Judge& judge, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   fs::create_directories(dir / "parts");
@@ -287,7 +287,7 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const report::Judge& j
         std::string rows;
         for (std::int64_t i = c.first; i < c.end && !stop.load(); ++i) {
           const sim::Scenario s = run_scenario(sw, i);
-          const report::JudgedRun jr = report::run_and_judge(judge, s, sim::RunOptions{});
+          const pipeline::JudgedRun jr = pipeline::run_and_judge(judge, s, sim::RunOptions{});
           rows += result_row(sw, i, jr.outcome, jr.result);
           rows += '\n';
           if (options.histories)
@@ -347,7 +347,7 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const report::Judge& j
 
 fs::path run_sweep_file(const fs::path& sweep_file, const fs::path& dir, int jobs) {
   const Sweep sw = load_sweep(sweep_file);
-  const report::Judge judge;
+  const pipeline::Judge judge;
   RunOptions o;
   o.jobs = jobs;
   (void)run_sweep(sw, dir, judge, o);

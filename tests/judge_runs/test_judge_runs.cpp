@@ -7,19 +7,19 @@
 #include <filesystem>
 #include <set>
 
-#include "tres/report/run_and_judge.hpp"
+#include "tres/pipeline/run_and_judge.hpp"
 #include "tres/sim/scenario.hpp"
 
 using namespace tres;
 
 namespace {
-const report::Judge& shared_judge() {
-  static const report::Judge j;  // the committed aircraft model, loaded once
+const pipeline::Judge& shared_judge() {
+  static const pipeline::Judge j;  // the committed aircraft model, loaded once
   return j;
 }
-report::JudgedRun run(const std::vector<std::string>& sets) {
+pipeline::JudgedRun run(const std::vector<std::string>& sets) {
   const sim::Scenario s = sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-01.yaml", sets);
-  return report::run_and_judge(shared_judge(), s, sim::RunOptions{});
+  return pipeline::run_and_judge(shared_judge(), s, sim::RunOptions{});
 }
 }  // namespace
 
@@ -126,7 +126,7 @@ TEST(JudgeRuns, TheReportsSuccessesAreRankedByTheirMissDistances) {
   int successes = 0;
   for (const auto& file : report_runs()) {
     const sim::Scenario s = sim::load_scenario(file, std::vector<std::string>{});
-    const auto r = report::run_and_judge(shared_judge(), s, sim::RunOptions{});
+    const auto r = pipeline::run_and_judge(shared_judge(), s, sim::RunOptions{});
     if (!r.outcome.success) continue;
     ++successes;
     ASSERT_TRUE(r.outcome.clearance.miss) << file;
@@ -141,7 +141,7 @@ TEST(JudgeRuns, Run17sTailplaneStrikeIsALateStrikeRecontact) {
   // comes up to him seconds later. With the default horizon that is a recontact with a late
   // strike, reported but not deciding the run.
   const sim::Scenario s = sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-17.yaml", std::vector<std::string>{});
-  const auto r = report::run_and_judge(shared_judge(), s, sim::RunOptions{});
+  const auto r = pipeline::run_and_judge(shared_judge(), s, sim::RunOptions{});
   const auto& c = r.outcome.clearance;
   ASSERT_TRUE(r.result.events.box_exit);
   ASSERT_TRUE(c.recontact);
@@ -154,7 +154,7 @@ TEST(JudgeRuns, Run17sTailplaneStrikeIsALateStrikeRecontact) {
   // Judged to the end of the run, the same strike fails it.
   const sim::Scenario to_end = sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-17.yaml",
                                                   std::vector<std::string>{"JUDGE_HORIZON=end"});
-  const auto e = report::run_and_judge(shared_judge(), to_end, sim::RunOptions{});
+  const auto e = pipeline::run_and_judge(shared_judge(), to_end, sim::RunOptions{});
   EXPECT_FALSE(e.outcome.success);
   EXPECT_EQ(e.outcome.json["horizon"], "end");
 }

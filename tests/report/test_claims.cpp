@@ -220,7 +220,7 @@ void expect_verdict_from_numbers(const ClaimResult& c, bool by_place) {
 
 TEST(Claims, RealClaimsAgreeWithTheirNumbersAndNotWithJobs) {
   const fs::path dir = fs::path(TRES_SOURCE_DIR) / "report" / "conditions";
-  const report::Judge judge;
+  const pipeline::Judge judge;
   const auto t0 = std::chrono::steady_clock::now();
   const auto two = test_claims(judge, dir, 2);
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

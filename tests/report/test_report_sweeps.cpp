@@ -303,7 +303,7 @@ TEST(ReportSweepFindings, TiltMapStatesTheTiltsThatSucceedAndThoseNearest15) {
       ok.push_back(!(th == 80.0 || (th == 74.0 && kt == 340.0)));
     }
   }
-  report::SweepInfo info;
+  report::detail::SweepInfo info;
   info.sampling = "grid";
   const auto f = report::detail::sweep_finding(table({{"airspeed", "kt"}, {"THARV", "deg"}}, v, ok), info);
   EXPECT_EQ(f.runs, 10);
@@ -329,7 +329,7 @@ TEST(ReportSweepFindings, RateMapStatesTheLimitPerPanelAgainst100DegPerSecond) {
       }
     }
   }
-  report::SweepInfo info;
+  report::detail::SweepInfo info;
   info.sampling = "grid";
   const auto f = report::detail::sweep_finding(table({{"airspeed", "kt"}, {"WA1", "deg/s"}, {"THARV", "deg"}}, v, ok), info);
   EXPECT_EQ(f.text,
@@ -344,7 +344,7 @@ TEST(ReportSweepFindings, RateMapStatesTheLimitPerPanelAgainst100DegPerSecond) {
 }
 
 TEST(ReportSweepFindings, SampleStatesPSuccessWithItsWilsonInterval) {
-  report::SweepInfo info;
+  report::detail::SweepInfo info;
   info.sampling = "monte_carlo";
   info.reference_outcome = "success";
   const auto f = report::detail::sweep_finding(table({{"WTM", "lb"}}, {{190}, {200}, {210}, {220}}, {true, true, true, false}), info);

@@ -24,7 +24,7 @@ sweep::Sweep two_runs() {
 }
 
 std::string row_of(std::int64_t index, const std::string& outcome_json) {
-  report::Outcome o;
+  pipeline::Outcome o;
   o.json = nlohmann::ordered_json::parse(outcome_json);
   return sweep::result_row(two_runs(), index, o, sim::RunResult{});
 }
@@ -104,7 +104,7 @@ TEST(SweepResultRow, FormatOneOutcomeDegradesToEmptyCells) {
 TEST(SweepResultRow, PartNamesWithACommaAreQuotedAndBadValuesAreInternalErrors) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(kClear);
   j["miss_part"] = "wing \"left\", outer";
-  report::Outcome o;
+  pipeline::Outcome o;
   o.json = j;
   const std::string row = sweep::result_row(two_runs(), 0, o, sim::RunResult{});
   EXPECT_NE(row.find(",\"wing \"\"left\"\", outer\","), std::string::npos) << row;

@@ -24,8 +24,8 @@ using tres::test::TempDir;
 
 namespace {
 
-const report::Judge& shared_judge() {
-  static const report::Judge j;
+const pipeline::Judge& shared_judge() {
+  static const pipeline::Judge j;
   return j;
 }
 

@@ -85,33 +85,6 @@ struct PlannedFigure {
 /// file, a name used twice, or a name that is not a plain file name.
 [[nodiscard]] std::vector<std::filesystem::path> load_appendix_list(const std::filesystem::path& dir);
 
-/// What the report needs to know of a sweep file (read and checked by the caller).
-struct SweepInfo {
-  std::string title;
-  std::string sampling;            ///< "grid", "latin_hypercube", "monte_carlo"
-  std::int64_t runs = 0;
-  /// Everything the results depend on: the sweep file's text, the base scenario as resolved
-  /// and the tres version (tres::sweep::sweep_fingerprint; sweep.json's "fingerprint").
-  std::string fingerprint;
-  std::string reference_outcome;   ///< the base scenario's meta.reference_outcome, or ""
-};
-
-/// A sweep file read and checked by the caller's sweep library. tres::sweep depends on this
-/// library (run_and_judge), so the report cannot call it; the command line, above both,
-/// provides ReportOptions::load_sweep.
-class AppendixSweep {
- public:
-  virtual ~AppendixSweep() = default;
-  [[nodiscard]] virtual const SweepInfo& info() const = 0;
-  /// Runs the whole sweep into `dir` (sweep.json, results.csv), resuming what a previous
-  /// run of the same sweep left there, over `jobs` threads. `progress(done, total)` is called
-  /// now and then from the calling thread. Returns the number of runs simulated now.
-  virtual std::int64_t run(const std::filesystem::path& dir, int jobs,
-                           const std::function<void(std::int64_t done, std::int64_t total)>& progress) const = 0;
-};
-/// Reads and checks one sweep file; throws tres::InputError "FILE:LINE: FIELD: ..." for a mistake.
-using SweepLoader = std::function<std::unique_ptr<AppendixSweep>(const std::filesystem::path& file)>;
-
 struct ReportOptions {
   std::filesystem::path out = "out/report";
   std::filesystem::path conditions_dir;   ///< empty: default_conditions_dir()
@@ -126,10 +99,9 @@ struct ReportOptions {
   /// The appendix (--sweeps): every sweep of sweeps_dir/appendix.txt run into OUT/sweeps/<name>/,
   /// its figure, and a sentence on what it shows against the report's claims; the launch-instant
   /// study of every selected run (OUT/launch/, fig-launch-NN.png); the report's three claims
-  /// tested by simulation. Needs load_sweep.
+  /// tested by simulation. The sweeps are read and run by tres::sweep.
   bool sweeps = false;
   std::filesystem::path sweeps_dir;       ///< empty: default_sweeps_dir()
-  SweepLoader load_sweep;
 };
 
 struct ReportSummary {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "tres/report/run_and_judge.hpp"
+#include "tres/pipeline/run_and_judge.hpp"
 #include "tres/sweep/sweep.hpp"
 
 namespace tres::sweep {
@@ -46,12 +46,12 @@ struct RunReport {
 };
 
 /// One results.csv row (no newline) of run `index`.
-[[nodiscard]] std::string result_row(const Sweep& sweep, std::int64_t index, const report::Outcome& outcome,
+[[nodiscard]] std::string result_row(const Sweep& sweep, std::int64_t index, const pipeline::Outcome& outcome,
                                      const sim::RunResult& result);
 
 /// Runs the sweep (or its shard) into `dir`, continuing whatever a previous invocation with
 /// the same sweep left there. Throws InputError if `dir` holds a different sweep.
-RunReport run_sweep(const Sweep& sweep, const std::filesystem::path& dir, const report::Judge& judge,
+RunReport run_sweep(const Sweep& sweep, const std::filesystem::path& dir, const pipeline::Judge& judge,
                     const RunOptions& options);
 
 /// For the report's appendix: loads `sweep_file` and runs it whole into `dir` (resuming),

@@ -5,7 +5,7 @@
 // variable applied through sim::apply_setting (so a variable is anything --set accepts: a
 // docs/model.md §9 parameter, PA2, airspeed, flight_path_angle, THAV, THAB, THAR, or a table
 // column WA1..WA3, DVA1..DVA3 as a constant), simulated and judged in memory
-// (report::run_and_judge). one_at_a_time varies the escape system's parameters only, and the
+// (pipeline::run_and_judge). one_at_a_time varies the escape system's parameters only, and the
 // two drag laws ROCKET_AERO and CREW_AERO by their level names.
 //
 // Values of a variable are kept in the unit the file gives them in ("display unit"; the

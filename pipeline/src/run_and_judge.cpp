@@ -1,4 +1,4 @@
-#include "tres/report/run_and_judge.hpp"
+#include "tres/pipeline/run_and_judge.hpp"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include "tres/sim/constants.hpp"
 #include "tres/sim/rotation.hpp"
 
-namespace tres::report {
+namespace tres::pipeline {
 
 using sim::History;
 
@@ -213,4 +213,4 @@ JudgedRun run_and_judge(const Judge& judge, const sim::Scenario& s, sim::RunOpti
   return out;
 }
 
-}  // namespace tres::report
+}  // namespace tres::pipeline

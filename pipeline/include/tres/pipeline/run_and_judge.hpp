@@ -1,7 +1,8 @@
 #pragma once
-// One scenario from file to judged result: simulate, turn the history into the judgement's
-// track, judge (docs/model.md §10), and build the summary's `outcome`. Used by `tres run`, the
-// report pipeline and sweeps, so all three judge alike.
+// The pipeline: one scenario from file to judged result: simulate, turn the history into the
+// judgement's track, judge (docs/model.md §10), and build the summary's `outcome`. Its own module,
+// below the report, the sweeps and the command line, which all use it, so all three judge alike
+// and none depends on another for it.
 #include <memory>
 #include <string>
 
@@ -12,7 +13,7 @@
 #include "tres/sim/scenario.hpp"
 #include "tres/sim/simulation.hpp"
 
-namespace tres::report {
+namespace tres::pipeline {
 
 /// What judging needs that is the same for every run: the aircraft's surfaces (built once).
 class Judge {
@@ -49,4 +50,4 @@ struct JudgedRun {
 /// Simulates with the aircraft's bounding box from the judge's model, then judges.
 [[nodiscard]] JudgedRun run_and_judge(const Judge& judge, const sim::Scenario& s, sim::RunOptions options);
 
-}  // namespace tres::report
+}  // namespace tres::pipeline
