@@ -28,6 +28,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // every exposure shows in front of the aircraft (the crewman in his seat too). A layer apart is
 // more than an aircraft's diameter (its parts lie within 36 ft of the reference point).
 constexpr double kLayerFt = 80.0;
+/// The labels' and the scale bar's ink.
+const Eigen::Vector3f kInk(0.03F, 0.03F, 0.04F);
 
 void check_options(const SequenceOptions& o) {
   if (o.width_px < 16 || o.height_px < 16 || o.width_px > 7680 || o.height_px > 4320) {
@@ -131,41 +133,26 @@ double exposure_alpha(std::size_t k, std::size_t n, double first_alpha) {
 
 SequenceModels SequenceModels::load() { return {assets::load_aircraft(), assets::load_rocket(), assets::load_crewman()}; }
 
-SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const SequenceModels& models,
-                              const SequenceOptions& options) {
-  check_options(options);
-  const StateTrack track(run.history);
-  const int w = options.width_px, h = options.height_px;
+namespace {
 
-  // 1. The instants, and the scene's constants (as the animation's).
-  SequenceLayout layout;
-  layout.times_s = sequence_times(track.t_first(), sequence_end_s(run), options.interval_s);
+/// The view of the still: horizontal, from the right of the launch heading; `back` toward the eye.
+struct ViewAxes {
+  Eigen::Vector3d back, up, right;
+};
+
+/// Step 3: one scene per instant, moved into W and onto its layer; the plane bounds of each
+/// exposure's crewman and of its bodies and lines (crewman, rocket, flame, towline).
+struct Exposures {
+  std::vector<Bounds2> crewman, bodies;
+};
+Exposures add_exposures(Scene& scene, SequenceLayout& layout, const StateTrack& track, const SceneSetup& setup,
+                        const MeshLibrary& library, const SequenceOptions& options, const ViewAxes& view) {
+  const Eigen::Vector3d& back = view.back;
+  const Eigen::Vector3d& up = view.up;
+  const Eigen::Vector3d& right = view.right;
   const std::size_t n = layout.times_s.size();
-  MeshLibrary library;
-  SceneSetup setup;
-  for (const assets::Model* m : {&models.aircraft, &models.rocket, &models.crewman}) {
-    library.add(*m);
-    add_model_parts(setup, *m);
-  }
-  setup.sizes = BodySizes::from(run.scenario);
-  setup.camera = "chase";  // its world: E axes, origin at the crewman's CG of that instant
-  setup.rail_length_ft = std::max(2.0, track.max_rail_travel_ft());
-
-  // 2. The view: horizontal, from the right of the aircraft's heading at launch (THAB), so that
-  // its flight runs left to right and E's up is up. W has E's axes with the origin at the
-  // aircraft reference point at launch.
-  const SceneState launch = track.at_row(0);
-  layout.p_EW_E = launch.p_EA_E;
-  const double psi = run.history.column("THAB").front() * kDeg;
-  const Eigen::Vector3d back(-std::sin(psi), 0.0, std::cos(psi));  // toward the eye: the launch right wing, level
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d right = up.cross(back);                     // the launch heading, level
-
-  // 3. One scene per instant, moved into W and onto its layer.
-  Scene scene;
-  scene.world = Scene::World::kEarth;
   const Eigen::Vector3f bg = scene.background;
-  std::vector<Bounds2> crewman_bounds(n), body_bounds(n);  // the crewman; crewman, rocket, flame and towline
+  Exposures ex{std::vector<Bounds2>(n), std::vector<Bounds2>(n)};
   for (std::size_t k = 0; k < n; ++k) {
     const SceneState s = track.at(layout.times_s[k]);
     const Scene one = build_scene(s, setup);
@@ -190,7 +177,7 @@ SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const Sequ
       if (!is_aircraft) bodies.push_back(m);
       scene.objects.push_back(std::move(m));
     }
-    crewman_bounds[k] = plane_bounds(crewman, {}, library, right, up);
+    ex.crewman[k] = plane_bounds(crewman, {}, library, right, up);
     for (const SceneLine& l : one.lines) {
       const bool rail = l.name == "rail";
       if (rail && !aircraft_now) continue;
@@ -201,19 +188,21 @@ SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const Sequ
       if (!rail) towline.push_back(m);
       scene.lines.push_back(std::move(m));
     }
-    body_bounds[k] = plane_bounds(bodies, towline, library, right, up);
+    ex.bodies[k] = plane_bounds(bodies, towline, library, right, up);
   }
+  return ex;
+}
 
-  // 4. The title panel (as the animation's HUD).
-  const std::string title = run.title();
-  if (!title.empty()) scene.hud.push_back(title);
-  scene.hud.push_back(fmt::format("Exposures every {:g} s, launch to {:.2f} s ({}); earth axes, from the right of the launch heading",
-                                  options.interval_s, layout.times_s.back(), end_reason(run)));
-  for (auto& line : hud_verdict_lines(hud_verdict(run.summary.outcome), 90)) scene.hud.push_back(std::move(line));
-  for (const auto& warning : options.warnings) {
-    for (auto& line : hud_verdict_lines("WARNING: " + warning, 90)) scene.hud.push_back(std::move(line));
-  }
-
+/// Step 5's result: the free region between the title panel and the labels, and the scale.
+struct Framing {
+  double top = 0.0, bottom = 0.0, side = 0.0, s = 0.0, depth = 0.0;
+  int label_size = 0;
+};
+Framing frame_camera(Scene& scene, SequenceLayout& layout, const MeshLibrary& library, const ViewAxes& view, int w, int h) {
+  const Eigen::Vector3d& back = view.back;
+  const Eigen::Vector3d& up = view.up;
+  const Eigen::Vector3d& right = view.right;
+  const std::size_t n = layout.times_s.size();
   // 5. Framing: every body and line within the image less a band for the title panel at the
   // top, one for the labels and the scale bar at the bottom and a margin at the sides.
   const double k_px = h / 720.0;
@@ -241,11 +230,18 @@ SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const Sequ
   cam.near_ft = 1.0;
   cam.far_ft = depth + 2.0 * kLayerFt;
   layout.camera = cam;
-  // A pixel (x down-right, y down) back to W, just behind the eye: for the scale bar.
-  const auto at_pixel = [&](double x, double y) {
-    return Eigen::Vector3d(cam.target_W + (x - 0.5 * w) / s * right - (y - 0.5 * h) / s * up + (depth - 2.0) * back);
-  };
+  return {top, bottom, side, s, depth, label_size};
+}
 
+/// Step 6: time labels beside the crewman exposures.
+void place_time_labels(Scene& scene, SequenceLayout& layout, FigureMaker& maker, const Exposures& ex, const ViewAxes& view,
+                       const Framing& f, int w, int h) {
+  const Eigen::Vector3d& up = view.up;
+  const Eigen::Vector3d& right = view.right;
+  const std::size_t n = layout.times_s.size();
+  const SceneCamera& cam = scene.camera;
+  const double top = f.top;
+  const int label_size = f.label_size;
   // 6. Time labels beside each crewman exposure: below him, else to his right, left or above,
   // the first place clear of every exposure's bodies and of the labels already placed (below
   // him even if it touches a body when none is clear); left out when it would overlap a placed
@@ -256,18 +252,18 @@ SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const Sequ
     return Rect{a.x(), a.y(), c.x(), c.y()};
   };
   std::vector<Rect> blocked;
-  for (const Bounds2& b : body_bounds) {
+  for (const Bounds2& b : ex.bodies) {
     if (!b.empty()) blocked.push_back(px_rect(b));
   }
   std::vector<Rect> placed;
-  const Eigen::Vector3f ink(0.03F, 0.03F, 0.04F);
+  const Eigen::Vector3f ink = kInk;
   std::vector<std::size_t> order;
   order.push_back(n - 1);
   for (std::size_t k = 0; k + 1 < n; ++k) order.push_back(k);
   const double gap = 0.3 * label_size, text_h = 1.2 * label_size;
   for (const std::size_t k : order) {
-    if (crewman_bounds[k].empty()) continue;
-    const Rect c = px_rect(crewman_bounds[k]);
+    if (ex.crewman[k].empty()) continue;
+    const Rect c = px_rect(ex.crewman[k]);
     const double cx = 0.5 * (c.x0 + c.x1), cy = 0.5 * (c.y0 + c.y1) - 0.5 * text_h;
     const std::array<std::pair<Point, SceneLabel::Align>, 4> places = {{{{cx, c.y1 + gap}, SceneLabel::Align::kCenter},
                                                                         {{c.x1 + gap, cy}, SceneLabel::Align::kLeft},
@@ -300,7 +296,18 @@ SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const Sequ
     layout.labelled[k] = true;
     scene.labels.push_back(std::move(label));
   }
+}
 
+/// Step 7: the scale bar, bottom left.
+void add_scale_bar(Scene& scene, SequenceLayout& layout, const ViewAxes& view, const Framing& f, int w, int h) {
+  const SceneCamera& cam = scene.camera;
+  const double s = f.s, depth = f.depth, side = f.side;
+  const int label_size = f.label_size;
+  const Eigen::Vector3f ink = kInk;
+  // A pixel (x down-right, y down) back to W, just behind the eye.
+  const auto at_pixel = [&](double x, double y) {
+    return Eigen::Vector3d(cam.target_W + (x - 0.5 * w) / s * view.right - (y - 0.5 * h) / s * view.up + (depth - 2.0) * view.back);
+  };
   // 7. The scale bar, bottom left: a round length near a sixth of the width, with end ticks.
   layout.scale_bar_ft = nice_length(w / s / 6.0);
   const double bar_px = layout.scale_bar_ft * s;
@@ -310,6 +317,64 @@ SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const Sequ
                          2.0, ink, {}});
   scene.labels.push_back({fmt::format("{:g} ft", layout.scale_bar_ft), x0 + bar_px + 0.5 * label_size, y0 - 1.0 * label_size,
                           SceneLabel::Align::kLeft, label_size, ink, false});
+}
+
+}  // namespace
+
+SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const SequenceModels& models,
+                              const SequenceOptions& options) {
+  check_options(options);
+  const StateTrack track(run.history);
+  const int w = options.width_px, h = options.height_px;
+
+  // 1. The instants, and the scene's constants (as the animation's).
+  SequenceLayout layout;
+  layout.times_s = sequence_times(track.t_first(), sequence_end_s(run), options.interval_s);
+  MeshLibrary library;
+  SceneSetup setup;
+  for (const assets::Model* m : {&models.aircraft, &models.rocket, &models.crewman}) {
+    library.add(*m);
+    add_model_parts(setup, *m);
+  }
+  setup.sizes = BodySizes::from(run.scenario);
+  setup.camera = "chase";  // its world: E axes, origin at the crewman's CG of that instant
+  setup.rail_length_ft = std::max(2.0, track.max_rail_travel_ft());
+
+  // 2. The view: horizontal, from the right of the aircraft's heading at launch (THAB), so that
+  // its flight runs left to right and E's up is up. W has E's axes with the origin at the
+  // aircraft reference point at launch.
+  const SceneState launch = track.at_row(0);
+  layout.p_EW_E = launch.p_EA_E;
+  const double psi = run.history.column("THAB").front() * kDeg;
+  const Eigen::Vector3d back(-std::sin(psi), 0.0, std::cos(psi));  // toward the eye: the launch right wing, level
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d right = up.cross(back);                     // the launch heading, level
+
+  // 3. One scene per instant, moved into W and onto its layer.
+  Scene scene;
+  scene.world = Scene::World::kEarth;
+  const ViewAxes view{back, up, right};
+  const Exposures exposures = add_exposures(scene, layout, track, setup, library, options, view);
+
+  // 4. The title panel (as the animation's HUD).
+  const std::string title = run.title();
+  if (!title.empty()) scene.hud.push_back(title);
+  scene.hud.push_back(fmt::format("Exposures every {:g} s, launch to {:.2f} s ({}); earth axes, from the right of the launch heading",
+                                  options.interval_s, layout.times_s.back(), end_reason(run)));
+  for (auto& line : hud_verdict_lines(hud_verdict(run.summary.outcome), 90)) scene.hud.push_back(std::move(line));
+  for (const auto& warning : options.warnings) {
+    for (auto& line : hud_verdict_lines("WARNING: " + warning, 90)) scene.hud.push_back(std::move(line));
+  }
+
+  // 5. Framing: every body and line within the image less a band for the title panel at the
+  // top, one for the labels and the scale bar at the bottom and a margin at the sides.
+  const Framing framing = frame_camera(scene, layout, library, view, w, h);
+
+  // 6. Time labels beside each crewman exposure.
+  place_time_labels(scene, layout, maker, exposures, view, framing, w, h);
+
+  // 7. The scale bar, bottom left.
+  add_scale_bar(scene, layout, view, framing, w, h);
 
   // 8. Draw.
   SceneRenderer renderer(maker.renderer(), maker.text(), library);
