@@ -369,6 +369,148 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
   return fig;
 }
 
+/// The Monte Carlo page's P(success) as the sample grows, with its Wilson band.
+void p_success_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f, double dpi) {
+  const std::int64_t n = static_cast<std::int64_t>(d.rows.size());
+  (void)dpi;
+  const Ticks xt = loose_ticks(0.0, static_cast<double>(std::max<std::int64_t>(n, 1)), 5);
+  const Ticks yt = loose_ticks(0.0, 1.0, 5);
+  const Axes axes(f, xt.lo, xt.hi, yt.lo, yt.hi);
+  const AxisDecor decor{.title = "P(success) with its 95 % Wilson interval", .x_label = "runs", .y_label = "P(success)",
+                        .x_ticks = xt, .y_ticks = yt};
+  draw_grid(list, axes, decor, style);
+  list.set_clip(f);
+  std::vector<double> xv, pv;
+  std::int64_t kk = 0;
+  Interval prev{};
+  const std::int64_t stride = std::max<std::int64_t>(1, n / 800);
+  for (std::int64_t i = 1; i <= n; ++i) {
+    kk += d.rows[static_cast<std::size_t>(i - 1)].success ? 1 : 0;
+    const Interval w = wilson_interval(kk, i);
+    if (i > 1 && (i % stride == 0 || i == n)) {
+      const double x0 = xv.back(), x1 = static_cast<double>(i);
+      const Point q[4] = {axes.to_px(x0, prev.lo), axes.to_px(x1, w.lo), axes.to_px(x1, w.hi), axes.to_px(x0, prev.hi)};
+      list.fill_convex(q, rgb(0x7FA7D9, 120));
+    }
+    if (i == 1 || i % stride == 0 || i == n) {
+      xv.push_back(static_cast<double>(i));
+      pv.push_back(static_cast<double>(kk) / static_cast<double>(i));
+      prev = w;
+    }
+  }
+  plot_series(list, axes, xv, pv, {.width_px = 2.0 * style.grid_width_px, .color = rgb(0x1F4E99)});
+  list.clear_clip();
+  draw_frame(list, text, axes, decor, style);
+}
+
+/// The Monte Carlo page's scatter: the first two variables (or the first against the margin), by outcome.
+void scatter_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f, double dpi) {
+  auto px = [&](double pt200) { return pt200 * dpi / 200.0; };
+  const std::int64_t n = static_cast<std::int64_t>(d.rows.size());
+  const bool two = d.variables.size() >= 2;
+  auto xval = [&](const SweepRow& r) { return d.variables.empty() ? static_cast<double>(r.run) : r.values[0]; };
+  const bool margin = d.has_column("margin_ft");
+  auto yval = [&](const SweepRow& r) { return two ? r.values[1] : (margin ? r.margin_ft : r.clearance_ft); };
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const auto& r : d.rows) {
+    const double x = xval(r), y = yval(r);
+    if (std::isfinite(x)) { x0 = std::min(x0, x); x1 = std::max(x1, x); }
+    if (std::isfinite(y)) { y0 = std::min(y0, y); y1 = std::max(y1, y); }
+  }
+  if (!std::isfinite(x0)) x0 = 0, x1 = 1;
+  if (!std::isfinite(y0)) y0 = 0, y1 = 1;
+  const Ticks xt = loose_ticks(x0, x1, 5), yt = loose_ticks(y0, y1, 5);
+  const Axes axes(f, xt.lo, xt.hi, yt.lo, yt.hi);
+  const AxisDecor decor{.title = "Runs by outcome",
+                        .x_label = d.variables.empty() ? "run" : label_of(d.variables[0]),
+                        .y_label = two ? label_of(d.variables[1]) : (margin ? "margin (ft)" : "clearance (ft)"),
+                        .x_ticks = xt, .y_ticks = yt};
+  draw_grid(list, axes, decor, style);
+  list.set_clip(f);
+  const double rad = n > 3000 ? px(2.2) : px(3.5);
+  for (const auto& r : d.rows) {
+    const double x = xval(r), y = yval(r);
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;
+    const Color c = r.success ? rgb(0x3C9A3A) : r.extracted ? rgb(0xE49B1B) : rgb(0xC8372D);
+    list.dot(axes.to_px(x, y), rad, c);
+  }
+  list.clear_clip();
+  draw_frame(list, text, axes, decor, style);
+}
+
+/// One of the Monte Carlo page's histograms, split by outcome.
+struct Hist {
+  std::string title;
+  const char* label;
+  double SweepRow::*field;
+};
+void histogram_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f,
+                     const Hist& hist) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& r : d.rows) {
+    const double v = r.*hist.field;
+    if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+  }
+  if (!std::isfinite(lo)) lo = 0, hi = 1;
+  if (hi <= lo) { lo -= 0.5; hi += 0.5; }
+  const Ticks xt = loose_ticks(lo, hi, 6);
+  // About 24 bins on a nice width.
+  const double bin = nice_number((xt.hi - xt.lo) / 24.0, true);
+  const double b0 = std::floor(xt.lo / bin) * bin;
+  const auto nb = static_cast<std::size_t>(std::max(1.0, std::ceil((xt.hi - b0) / bin)));
+  std::vector<int> ok(nb, 0), bad(nb, 0);
+  int missing = 0;
+  for (const auto& r : d.rows) {
+    const double v = r.*hist.field;
+    if (!std::isfinite(v)) { ++missing; continue; }
+    const auto b = std::min(nb - 1, static_cast<std::size_t>(std::max(0.0, std::floor((v - b0) / bin))));
+    (r.success ? ok : bad)[b] += 1;
+  }
+  int top_count = 1;
+  for (std::size_t b = 0; b < nb; ++b) top_count = std::max(top_count, ok[b] + bad[b]);
+  const Ticks yt = loose_ticks(0.0, static_cast<double>(top_count), 5);
+  const Axes axes(f, std::min(xt.lo, b0), std::max(xt.hi, b0 + bin * static_cast<double>(nb)), yt.lo, yt.hi);
+  const Ticks xt2 = inner_ticks(axes.x_lo(), axes.x_hi(), 6);
+  const AxisDecor decor{.title = missing ? fmt::format("{} ({} runs without a value)", hist.title, missing) : hist.title,
+                        .x_label = hist.label, .y_label = "runs", .x_ticks = xt2, .y_ticks = yt};
+  draw_grid(list, axes, decor, style);
+  list.set_clip(f);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const double xa = b0 + bin * static_cast<double>(b), xb = xa + bin;
+    auto bar = [&](double c0, double c1, Color c) {
+      if (c1 <= c0) return;
+      const Point p0 = axes.to_px(xa, c1), p1 = axes.to_px(xb, c0);
+      list.fill_rect({p0.x + 0.5, p0.y, p1.x - 0.5, p1.y}, c);
+    };
+    bar(0, ok[b], kSuccess);
+    bar(ok[b], ok[b] + bad[b], kNotExtracted);
+  }
+  list.clear_clip();
+  draw_frame(list, text, axes, decor, style);
+}
+
+/// The Monte Carlo page's last cell: the varied variables and a note on the histograms.
+void summary_cell(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f, bool miss) {
+  double y = f.y0;
+  const TextStyle ts{.size_px = style.label_font_px, .color = style.text_color, .valign = VAlign::kTop};
+  list.text(text, {f.x0, y}, "Varied:", {.size_px = style.label_font_px, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
+  y += 1.5 * style.label_font_px;
+  for (const auto& v : d.variables) {
+    list.text(text, {f.x0, y}, label_of(v), ts);
+    y += 1.4 * style.label_font_px;
+  }
+  y += 0.6 * style.label_font_px;
+  const std::string note = fmt::format(
+      "Histogram bars: successful runs (green) below unsuccessful ones (red). {} Wilson score interval at 95 % (z = 1.96).",
+      miss ? "The first histogram is of the miss distance (miss_ft), null where he never left the cockpit's chimney."
+           : "This sweep's results.csv has no miss_ft column (written before it existed): the first histogram falls back "
+             "to the clearance (clearance_ft), which ranks little.");
+  for (const auto& line : wrap_text(text, note, style.tick_font_px, f.width())) {
+    list.text(text, {f.x0, y}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
+    y += 1.4 * style.tick_font_px;
+  }
+}
+
 Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotOptions& o) {
   TextEngine& text = maker.text();
   const PlotStyle style = PlotStyle::for_dpi(o.dpi);
@@ -405,146 +547,20 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
   auto frame_at = [&](int c, int r) {
     return Rect{left + c * (pw + gap_x), top + r * (ph + gap_y), left + c * (pw + gap_x) + pw, top + r * (ph + gap_y) + ph};
   };
-  // 1. P(success) as the sample grows, with its Wilson band.
-  {
-    const Rect f = frame_at(0, 0);
-    const Ticks xt = loose_ticks(0.0, static_cast<double>(std::max<std::int64_t>(n, 1)), 5);
-    const Ticks yt = loose_ticks(0.0, 1.0, 5);
-    const Axes axes(f, xt.lo, xt.hi, yt.lo, yt.hi);
-    const AxisDecor decor{.title = "P(success) with its 95 % Wilson interval", .x_label = "runs", .y_label = "P(success)",
-                          .x_ticks = xt, .y_ticks = yt};
-    draw_grid(list, axes, decor, style);
-    list.set_clip(f);
-    std::vector<double> xv, pv;
-    std::int64_t kk = 0;
-    Interval prev{};
-    const std::int64_t stride = std::max<std::int64_t>(1, n / 800);
-    for (std::int64_t i = 1; i <= n; ++i) {
-      kk += d.rows[static_cast<std::size_t>(i - 1)].success ? 1 : 0;
-      const Interval w = wilson_interval(kk, i);
-      if (i > 1 && (i % stride == 0 || i == n)) {
-        const double x0 = xv.back(), x1 = static_cast<double>(i);
-        const Point q[4] = {axes.to_px(x0, prev.lo), axes.to_px(x1, w.lo), axes.to_px(x1, w.hi), axes.to_px(x0, prev.hi)};
-        list.fill_convex(q, rgb(0x7FA7D9, 120));
-      }
-      if (i == 1 || i % stride == 0 || i == n) {
-        xv.push_back(static_cast<double>(i));
-        pv.push_back(static_cast<double>(kk) / static_cast<double>(i));
-        prev = w;
-      }
-    }
-    plot_series(list, axes, xv, pv, {.width_px = 2.0 * style.grid_width_px, .color = rgb(0x1F4E99)});
-    list.clear_clip();
-    draw_frame(list, text, axes, decor, style);
-  }
-  // 2. The first two variables (or the first against clearance), by outcome.
-  {
-    const Rect f = frame_at(1, 0);
-    const bool two = d.variables.size() >= 2;
-    auto xval = [&](const SweepRow& r) { return d.variables.empty() ? static_cast<double>(r.run) : r.values[0]; };
-    const bool margin = d.has_column("margin_ft");
-    auto yval = [&](const SweepRow& r) { return two ? r.values[1] : (margin ? r.margin_ft : r.clearance_ft); };
-    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
-    for (const auto& r : d.rows) {
-      const double x = xval(r), y = yval(r);
-      if (std::isfinite(x)) { x0 = std::min(x0, x); x1 = std::max(x1, x); }
-      if (std::isfinite(y)) { y0 = std::min(y0, y); y1 = std::max(y1, y); }
-    }
-    if (!std::isfinite(x0)) x0 = 0, x1 = 1;
-    if (!std::isfinite(y0)) y0 = 0, y1 = 1;
-    const Ticks xt = loose_ticks(x0, x1, 5), yt = loose_ticks(y0, y1, 5);
-    const Axes axes(f, xt.lo, xt.hi, yt.lo, yt.hi);
-    const AxisDecor decor{.title = "Runs by outcome",
-                          .x_label = d.variables.empty() ? "run" : label_of(d.variables[0]),
-                          .y_label = two ? label_of(d.variables[1]) : (margin ? "margin (ft)" : "clearance (ft)"),
-                          .x_ticks = xt, .y_ticks = yt};
-    draw_grid(list, axes, decor, style);
-    list.set_clip(f);
-    const double rad = n > 3000 ? px(2.2) : px(3.5);
-    for (const auto& r : d.rows) {
-      const double x = xval(r), y = yval(r);
-      if (!std::isfinite(x) || !std::isfinite(y)) continue;
-      const Color c = r.success ? rgb(0x3C9A3A) : r.extracted ? rgb(0xE49B1B) : rgb(0xC8372D);
-      list.dot(axes.to_px(x, y), rad, c);
-    }
-    list.clear_clip();
-    draw_frame(list, text, axes, decor, style);
-  }
+  p_success_panel(list, text, style, d, frame_at(0, 0), o.dpi);
+  scatter_panel(list, text, style, d, frame_at(1, 0), o.dpi);
   // 3-5. Histograms split by outcome.
   // The miss distance ranks the successes (docs/model.md §10); a sweep written before that column
   // has only the clearance, and the panel's title says so.
   const bool miss = d.has_column("miss_ft");
-  struct Hist { std::string title; const char* label; double SweepRow::*field; };
   const Hist hists[3] = {miss ? Hist{"Miss distance", "miss_ft (ft)", &SweepRow::miss_ft}
                               : Hist{"Clearance (older sweep: no miss_ft column)", "clearance_ft (ft)", &SweepRow::clearance_ft},
                          {"Peak acceleration on the crewman", "peak GEES (g)", &SweepRow::peak_gees},
                          {"Dynamic Response Index (foot to head)", "DRI", &SweepRow::dri}};
-  for (int h = 0; h < 3; ++h) {
-    const Rect f = frame_at(h == 0 ? 0 : (h == 1 ? 1 : 0), h == 0 ? 1 : (h == 1 ? 1 : 2));
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const auto& r : d.rows) {
-      const double v = r.*hists[h].field;
-      if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
-    }
-    if (!std::isfinite(lo)) lo = 0, hi = 1;
-    if (hi <= lo) { lo -= 0.5; hi += 0.5; }
-    const Ticks xt = loose_ticks(lo, hi, 6);
-    // About 24 bins on a nice width.
-    const double bin = nice_number((xt.hi - xt.lo) / 24.0, true);
-    const double b0 = std::floor(xt.lo / bin) * bin;
-    const auto nb = static_cast<std::size_t>(std::max(1.0, std::ceil((xt.hi - b0) / bin)));
-    std::vector<int> ok(nb, 0), bad(nb, 0);
-    int missing = 0;
-    for (const auto& r : d.rows) {
-      const double v = r.*hists[h].field;
-      if (!std::isfinite(v)) { ++missing; continue; }
-      const auto b = std::min(nb - 1, static_cast<std::size_t>(std::max(0.0, std::floor((v - b0) / bin))));
-      (r.success ? ok : bad)[b] += 1;
-    }
-    int top_count = 1;
-    for (std::size_t b = 0; b < nb; ++b) top_count = std::max(top_count, ok[b] + bad[b]);
-    const Ticks yt = loose_ticks(0.0, static_cast<double>(top_count), 5);
-    const Axes axes(f, std::min(xt.lo, b0), std::max(xt.hi, b0 + bin * static_cast<double>(nb)), yt.lo, yt.hi);
-    const Ticks xt2 = inner_ticks(axes.x_lo(), axes.x_hi(), 6);
-    const AxisDecor decor{.title = missing ? fmt::format("{} ({} runs without a value)", hists[h].title, missing) : hists[h].title,
-                          .x_label = hists[h].label, .y_label = "runs", .x_ticks = xt2, .y_ticks = yt};
-    draw_grid(list, axes, decor, style);
-    list.set_clip(f);
-    for (std::size_t b = 0; b < nb; ++b) {
-      const double xa = b0 + bin * static_cast<double>(b), xb = xa + bin;
-      auto bar = [&](double c0, double c1, Color c) {
-        if (c1 <= c0) return;
-        const Point p0 = axes.to_px(xa, c1), p1 = axes.to_px(xb, c0);
-        list.fill_rect({p0.x + 0.5, p0.y, p1.x - 0.5, p1.y}, c);
-      };
-      bar(0, ok[b], kSuccess);
-      bar(ok[b], ok[b] + bad[b], kNotExtracted);
-    }
-    list.clear_clip();
-    draw_frame(list, text, axes, decor, style);
-  }
-  // Summary box in the last cell.
-  {
-    const Rect f = frame_at(1, 2);
-    double y = f.y0;
-    const TextStyle ts{.size_px = style.label_font_px, .color = style.text_color, .valign = VAlign::kTop};
-    list.text(text, {f.x0, y}, "Varied:", {.size_px = style.label_font_px, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
-    y += 1.5 * style.label_font_px;
-    for (const auto& v : d.variables) {
-      list.text(text, {f.x0, y}, label_of(v), ts);
-      y += 1.4 * style.label_font_px;
-    }
-    y += 0.6 * style.label_font_px;
-    const std::string note = fmt::format(
-        "Histogram bars: successful runs (green) below unsuccessful ones (red). {} Wilson score interval at 95 % (z = 1.96).",
-        miss ? "The first histogram is of the miss distance (miss_ft), null where he never left the cockpit's chimney."
-             : "This sweep's results.csv has no miss_ft column (written before it existed): the first histogram falls back "
-               "to the clearance (clearance_ft), which ranks little.");
-    for (const auto& line : wrap_text(text, note, style.tick_font_px, f.width())) {
-      list.text(text, {f.x0, y}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
-      y += 1.4 * style.tick_font_px;
-    }
-  }
+  histogram_panel(list, text, style, d, frame_at(0, 1), hists[0]);
+  histogram_panel(list, text, style, d, frame_at(1, 1), hists[1]);
+  histogram_panel(list, text, style, d, frame_at(0, 2), hists[2]);
+  summary_cell(list, text, style, d, frame_at(1, 2), miss);
   Figure fig;
   fig.image = maker.renderer().render(list, text.atlas(), {.width_px = width, .height_px = height, .samples = o.samples});
   fig.metadata = {{"Software", fmt::format("tres {}", version())},
