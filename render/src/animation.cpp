@@ -153,6 +153,68 @@ std::vector<double> frame_times(double t_start_s, double t_end_s, int fps, doubl
   return t;
 }
 
+namespace {
+
+/// The ffmpeg processes of one animation: MP4 and/or GIF, each null when not asked for or when
+/// ffmpeg is missing (`notes` says so).
+struct Encoders {
+  std::unique_ptr<Encoder> mp4, gif;
+};
+Encoders start_encoders(const fs::path& out_dir, const AnimationOptions& options, std::vector<std::string>& notes) {
+  Encoders e;
+  if (!options.write_video && !options.write_gif) return e;
+  const auto exe = find_executable(options.ffmpeg);
+  if (!exe) {
+    notes.push_back(fmt::format("no video: ffmpeg not found ({} is not on PATH or not executable); install the "
+                                "Debian package ffmpeg",
+                                options.ffmpeg));
+    return e;
+  }
+  if (options.write_video) {
+    e.mp4 = start_encoder(*exe, out_dir, "animation.mp4",
+                          {"-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
+                           "-f", "mp4"},
+                          options);
+  }
+  if (options.write_gif) {
+    // A GIF at full size and rate would be huge: 640 px wide, 20 fps, one palette.
+    e.gif = start_encoder(*exe, out_dir, "animation.gif",
+                          {"-vf", "fps=20,scale=640:-1:flags=lanczos,split[a][b];[a]palettegen[p];[b][p]paletteuse",
+                           "-f", "gif"},
+                          options);
+  }
+  return e;
+}
+
+/// The frame count, rate and time left on stderr, at most four times a second: on a terminal one
+/// line rewritten in place, otherwise a line per report.
+class FrameProgress {
+ public:
+  FrameProgress(bool enabled, std::size_t total)
+      : enabled_(enabled), tty_(enabled && ::isatty(STDERR_FILENO) != 0), total_(total),
+        started_(std::chrono::steady_clock::now()), last_report_(started_) {}
+  void frame_done(std::size_t k) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const bool last = k + 1 == total_;
+    if (!last && now - last_report_ <= std::chrono::milliseconds(250)) return;
+    last_report_ = now;
+    const double elapsed = std::chrono::duration<double>(now - started_).count();
+    const double rate = elapsed > 0.0 ? static_cast<double>(k + 1) / elapsed : 0.0;
+    const double left = rate > 0.0 ? static_cast<double>(total_ - k - 1) / rate : 0.0;
+    std::fprintf(stderr, "%sframe %zu/%zu  %.1f frames/s  %s left%s", tty_ ? "\r" : "", k + 1, total_, rate,
+                 clock_text(left).c_str(), tty_ && !last ? "   " : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_, tty_;
+  std::size_t total_;
+  std::chrono::steady_clock::time_point started_, last_report_;
+};
+
+}  // namespace
+
 AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, const AnimationOptions& options) {
   check_options(options);
   const RunData run = read_run(run_dir);
@@ -195,36 +257,14 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
 
   AnimationResult result;
   std::vector<std::string> notes;
-  std::unique_ptr<Encoder> mp4, gif;
-  if (options.write_video || options.write_gif) {
-    const auto exe = find_executable(options.ffmpeg);
-    if (!exe) {
-      notes.push_back(fmt::format("no video: ffmpeg not found ({} is not on PATH or not executable); install the "
-                                  "Debian package ffmpeg",
-                                  options.ffmpeg));
-    } else {
-      if (options.write_video) {
-        mp4 = start_encoder(*exe, out_dir, "animation.mp4",
-                            {"-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
-                             "-f", "mp4"},
-                            options);
-      }
-      if (options.write_gif) {
-        // A GIF at full size and rate would be huge: 640 px wide, 20 fps, one palette.
-        gif = start_encoder(*exe, out_dir, "animation.gif",
-                            {"-vf", "fps=20,scale=640:-1:flags=lanczos,split[a][b];[a]palettegen[p];[b][p]paletteuse",
-                             "-f", "gif"},
-                            options);
-      }
-    }
-  }
+  const Encoders encoders = start_encoders(out_dir, options, notes);
+  Encoder* const mp4 = encoders.mp4.get();
+  Encoder* const gif = encoders.gif.get();
 
   FigureMaker maker;
   SceneRenderer scene_renderer(maker.renderer(), maker.text(), library);
   const FrameOptions frame{options.width, options.height, options.samples, options.antialias};
-  const bool tty = options.progress && ::isatty(STDERR_FILENO) != 0;
-  const auto started = std::chrono::steady_clock::now();
-  auto last_report = started;
+  FrameProgress progress(options.progress, times.size());
   // The renderer only draws. Everything after the read-back runs on a writer thread, at most
   // two frames behind, so that it overlaps the drawing of the next frames: the FXAA pass
   // (deferred from the renderer), the pipe writes to ffmpeg, the PNG. Three frame buffers
@@ -255,7 +295,7 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
                                   {"t_s", fmt::format("{:.6f}", times[k].t_s)}});
     }
     const bool smooth = frame_k.deferred_fxaa != nullptr;
-    writer.submit([&slot, smooth, png = std::move(png), encoders = std::array<Encoder*, 2>{mp4.get(), gif.get()}] {
+    writer.submit([&slot, smooth, png = std::move(png), encoders = std::array<Encoder*, 2>{mp4, gif}] {
       if (smooth) slot.fxaa.run(slot.image);
       for (Encoder* e : encoders) {
         if (e != nullptr && !e->failed) e->failed = !e->pipe->write(slot.image.rgba.data(), slot.image.rgba.size());
@@ -263,20 +303,7 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
       if (png) image::write_png(png->first, slot.image, png->second);
     });
     ++result.frames;
-    if (options.progress) {
-      const auto now = std::chrono::steady_clock::now();
-      const bool last = k + 1 == times.size();
-      if (last || now - last_report > std::chrono::milliseconds(250)) {
-        last_report = now;
-        const double elapsed = std::chrono::duration<double>(now - started).count();
-        const double rate = elapsed > 0.0 ? static_cast<double>(k + 1) / elapsed : 0.0;
-        const double left = rate > 0.0 ? static_cast<double>(times.size() - k - 1) / rate : 0.0;
-        // On a terminal one line rewritten in place; otherwise a line per report.
-        std::fprintf(stderr, "%sframe %zu/%zu  %.1f frames/s  %s left%s", tty ? "\r" : "", k + 1, times.size(), rate,
-                     clock_text(left).c_str(), tty && !last ? "   " : "\n");
-        std::fflush(stderr);
-      }
-    }
+    progress.frame_done(k);
   }
   writer.wait();
   frames_guard.done();
