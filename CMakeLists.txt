@@ -72,6 +72,11 @@ if(TRES_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# Test-only code (tests/support/CMakeLists.txt): not in the libraries nor in the tres binary.
+if(TRES_BUILD_TESTS OR TRES_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
+
 if(TRES_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -14,7 +14,7 @@ foreach(src IN LISTS bench_sources)
   if(TARGET tres::compare)
     list(APPEND libs tres::compare)
   endif()
-  target_link_libraries(${name} PRIVATE ${libs} tres_warnings benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE ${libs} tres_test_support tres_warnings benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE TRES_SOURCE_DIR="${TRES_SOURCE_DIR}")
 endforeach()
 

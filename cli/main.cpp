@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "option_fields.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/version.hpp"
 
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? tres::kExitOk : tres::kExitBadInput;
   } catch (const tres::InputError& e) {
-    fmt::print(stderr, "{}\n", e.what());
+    fmt::print(stderr, "{}\n", tres::cli::user_message(e));
     return tres::kExitBadInput;
   } catch (const tres::EnvironmentError& e) {
     fmt::print(stderr, "{}\n", e.what());

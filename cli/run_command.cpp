@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "model_cache.hpp"
+#include "option_fields.hpp"
 #include "tres/common/error.hpp"
 #include "tres/report/run_and_judge.hpp"
 #include "tres/sim/parameters.hpp"
@@ -27,7 +28,7 @@ struct RunArgs {
 };
 
 void run(const RunArgs& a) {
-  const sim::Scenario s = sim::load_scenario(a.scenario, a.sets);
+  const sim::Scenario s = load_scenario_with_sets(a.scenario, a.sets);
   if (!(a.rtol > 0.0 && a.rtol < 1e-2)) throw InputError("--rtol", "", fmt::format("{} is out of range; expected 0 < rtol < 0.01", a.rtol));
   sim::RunOptions options;
   options.rtol = a.rtol;
@@ -44,7 +45,7 @@ void run(const RunArgs& a) {
 
 void validate(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
   for (const auto& f : files) {
-    const sim::Scenario s = sim::load_scenario(f, sets);
+    const sim::Scenario s = load_scenario_with_sets(f, sets);
     fmt::print("{}: ok ({}; {} table rows)\n", f, s.title, s.aircraft.table.size());
   }
 }

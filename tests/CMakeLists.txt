@@ -25,7 +25,8 @@ endfunction()
 
 file(GLOB children LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(child IN LISTS children)
-  if(IS_DIRECTORY ${child} AND EXISTS ${child}/CMakeLists.txt)
+  # support/ is the test-only library, added by the top level (the benchmarks link it too).
+  if(IS_DIRECTORY ${child} AND EXISTS ${child}/CMakeLists.txt AND NOT child MATCHES "/support$")
     add_subdirectory(${child})
   endif()
 endforeach()

@@ -62,33 +62,37 @@ struct PartResult {
   Vector3d on_part = Vector3d::Zero();
 };
 
-/// The brute-force and the tree query share every line of the logic below; only the
-/// per-part primitive queries differ.
+/// The tree's primitive queries: the product's walk.
+const geometry::PartWalk kTreeWalk{
+    [](const TriangleBvh& b, const Vector3d& p0, const Vector3d& p1, double cutoff) {
+      return b.nearest_to_segment(p0, p1, cutoff);
+    },
+    [](const TriangleBvh& b, const Vector3d& p) { return b.nearest_to_point(p); },
+    [](const TriangleBvh& b, const Vector3d& p0, const Vector3d& p1, std::vector<double>& t) { b.crossings(p0, p1, t); },
+    [](const TriangleBvh& b, const Vector3d& o, const Vector3d& d) { return b.ray_parity(o, d); },
+    true};
+
+/// The tree's and the tests' brute-force queries (tests/support) share every line of the logic
+/// below; only the per-part primitive queries, the walk, differ.
 class PartQuery {
  public:
-  PartQuery(const Part& part, bool brute) : part_(part), brute_(brute) {}
+  PartQuery(const Part& part, const geometry::PartWalk& walk) : part_(part), walk_(walk) {}
 
   [[nodiscard]] Closest nearest(const Vector3d& p0, const Vector3d& p1, double cutoff) const {
-    return brute_ ? part_.bvh.nearest_to_segment_brute(p0, p1) : part_.bvh.nearest_to_segment(p0, p1, cutoff);
+    return walk_.nearest_to_segment(part_.bvh, p0, p1, cutoff);
   }
-  [[nodiscard]] Closest nearest(const Vector3d& p) const {
-    return brute_ ? part_.bvh.nearest_to_point_brute(p) : part_.bvh.nearest_to_point(p);
-  }
+  [[nodiscard]] Closest nearest(const Vector3d& p) const { return walk_.nearest_to_point(part_.bvh, p); }
   [[nodiscard]] bool inside(const Vector3d& p) const {
     if (!part_.bvh.bounds().contains(p)) return false;
     std::optional<bool> parity;
     for (const Vector3d& d : ray_directions()) {
-      parity = brute_ ? part_.bvh.ray_parity_brute(p, d) : part_.bvh.ray_parity(p, d);
+      parity = walk_.ray_parity(part_.bvh, p, d);
       if (parity) return *parity;
     }
     return false;  // every ray grazed an edge: not met in practice; taken as outside
   }
   void crossings(const Vector3d& p0, const Vector3d& p1, std::vector<double>& t) const {
-    if (brute_) {
-      part_.bvh.crossings_brute(p0, p1, t);
-    } else {
-      part_.bvh.crossings(p0, p1, t);
-    }
+    walk_.crossings(part_.bvh, p0, p1, t);
   }
 
   /// The deepest point of p0-p1 over [ta, tb], a stretch inside the solid: the largest
@@ -179,7 +183,7 @@ class PartQuery {
 
  private:
   const Part& part_;
-  bool brute_;
+  const geometry::PartWalk& walk_;
 };
 
 double segment_box_gap(const Vector3d& p0, const Vector3d& p1, const Eigen::AlignedBox3d& box) {
@@ -195,8 +199,8 @@ struct AircraftSurfaces::Impl {
   Disc disc;
   Eigen::Vector2d fin_tip = Eigen::Vector2d::Zero();
 
-  [[nodiscard]] Proximity capsule(const Vector3d& p0, const Vector3d& p1, double radius, bool brute,
-                                  PartMask mask) const {
+  [[nodiscard]] Proximity capsule(const Vector3d& p0, const Vector3d& p1, double radius,
+                                  const geometry::PartWalk& walk, PartMask mask) const {
     // Parts in order of their boxes' gap to the segment, so that the nearest is usually found
     // first and the others are pruned by it.
     std::array<std::pair<double, std::size_t>, kJudgedParts.size()> order{};
@@ -211,8 +215,8 @@ struct AircraftSurfaces::Impl {
     for (std::size_t k = 0; k < n; ++k) {
       const auto [gap, i] = order[k];
       // A segment clear of a part's box is outside the part: its distance is at least the gap.
-      if (!brute && gap > kTouch_ft && gap >= best.sd) break;
-      const PartResult r = PartQuery(parts[i], brute).signed_distance(p0, p1, best.sd);
+      if (walk.prune_parts && gap > kTouch_ft && gap >= best.sd) break;
+      const PartResult r = PartQuery(parts[i], walk).signed_distance(p0, p1, best.sd);
       if (r.valid && r.sd < best.sd) {
         best = r;
         best_part = i;
@@ -277,12 +281,12 @@ AircraftSurfaces::AircraftSurfaces(AircraftSurfaces&&) noexcept = default;
 AircraftSurfaces& AircraftSurfaces::operator=(AircraftSurfaces&&) noexcept = default;
 
 Proximity AircraftSurfaces::capsule(const Vector3d& p0_A, const Vector3d& p1_A, double radius_ft, PartMask parts) const {
-  return impl_->capsule(p0_A, p1_A, radius_ft, false, parts);
+  return impl_->capsule(p0_A, p1_A, radius_ft, kTreeWalk, parts);
 }
 
-Proximity AircraftSurfaces::capsule_brute_force(const Vector3d& p0_A, const Vector3d& p1_A, double radius_ft,
-                                                PartMask parts) const {
-  return impl_->capsule(p0_A, p1_A, radius_ft, true, parts);
+Proximity AircraftSurfaces::capsule_with(const geometry::PartWalk& walk, const Vector3d& p0_A, const Vector3d& p1_A,
+                                         double radius_ft, PartMask parts) const {
+  return impl_->capsule(p0_A, p1_A, radius_ft, walk, parts);
 }
 
 Eigen::AlignedBox3d AircraftSurfaces::bounds_ft() const { return impl_->bounds; }

@@ -66,15 +66,13 @@ bool ray_meets_box(const Vector3d& origin, const Vector3d& dir, double s_max, co
   return true;
 }
 
-/// The per-triangle gate of the crossing and ray walks, applied alike by the tree and by brute
-/// force so that both look at exactly the same triangles.
+}  // namespace
+
 bool ray_meets_triangle_box(const Vector3d& origin, const Vector3d& dir, double s_max, const Triangle& t) {
   Eigen::AlignedBox3d box(t.a);
   box.extend(t.b).extend(t.c);
   return ray_meets_box(origin, dir, s_max, box);
 }
-
-}  // namespace
 
 Vector3d closest_on_triangle(const Vector3d& p, const Triangle& t) {
   const Vector3d ab = t.b - t.a;
@@ -313,15 +311,6 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
   return best;
 }
 
-Closest TriangleBvh::nearest_to_segment_brute(const Vector3d& p0, const Vector3d& p1) const {
-  Closest best;
-  for (const Triangle& t : tris_) {
-    const Closest c = segment_triangle(p0, p1, t);
-    if (c.dist < best.dist) best = c;
-  }
-  return best;
-}
-
 Closest TriangleBvh::nearest_to_point(const Vector3d& p) const {
   Closest best;
   std::array<std::pair<std::int32_t, double>, 64> stack{};
@@ -358,20 +347,6 @@ Closest TriangleBvh::nearest_to_point(const Vector3d& p) const {
   return best;
 }
 
-Closest TriangleBvh::nearest_to_point_brute(const Vector3d& p) const {
-  Closest best;
-  for (const Triangle& t : tris_) {
-    const Vector3d c = closest_on_triangle(p, t);
-    const double d = (c - p).norm();
-    if (d < best.dist) {
-      best.dist = d;
-      best.on_tri = c;
-    }
-  }
-  best.on_seg = p;
-  return best;
-}
-
 void TriangleBvh::crossings(const Vector3d& p0, const Vector3d& p1, std::vector<double>& t_out) const {
   const Vector3d dir = p1 - p0;
   std::array<std::int32_t, 64> stack{};
@@ -391,14 +366,6 @@ void TriangleBvh::crossings(const Vector3d& p0, const Vector3d& p1, std::vector<
     const auto self = static_cast<std::int32_t>(&node - nodes_.data());
     stack[top++] = node.first;
     stack[top++] = self + 1;
-  }
-}
-
-void TriangleBvh::crossings_brute(const Vector3d& p0, const Vector3d& p1, std::vector<double>& t_out) const {
-  const Vector3d dir = p1 - p0;
-  for (const Triangle& t : tris_) {
-    if (!ray_meets_triangle_box(p0, dir, 1.0, t)) continue;
-    if (const auto s = segment_hits_triangle(p0, p1, t)) t_out.push_back(*s);
   }
 }
 
@@ -423,17 +390,6 @@ std::optional<bool> TriangleBvh::ray_parity(const Vector3d& origin, const Vector
     const auto self = static_cast<std::int32_t>(&node - nodes_.data());
     stack[top++] = node.first;
     stack[top++] = self + 1;
-  }
-  return odd;
-}
-
-std::optional<bool> TriangleBvh::ray_parity_brute(const Vector3d& origin, const Vector3d& dir) const {
-  bool odd = false;
-  for (const Triangle& t : tris_) {
-    if (!ray_meets_triangle_box(origin, dir, kInf, t)) continue;
-    const RayHit h = ray_hits_triangle(origin, dir, t);
-    if (h.ambiguous) return std::nullopt;
-    if (h.hit) odd = !odd;
   }
   return odd;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Exact closest-point primitives (Ericson, "Real-Time Collision Detection", ch. 5) and an AABB
-// tree over one part's triangles, with a brute-force twin of every query for the tests. Internal
-// to tres::judge (clearance.cpp); tests include it by path.
+// tree over one part's triangles. Internal to tres::judge (clearance.cpp); tests include it by path,
+// and the brute-force twin of every tree query, their reference, is test-only code
+// (tests/support/src/brute_force.cpp).
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -53,9 +54,16 @@ struct RayHit {
 };
 [[nodiscard]] RayHit ray_hits_triangle(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, const Triangle& t);
 
+/// The per-triangle gate of the crossing and ray walks: whether the ray origin + s dir, 0 <= s <=
+/// s_max, meets the triangle's box. Applied alike by the tree and by the brute-force twins, so
+/// that both look at exactly the same triangles.
+[[nodiscard]] bool ray_meets_triangle_box(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double s_max,
+                                          const Triangle& t);
+
 /// An axis-aligned bounding-volume tree over one part's triangles (median split on the longest
-/// axis of the centroids, leaves of up to 4). Every query has a brute-force twin that visits all
-/// triangles with the same per-triangle function, so the two agree exactly on distances.
+/// axis of the centroids, leaves of up to 4). Every query has a brute-force twin in the tests'
+/// support library that visits all triangles with the same per-triangle function, so the two
+/// agree exactly on distances.
 class TriangleBvh {
  public:
   explicit TriangleBvh(std::vector<Triangle> triangles);
@@ -67,19 +75,15 @@ class TriangleBvh {
   /// Stops early at a piercing (distance 0).
   [[nodiscard]] Closest nearest_to_segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                            double cutoff = std::numeric_limits<double>::infinity()) const;
-  [[nodiscard]] Closest nearest_to_segment_brute(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const;
 
   /// Distance from p to the surface (and the nearest surface point in on_tri).
   [[nodiscard]] Closest nearest_to_point(const Eigen::Vector3d& p) const;
-  [[nodiscard]] Closest nearest_to_point_brute(const Eigen::Vector3d& p) const;
 
   /// Segment parameters in [0, 1] where p0-p1 crosses the surface (unsorted).
   void crossings(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, std::vector<double>& t_out) const;
-  void crossings_brute(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, std::vector<double>& t_out) const;
 
   /// Number of crossings of the ray origin + s dir (s > 0) mod 2; none if any was ambiguous.
   [[nodiscard]] std::optional<bool> ray_parity(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
-  [[nodiscard]] std::optional<bool> ray_parity_brute(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
 
  private:
   struct Node {
@@ -97,6 +101,18 @@ class TriangleBvh {
 
   std::vector<Triangle> tris_;
   std::vector<Node> nodes_;
+};
+
+/// The per-part primitive queries the clearance logic stands on (clearance.cpp's PartQuery): the
+/// tree's in the product; the brute-force twins in tests/support, run through the same logic
+/// (AircraftSurfaces::capsule_with) as the reference the tree is tested against.
+struct PartWalk {
+  using Point = Eigen::Vector3d;
+  Closest (*nearest_to_segment)(const TriangleBvh&, const Point& p0, const Point& p1, double cutoff);
+  Closest (*nearest_to_point)(const TriangleBvh&, const Point& p);
+  void (*crossings)(const TriangleBvh&, const Point& p0, const Point& p1, std::vector<double>& t_out);
+  std::optional<bool> (*ray_parity)(const TriangleBvh&, const Point& origin, const Point& dir);
+  bool prune_parts;  ///< skip a part whose box is farther than the best distance so far (the tree's shortcut)
 };
 
 }  // namespace tres::judge::geometry

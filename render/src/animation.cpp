@@ -35,22 +35,22 @@ namespace tres::render {
 namespace {
 
 void check_options(const AnimationOptions& o) {
-  if (o.fps < 1 || o.fps > 240) throw InputError("--fps", "", fmt::format("{} is not a frame rate from 1 to 240", o.fps));
+  if (o.fps < 1 || o.fps > 240) throw InputError("", "fps", fmt::format("{} is not a frame rate from 1 to 240", o.fps));
   if (!(o.slowmo > 0.0) || o.slowmo > 1000.0) {
-    throw InputError("--slowmo", "", fmt::format("{} is not a factor above 0 and at most 1000", o.slowmo));
+    throw InputError("", "slowmo", fmt::format("{} is not a factor above 0 and at most 1000", o.slowmo));
   }
   if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320 || o.width % 2 != 0 || o.height % 2 != 0) {
-    throw InputError("--size", "",
+    throw InputError("", "size",
                      fmt::format("{}x{}: width and height must be even (H.264 with yuv420p), from 16x16 to 7680x4320",
                                  o.width, o.height));
   }
   bool known = false;
   for (const auto name : SceneSetup::camera_names()) known = known || name == o.camera;
-  if (!known) throw InputError("--camera", "", fmt::format("'{}' is not one of follow, aircraft, chase, side, rear, top", o.camera));
-  if (!std::isfinite(o.t_start_s) || o.t_start_s < 0.0) throw InputError("--start", "", "must be a time >= 0 s");
+  if (!known) throw InputError("", "camera", fmt::format("'{}' is not one of follow, aircraft, chase, side, rear, top", o.camera));
+  if (!std::isfinite(o.t_start_s) || o.t_start_s < 0.0) throw InputError("", "t_start_s", "must be a time >= 0 s");
   if (o.samples < 1 || o.samples > 16) throw InputError("samples", "", "MSAA samples must be 1 to 16");
   if (o.layout != "single" && o.layout != "review") {
-    throw InputError("--layout", "", fmt::format("'{}' is not one of single, review", o.layout));
+    throw InputError("", "layout", fmt::format("'{}' is not one of single, review", o.layout));
   }
   if (o.pace != "review" && o.pace != "constant") throw InputError("pace", "", fmt::format("'{}' is not review or constant", o.pace));
 }
@@ -160,7 +160,7 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
   const double t0 = std::max(options.t_start_s, track.t_first());
   const double t1 = options.t_end_s < 0.0 ? track.t_last() : std::min(options.t_end_s, track.t_last());
   if (t1 < t0) {
-    throw InputError("--end", "", fmt::format("the span {:.3f} s to {:.3f} s is empty (the run lasts {:.3f} s to {:.3f} s)",
+    throw InputError("", "t_end_s", fmt::format("the span {:.3f} s to {:.3f} s is empty (the run lasts {:.3f} s to {:.3f} s)",
                                               options.t_start_s, options.t_end_s, track.t_first(), track.t_last()));
   }
 

@@ -43,7 +43,7 @@ std::span<const std::string_view> conditions_sheet_columns() { return kColumns; 
 Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetOptions& options) {
   if (runs.empty()) throw InputError("tres plot conditions", "", "no run directories given");
   if (!(options.dpi >= 50.0 && options.dpi <= 600.0)) {
-    throw InputError("--dpi", "", fmt::format("{} is out of range (50 to 600)", options.dpi));
+    throw InputError("", "dpi", fmt::format("{} is out of range (50 to 600)", options.dpi));
   }
   for (const auto& run : runs) run.history.require(kColumns, "the flight-condition sheet");
   Figure fig;

@@ -49,7 +49,7 @@ ViewWindow parse_window(std::string_view text) {
   double ft = 0.0;
   const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), ft);
   if (ec != std::errc() || end != number.data() + number.size() || !(ft >= 0.0) || ft > 100000.0) {
-    throw InputError("--window", "", fmt::format("'{}' is not auto, aircraft or a length in ft (e.g. 40 or 40ft)", text));
+    throw InputError("", "window", fmt::format("'{}' is not auto, aircraft or a length in ft (e.g. 40 or 40ft)", text));
   }
   return {ViewWindow::Mode::kMargin, ft};
 }

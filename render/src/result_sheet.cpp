@@ -663,7 +663,7 @@ ResultSheetLayout FigureMaker::result_sheet_layout(const RunData& run, const ass
 
 Figure FigureMaker::result_sheet(const RunData& run, const assets::Model* aircraft, const SheetOptions& options) {
   if (!(options.dpi >= 50.0 && options.dpi <= 600.0)) {
-    throw InputError("--dpi", "", fmt::format("{} is out of range (50 to 600)", options.dpi));
+    throw InputError("", "dpi", fmt::format("{} is out of range (50 to 600)", options.dpi));
   }
   run.history.require(kColumns, "the result sheet");
   Figure fig;

@@ -299,7 +299,7 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
         cam.half_height_ft = 28.0;
       }
     } else {
-      throw InputError("--camera", "", fmt::format("'{}' is not one of follow, aircraft, chase, side, rear, top", c));
+      throw InputError("", "camera", fmt::format("'{}' is not one of follow, aircraft, chase, side, rear, top", c));
     }
   }
   // "follow" starts from the aircraft camera; the story (story.hpp) moves it with the crewman.

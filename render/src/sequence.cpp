@@ -31,7 +31,7 @@ constexpr double kLayerFt = 80.0;
 
 void check_options(const SequenceOptions& o) {
   if (o.width_px < 16 || o.height_px < 16 || o.width_px > 7680 || o.height_px > 4320) {
-    throw InputError("--size", "", fmt::format("{}x{}: width and height must be from 16x16 to 7680x4320", o.width_px, o.height_px));
+    throw InputError("", "size", fmt::format("{}x{}: width and height must be from 16x16 to 7680x4320", o.width_px, o.height_px));
   }
   if (!(o.interval_s >= 0.001) || o.interval_s > 10.0) {
     throw InputError("interval", "", fmt::format("{} s is not an exposure interval from 0.001 s to 10 s", o.interval_s));

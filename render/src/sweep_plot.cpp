@@ -168,7 +168,7 @@ MapGrid map_grid(const SweepData& d, const SweepPlotOptions& o) {
   auto find = [&](const std::string& name, const char* role) -> int {
     for (std::size_t i = 0; i < d.variables.size(); ++i)
       if (d.variables[i].name == name) return static_cast<int>(i);
-    throw InputError("--" + std::string(role), name, "not a variable of this sweep");
+    throw InputError("", role, name.empty() ? "not a variable of this sweep" : name + ": not a variable of this sweep");
   };
   auto pick = [&](const std::string& opt, const char* key, int fallback) -> int {
     if (!opt.empty()) return find(opt, key);

@@ -493,7 +493,7 @@ ReportSummary make_report(const ReportOptions& options) {
   }
   const int hw = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const int jobs = options.jobs > 0 ? options.jobs : hw;
-  if (options.jobs > 1024) throw InputError("--jobs", "", fmt::format("{} is out of range; expected 1 to 1024", options.jobs));
+  if (options.jobs > 1024) throw InputError("", "jobs", fmt::format("{} is out of range; expected 1 to 1024", options.jobs));
 
   // The appendix's sweep files, read and checked before anything runs.
   std::vector<SweepItem> sweeps;
@@ -567,7 +567,7 @@ ReportSummary make_report(const ReportOptions& options) {
   summary.figures_available = drawer != nullptr;
   if (!drawer) summary.figures = 0;
   if (options.animations && !animations_available()) {
-    throw InputError("--animations", "", "this tres was built without the renderer; animations cannot be made");
+    throw InputError("", "animations", "this tres was built without the renderer; animations cannot be made");
   }
   const std::string fingerprint = drawer ? drawer->fingerprint() : std::string();
   progress.set_totals(static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.stale; })), 0, 0);

@@ -91,13 +91,13 @@ std::vector<std::string> parse_only(std::string_view text, const Plan& plan) {
       if (plan.find(run) == nullptr) {
         std::string valid;
         for (const auto& r : plan.runs) valid += (valid.empty() ? "" : ", ") + r.run;
-        throw InputError("--only", "", fmt::format("'{}' is not a run of the report; the runs are {}", run, valid));
+        throw InputError("", "only", fmt::format("'{}' is not a run of the report; the runs are {}", run, valid));
       }
       wanted.insert(run);
     }
     start = comma + 1;
   }
-  if (wanted.empty()) throw InputError("--only", "", "no run given; expected a list such as 1,8,8b");
+  if (wanted.empty()) throw InputError("", "only", "no run given; expected a list such as 1,8,8b");
   std::vector<std::string> out;
   for (const auto& r : plan.runs) {
     if (wanted.count(r.run) != 0) out.push_back(r.run);

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "input_checks.hpp"
 #include "tres/sim/crewman.hpp"
 #include "tres/sim/rocket.hpp"
 
@@ -96,19 +97,29 @@ double initial_tie_distance_ft(const Parameters& p) {
   return (tie_R - tie_M).norm();
 }
 
-std::string check_consistency(const Parameters& p) {
+std::string parameter_problem(const ParameterInfo& info, double value) {
+  return checks::range_problem(value / bare_scale(info.unit), info.min, info.max, info.min_exclusive, info.unit.bare_unit);
+}
+
+std::vector<tres::Problem> consistency_problems(const Parameters& p) {
+  std::vector<tres::Problem> out;
   if (p.DWTR * p.TBR >= p.WTR)
-    return fmt::format("DWTR: burning {} lb/s for TBR = {} s consumes the whole rocket weight WTR = {} lb; "
-                       "expected DWTR * TBR < WTR", p.DWTR, p.TBR, p.WTR);
+    out.push_back({"DWTR", fmt::format("burning {} lb/s for TBR = {} s consumes the whole rocket weight WTR = {} lb; "
+                                       "expected DWTR * TBR < WTR", p.DWTR, p.TBR, p.WTR)});
   const double d0 = initial_tie_distance_ft(p);
   if (p.TL <= d0)
-    return fmt::format("TL: {} ft is not greater than the initial distance between the tie points, "
-                       "{:.3f} ft; expected a longer line", p.TL, d0);
+    out.push_back({"TL", fmt::format("{} ft is not greater than the initial distance between the tie points, "
+                                     "{:.3f} ft; expected a longer line", p.TL, d0)});
   if (p.ignition == Ignition::timer && !p.TRF)
-    return "TRF: ignition is 'timer' but no TRF (the timer ignition time) is given";
+    out.push_back({"TRF", "ignition is 'timer' but no TRF (the timer ignition time) is given"});
   if (p.ignition == Ignition::timer && p.TRF && *p.TRF > p.TMAX)
-    return fmt::format("TRF: {} s is after TMAX = {} s; the rocket would never ignite", *p.TRF, p.TMAX);
-  return {};
+    out.push_back({"TRF", fmt::format("{} s is after TMAX = {} s; the rocket would never ignite", *p.TRF, p.TMAX)});
+  return out;
+}
+
+std::string check_consistency(const Parameters& p) {
+  const std::vector<tres::Problem> problems = consistency_problems(p);
+  return problems.empty() ? std::string() : problems.front().field + ": " + problems.front().message;
 }
 
 }  // namespace tres::sim

@@ -11,19 +11,21 @@
 #include "tres/common/hash.hpp"
 #include "tres/common/input_file.hpp"
 #include "tres/common/numfmt.hpp"
+#include "input_checks.hpp"
 #include "tres/sim/constants.hpp"
+#include "tres/sim/validate.hpp"
 
 namespace fs = std::filesystem;
 
 namespace tres::sim {
 namespace {
 
-// Limits that keep a run's work bounded (README "Limits").
-constexpr std::size_t kMaxTableRows = 100000;
+// Limits that keep a run's work bounded (README "Limits"); the table's are shared with validate().
+using checks::kMaxTableRows;
+using checks::range_problem;
+using checks::table_value_problem;
 constexpr double kMinOutputDt_s = 1e-4;
 constexpr double kMaxOutputDt_s = 1.0;
-constexpr double kMaxRate_deg_s = 10000.0;
-constexpr double kMaxDVA_ft_s2 = 100.0 * kG0_ft_s2;
 // History rows: a run records one row every dt up to TMAX (and one per event), 59 doubles
 // (472 bytes) each in memory and about 570 bytes each in history.csv (condition 1). TMAX / dt
 // of 1,000,000 is 0.5 GB in memory and 0.6 GB on disk; it still admits the finest dt (1e-4 s)
@@ -84,10 +86,7 @@ double read_value(const Ctx& c, const YAML::Node& n, const std::string& field, c
 
 void check_range(const Ctx& c, const YAML::Node& n, const std::string& field, double v_bare, double lo, double hi,
                  bool lo_exclusive, std::string_view unit) {
-  const bool ok = (lo_exclusive ? v_bare > lo : v_bare >= lo) && v_bare <= hi;
-  if (!ok)
-    c.fail(n, field, fmt::format("{} {} is out of range; expected {} {:g} {} and at most {:g} {}", shortest(v_bare), unit,
-                                 lo_exclusive ? "above" : "at least", lo, unit, hi, unit));
+  if (std::string problem = range_problem(v_bare, lo, hi, lo_exclusive, unit); !problem.empty()) c.fail(n, field, problem);
 }
 
 Vec3 read_vec3(const Ctx& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
@@ -158,19 +157,6 @@ const FieldUnit& column_unit(std::string_view col) {
   return kRate;
 }
 
-// What is wrong with a table column's value (internal units), or "" when it is in range: one text
-// for a table cell and for a column set as a constant (--set WA1=..., a sweep variable).
-std::string table_value_problem(std::string_view column, double v) {
-  if (!std::isfinite(v)) return "not a finite number";
-  if (column.starts_with("DVA") && std::abs(v) > kMaxDVA_ft_s2)
-    return fmt::format("{} ft/s^2 is out of range; expected at most {} ft/s^2 (100 g) in magnitude", shortest(v), shortest(kMaxDVA_ft_s2));
-  // 10 digits: the rate was read in deg/s and is held in rad/s, so 1e6 deg/s comes back as
-  // 999999.9999999999.
-  if (column.starts_with("WA") && std::abs(v) * kRadToDeg > kMaxRate_deg_s)
-    return fmt::format("{:.10g} deg/s is out of range; expected at most {} deg/s in magnitude", v * kRadToDeg, kMaxRate_deg_s);
-  return {};
-}
-
 // Fills the table rows from a list of cell texts per row, checking everything.
 struct Cell {
   std::string text;
@@ -213,12 +199,8 @@ void build_table(AircraftInput& ac, const std::vector<std::vector<Cell>>& rows, 
       else if (c.starts_with("DVA")) row.DVA_A(c.back() - '1') = *v;
       else row.w_EA_A(c.back() - '1') = *v;
     }
-    if (r == 0 && row.t_s != 0.0)
-      throw InputError(cells.front().where, field + " T", fmt::format("the first row is at T = {} s; expected T = 0", shortest(row.t_s)));
-    if (r > 0 && !(row.t_s > ac.table.back().t_s))
-      throw InputError(cells.front().where, field + " T",
-                       fmt::format("T = {} s does not increase (the row before is at {} s); table times must increase",
-                                   shortest(row.t_s), shortest(ac.table.back().t_s)));
+    if (std::string problem = checks::table_time_problem(r, row.t_s, r > 0 ? ac.table.back().t_s : 0.0); !problem.empty())
+      throw InputError(cells.front().where, field + " T", problem);
     ac.table.push_back(row);
   }
 }
@@ -371,7 +353,7 @@ void parse_parameter(Parameters& p, const std::string& name, const std::string& 
     std::string err;
     const auto v = parse_quantity(text, kTime, err);
     if (!v) throw InputError(where, field, err);
-    if (*v < 0.0 || *v > 600.0) throw InputError(where, field, fmt::format("{} s is out of range; expected 0 to 600 s", shortest(*v)));
+    if (std::string problem = checks::timer_problem(*v); !problem.empty()) throw InputError(where, field, problem);
     p.TRF = *v;
     return;
   }
@@ -386,21 +368,13 @@ void parse_parameter(Parameters& p, const std::string& name, const std::string& 
   std::string err;
   const auto v = parse_quantity(text, info->unit, err);
   if (!v) throw InputError(where, field, err);
-  const double bare = *v / bare_scale(info->unit);
-  const bool ok = (info->min_exclusive ? bare > info->min : bare >= info->min) && bare <= info->max;
-  if (!ok)
-    throw InputError(where, field, fmt::format("{} {} is out of range; expected {} {:g} {} and at most {:g} {}", shortest(bare),
-                                               info->unit.bare_unit, info->min_exclusive ? "above" : "at least", info->min,
-                                               info->unit.bare_unit, info->max, info->unit.bare_unit));
+  if (std::string problem = parameter_problem(*info, *v); !problem.empty()) throw InputError(where, field, problem);
   set_parameter(p, *info, *v);
 }
 
 void check_scenario(const Scenario& s, const std::string& where) {
-  const std::string problem = check_consistency(s.params);
-  if (!problem.empty()) {
-    const auto colon = problem.find(": ");
-    throw InputError(where, "parameters." + problem.substr(0, colon), problem.substr(colon + 2));
-  }
+  const std::vector<Problem> problems = consistency_problems(s.params);
+  if (!problems.empty()) throw InputError(where, "parameters." + problems.front().field, problems.front().message);
 }
 
 // TMAX / dt bounds the history's rows (kMaxOutputIntervals); `field` is the one to blame.
@@ -413,33 +387,11 @@ void check_history_rows(const Scenario& s, const std::string& where, const std::
                                  s.params.TMAX, s.output_dt_s, std::floor(intervals) + 1, kMaxOutputIntervals));
 }
 
-// aircraft.start (docs/model.md §3): 0 <= T0 < the last row's time, T0 = 0 on a one-row table, and
-// an aircraft that is still in the air at T0, at most 60,000 ft up.
+// aircraft.start (docs/model.md §3): the rules are validate_start's, shared with library callers.
 void check_start(const Scenario& s, const std::string& where) {
-  const AircraftInput& a = s.aircraft;
-  const double T0 = a.start_s;
-  const std::string field = "aircraft.start";
-  if (!std::isfinite(T0)) throw InputError(where, field, "not a finite time; expected a time in s");
-  if (T0 < 0.0) throw InputError(where, field, fmt::format("{} s is negative; expected a start at or after table time 0", shortest(T0)));
-  if (T0 == 0.0) return;
-  if (a.table.size() < 2)
-    throw InputError(where, field, fmt::format("a start of {} s on a one-row table; a one-row table admits only start 0 s", shortest(T0)));
-  const double last = a.table.back().t_s;
-  if (T0 >= last - kStartRowTolerance_s)
-    throw InputError(where, field, fmt::format("{} s is at or beyond the table's last row ({} s); expected a start before it",
-                                               shortest(T0), shortest(last)));
-  const AircraftMotion m0 = s.motion_at_table_zero();
-  if (const double pieces = carry_pieces(m0, T0); pieces > kMaxCarryPieces)
-    throw InputError(where, field, fmt::format("carrying the aircraft to {} s takes {:.3g} steps (10 ms each under hold; 1 ms or 1 mrad "
-                                               "of turn under linear); expected at most {:.0f} (an earlier start; README \"Limits\")",
-                                               shortest(T0), pieces, kMaxCarryPieces));
-  const CarriedAircraft c = carry_aircraft(m0, T0);
-  if (c.ground_t_s)
-    throw InputError(where, field, fmt::format("the aircraft reaches the ground (altitude 0) at table time {:.4g} s, before the "
-                                               "start {} s; expected a start before it reaches the ground", *c.ground_t_s, shortest(T0)));
-  if (c.p_EA_E.y() > 60000.0)
-    throw InputError(where, field, fmt::format("the aircraft is {:.1f} ft up at the start {} s; expected at most 60000 ft (the atmosphere model's range)",
-                                               c.p_EA_E.y(), shortest(T0)));
+  if (s.aircraft.start_s == 0.0) return;  // always allowed; no need to build the motion
+  const std::vector<Problem> problems = validate_start(s.motion_at_table_zero(), s.aircraft.start_s);
+  if (!problems.empty()) throw InputError(where, problems.front().field, problems.front().message);
 }
 
 }  // namespace
@@ -547,10 +499,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   return s;
 }
 
-Scenario load_scenario(const fs::path& file, std::span<const std::string> sets) {
+Scenario load_scenario(const fs::path& file, std::span<const std::string> sets, const std::string& sets_where) {
   // Any kind of file (tres run <(generate) is a pipe), but at most 16 MiB of it.
   Scenario s = parse_scenario(read_input_file(file, "", FileKinds::any), file.string(), file.parent_path());
-  for (const auto& set : sets) apply_set_option(s, set);
+  for (const auto& set : sets) apply_set_option(s, set, sets_where);
   return s;
 }
 
@@ -563,9 +515,7 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     return *v;
   };
   auto range = [&](double v, double lo, double hi, bool lo_excl, std::string_view unit) {
-    if ((lo_excl ? v <= lo : v < lo) || v > hi)
-      throw InputError(where, name, fmt::format("{} {} is out of range; expected {} {:g} {} and at most {:g} {}", shortest(v), unit,
-                                                lo_excl ? "above" : "at least", lo, unit, hi, unit));
+    if (std::string problem = range_problem(v, lo, hi, lo_excl, unit); !problem.empty()) throw InputError(where, name, problem);
   };
   if (name == "PA2") { a.PA2_ft = read(kAltitude); range(a.PA2_ft, 0, 60000, true, "ft"); }
   else if (name == "airspeed") {
@@ -625,11 +575,11 @@ void set_table_column(Scenario& s, const std::string& column, double value) {
     s.aircraft.columns.push_back(column);
 }
 
-void apply_set_option(Scenario& s, const std::string& text) {
+void apply_set_option(Scenario& s, const std::string& text, const std::string& where) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError("--set", text, "expected NAME=VALUE, e.g. --set THARV=63deg or --set \"airspeed=250 kt\"");
-  apply_setting(s, text.substr(0, eq), text.substr(eq + 1), "--set");
+    throw InputError(where, text, "expected NAME=VALUE, e.g. THARV=63deg or \"airspeed=250 kt\"");
+  apply_setting(s, text.substr(0, eq), text.substr(eq + 1), where);
 }
 
 }  // namespace tres::sim

@@ -17,6 +17,7 @@
 #include "tres/common/error.hpp"
 #include "tres/sim/constants.hpp"
 #include "tres/sim/dopri5.hpp"
+#include "tres/sim/validate.hpp"
 
 namespace tres::sim {
 
@@ -503,7 +504,9 @@ class Runner {
 }  // namespace
 
 RunResult simulate(const Parameters& params, const AircraftMotion& aircraft, const RunOptions& options) {
-  if (aircraft.table.empty()) throw InternalError("aircraft motion has no table rows");
+  // The caller's mistake, named field by field, rather than a NaN met later and reported as a bug.
+  if (std::vector<Problem> problems = validate(params, aircraft); !problems.empty())
+    throw InputError("", std::move(problems));
   Runner runner(params, aircraft, options);
   return runner.run();
 }

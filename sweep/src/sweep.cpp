@@ -442,7 +442,7 @@ Shard parse_shard(const std::string& text) {
   };
   if (slash == std::string::npos || !num(std::string_view(text).substr(0, slash), s.index) ||
       !num(std::string_view(text).substr(slash + 1), s.count) || s.count < 1 || s.index < 1 || s.index > s.count)
-    throw InputError("--shard", text, "expected I/N with 1 <= I <= N, e.g. --shard 3/8");
+    throw InputError("", "shard", (text.empty() ? "" : text + ": ") + "expected I/N with 1 <= I <= N, e.g. --shard 3/8");
   return s;
 }
 

@@ -16,7 +16,7 @@
 #include "tres/image/image.hpp"
 #include "tres/render/animation.hpp"
 #include "tres/render/sheets.hpp"
-#include "tres/render/synthetic_run.hpp"
+#include "tres/test_support/synthetic_run.hpp"
 
 namespace fs = std::filesystem;
 using namespace tres::render;
@@ -267,17 +267,18 @@ TEST(Animate, BadInputIsAnInputError) {
   };
   AnimationOptions o = tiny_clip();
   o.fps = 0;
-  EXPECT_NE(message(o).find("--fps"), std::string::npos);
+  // The library names AnimationOptions' members; tres animate shows them as --fps, --camera, --end.
+  EXPECT_EQ(message(o).rfind("fps: ", 0), 0U) << message(o);
   o = tiny_clip();
   o.width = 321;
   EXPECT_NE(message(o).find("even"), std::string::npos);
   o = tiny_clip();
   o.camera = "orbit";
-  EXPECT_NE(message(o).find("--camera"), std::string::npos);
+  EXPECT_EQ(message(o).rfind("camera: ", 0), 0U) << message(o);
   o = tiny_clip();
   o.t_start_s = 0.3;
   o.t_end_s = 0.1;
-  EXPECT_NE(message(o).find("--end"), std::string::npos);
+  EXPECT_EQ(message(o).rfind("t_end_s: ", 0), 0U) << message(o);
   EXPECT_THROW((void)animate_run(out / "no-such-run", out, tiny_clip()), tres::InputError);
 }
 

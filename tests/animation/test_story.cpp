@@ -15,7 +15,7 @@
 #include "tres/render/plot.hpp"
 #include "tres/render/schedule.hpp"
 #include "tres/render/story.hpp"
-#include "tres/render/synthetic_run.hpp"
+#include "tres/test_support/synthetic_run.hpp"
 
 namespace fs = std::filesystem;
 using namespace tres::render;

@@ -10,6 +10,7 @@
 #include "../../judge/src/geometry_bvh.hpp"
 #include "tres/assets/model.hpp"
 #include "tres/judge/clearance.hpp"
+#include "tres/test_support/brute_force.hpp"
 
 namespace {
 
@@ -203,7 +204,7 @@ TEST(ClearanceBvh, AgreesWithBruteForceOnRandomPoses) {
     const Vector3d p0 = c - 0.5 * length * d;
     const Vector3d p1 = c + 0.5 * length * d;
     const Proximity fast = surfaces().capsule(p0, p1, radius);
-    const Proximity slow = surfaces().capsule_brute_force(p0, p1, radius);
+    const Proximity slow = tres::test_support::capsule_brute_force(surfaces(), p0, p1, radius);
     ASSERT_NEAR(fast.distance_ft, slow.distance_ft, 1e-9) << i << " at " << c.transpose();
     EXPECT_EQ(fast.part, slow.part) << i;
     worst = std::max(worst, std::abs(fast.distance_ft - slow.distance_ft));

@@ -9,6 +9,7 @@
 
 #include "tres/assets/model.hpp"
 #include "tres/judge/clearance.hpp"
+#include "tres/test_support/brute_force.hpp"
 
 namespace {
 
@@ -110,7 +111,8 @@ TEST(JudgeVerdicts, StraightUpAt100FtPerSecond) {
   ASSERT_TRUE(r.egress_s);
   EXPECT_NEAR(*r.egress_s, kEmergence + 6.0 / 100.0, 1e-3);
   const auto [feet, head] = upright({0, kCgAtRim + 6.0, 0});
-  const auto expected = surfaces().capsule_brute_force(feet, head, 0.75, tres::judge::kAllParts & ~tres::judge::part_bit(kFuselage));
+  const auto expected = tres::test_support::capsule_brute_force(surfaces(), feet, head, 0.75,
+                                                                tres::judge::kAllParts & ~tres::judge::part_bit(kFuselage));
   ASSERT_TRUE(r.miss);
   EXPECT_NEAR(r.miss->at.distance_ft, expected.distance_ft, kSweepTol);
   EXPECT_GE(r.miss->at.distance_ft, expected.distance_ft - 1e-9);  // never below the true minimum

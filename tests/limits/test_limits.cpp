@@ -114,7 +114,7 @@ TEST(Limits, OutputIntervalOfANanosecondIsRefused) {
   // The same through --set (and so through sweep set: and variables).
   tres::sim::Scenario s = parse_scenario(kHead + kTable, "limits.yaml", ".");
   try {
-    tres::sim::apply_set_option(s, "dt=1 ns");
+    tres::sim::apply_set_option(s, "dt=1 ns", "--set");
     FAIL() << "dt=1 ns accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "dt");
@@ -129,7 +129,7 @@ TEST(Limits, TmaxOfADayIsRefused) {
     EXPECT_NE(o.text.find("at most 600 s"), std::string::npos) << o.text;
   }
   tres::sim::Scenario s = parse_scenario(kHead + kTable, "limits.yaml", ".");
-  EXPECT_THROW(tres::sim::apply_set_option(s, "TMAX=86400"), InputError);
+  EXPECT_THROW(tres::sim::apply_set_option(s, "TMAX=86400", "--set"), InputError);
 }
 
 TEST(Limits, TmaxOverDtIsBoundedAsHistoryRows) {
@@ -146,7 +146,7 @@ TEST(Limits, TmaxOverDtIsBoundedAsHistoryRows) {
   // Through --set (and so sweep set: and variables), blaming the setting that crosses the limit.
   tres::sim::Scenario fine = parse_scenario(kHead + kTable + "output:\n  dt: 1e-4 s\n", "limits.yaml", ".");
   try {
-    tres::sim::apply_set_option(fine, "TMAX=600");
+    tres::sim::apply_set_option(fine, "TMAX=600", "--set");
     FAIL() << "TMAX=600 with dt = 1e-4 s accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "TMAX");
@@ -155,7 +155,7 @@ TEST(Limits, TmaxOverDtIsBoundedAsHistoryRows) {
   tres::sim::Scenario longer = parse_scenario(kHead + kTable + "parameters:\n  TMAX: 600 s\n", "limits.yaml", ".");
   EXPECT_EQ(longer.output_dt_s, 0.005);  // 120,000 rows: fine
   try {
-    tres::sim::apply_set_option(longer, "dt=1e-4");
+    tres::sim::apply_set_option(longer, "dt=1e-4", "--set");
     FAIL() << "dt=1e-4 with TMAX = 600 s accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "dt");
@@ -169,7 +169,7 @@ TEST(Limits, ConstantTableColumnsKeepTheTableLimits) {
   const auto refusal = [&](const std::string& set) -> std::string {
     tres::sim::Scenario s = base;
     try {
-      tres::sim::apply_set_option(s, set);
+      tres::sim::apply_set_option(s, set, "--set");
     } catch (const InputError& e) {
       return e.what();
     }

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "tres/assets/model.hpp"
-#include "tres/render/synthetic_run.hpp"
+#include "tres/test_support/synthetic_run.hpp"
 
 namespace tres::render::test_support {
 

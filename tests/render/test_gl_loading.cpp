@@ -7,7 +7,7 @@
 #include <string>
 
 #include "../cli/cli_harness.hpp"
-#include "tres/render/synthetic_run.hpp"
+#include "tres/test_support/synthetic_run.hpp"
 
 using namespace tres::test;
 namespace fs = std::filesystem;

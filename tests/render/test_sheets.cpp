@@ -254,6 +254,29 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_DOUBLE_EQ(png.dpi, 200.0);
 }
 
+TEST(Cli, DpiIsAFieldInTheLibraryAndAFlagOnTheCommandLine) {
+  // The renderer names SheetOptions' member, not the flag (the libraries know no command line);
+  // tres maps it back, so the user reads the same line as ever.
+  const fs::path dir = test_support::temp_dir("dpi");
+  write_synthetic_run(dir / "run");
+  const RunData run = read_run(dir / "run");
+  try {
+    (void)maker().result_sheet(run, nullptr, {.dpi = 700.0});
+    FAIL() << "dpi 700 accepted";
+  } catch (const tres::InputError& e) {
+    EXPECT_EQ(e.where(), "");
+    EXPECT_EQ(e.field(), "dpi");
+    EXPECT_STREQ(e.what(), "dpi: 700 is out of range (50 to 600)");
+  }
+  if (!fs::exists(TRES_EXE)) GTEST_SKIP() << "the tres executable is not built (" << TRES_EXE << ")";
+  const fs::path out = dir / "sheet.png";
+  const std::string cmd = std::string("'") + TRES_EXE + "' plot sheet '" + (dir / "run").string() + "' -o '" +
+                          out.string() + "' --dpi 700 2> '" + (dir / "err.txt").string() + "'";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  EXPECT_EQ(read_file(dir / "err.txt"), "--dpi: 700 is out of range (50 to 600)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // ---------------------------------------------------------------------------------------------
 // docs/model.md §10's outcome (format_version 2) on the sheet.
 

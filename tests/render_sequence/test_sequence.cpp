@@ -18,7 +18,7 @@
 #include "tres/image/image.hpp"
 #include "tres/render/run_data.hpp"
 #include "tres/render/sequence.hpp"
-#include "tres/render/synthetic_run.hpp"
+#include "tres/test_support/synthetic_run.hpp"
 
 namespace fs = std::filesystem;
 using namespace tres::render;

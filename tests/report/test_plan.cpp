@@ -120,7 +120,9 @@ TEST(ReportPlan, ParseOnly) {
     (void)parse_only("1,7", plan);
     FAIL() << "7 accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.where(), "--only");
+    // The library names ReportOptions' field; the command line shows it as --only.
+    EXPECT_EQ(e.where(), "");
+    EXPECT_EQ(e.field(), "only");
     EXPECT_NE(e.message().find("'7' is not a run of the report"), std::string::npos) << e.message();
     EXPECT_NE(e.message().find("10b"), std::string::npos) << e.message();
   }

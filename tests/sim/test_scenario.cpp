@@ -178,12 +178,12 @@ TEST(Scenario, StartAndDragLawsAreReadAndResolved) {
   // The resolved file gives the aircraft as the file does, at table time 0 (the carry is the run's).
   EXPECT_NE(yaml.find("PA2: {value: 10000, unit: ft}"), std::string::npos) << yaml;
   const std::string before = scenario_hash(s);
-  apply_set_option(s, "start=0");
+  apply_set_option(s, "start=0", "--set");
   EXPECT_NE(scenario_hash(s), before);
-  apply_set_option(s, "CREW_AERO=distributed");
+  apply_set_option(s, "CREW_AERO=distributed", "--set");
   EXPECT_EQ(s.params.CREW_AERO, AeroLaw::distributed);
   auto msg = [&](const char* set) {
-    try { apply_set_option(s, set); } catch (const tres::InputError& e) { return std::string(e.what()); }
+    try { apply_set_option(s, set, "--set"); } catch (const tres::InputError& e) { return std::string(e.what()); }
     return std::string();
   };
   EXPECT_EQ(msg("start=0.2s"), "--set: aircraft.start: 0.2 s is at or beyond the table's last row (0.1 s); expected a start before it");
@@ -214,18 +214,19 @@ TEST(Scenario, TableFromCsvWithLineNumbers) {
 
 TEST(Scenario, SetOverridesAreCheckedLikeTheFile) {
   Scenario s = parse_scenario(kGood, "s.yaml", ".");
-  apply_set_option(s, "THARV=70deg");
+  apply_set_option(s, "THARV=70deg", "--set");
   EXPECT_DOUBLE_EQ(s.params.THARV, 70 * kDegToRad);
-  apply_set_option(s, "airspeed=200 kt");
+  apply_set_option(s, "airspeed=200 kt", "--set");
   EXPECT_NEAR(*s.aircraft.airspeed_ft_s, 200 * kFtPerS_per_kt, 1e-12);
-  apply_set_option(s, "WA3=30");
+  apply_set_option(s, "WA3=30", "--set");
   EXPECT_DOUBLE_EQ(s.aircraft.table[0].w_EA_A.z(), 30 * kDegToRad);
   EXPECT_DOUBLE_EQ(s.aircraft.table[1].w_EA_A.z(), 30 * kDegToRad);
   auto msg = [&](const char* set) {
-    try { apply_set_option(s, set); } catch (const tres::InputError& e) { return std::string(e.what()); }
+    try { apply_set_option(s, set, "--set"); } catch (const tres::InputError& e) { return std::string(e.what()); }
     return std::string();
   };
-  EXPECT_EQ(msg("THARV"), "--set: THARV: expected NAME=VALUE, e.g. --set THARV=63deg or --set \"airspeed=250 kt\"");
+  // The source is the caller's to name (tres run passes "--set"); the library names no flag.
+  EXPECT_EQ(msg("THARV"), "--set: THARV: expected NAME=VALUE, e.g. THARV=63deg or \"airspeed=250 kt\"");
   EXPECT_NE(msg("THARW=3").find("--set: THARW: unknown parameter; did you mean 'THARV'?"), std::string::npos);
   EXPECT_NE(msg("WTM=-3").find("--set: WTM: -3 lb is out of range"), std::string::npos);
 }

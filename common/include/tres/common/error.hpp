@@ -9,6 +9,7 @@
 //    is a file or not writable). It names the file and the system's reason; exit code 4.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace tres {
 
@@ -20,19 +21,36 @@ inline constexpr const char* kExitCodesFooter =
     "Exit codes: 0 success, 1 differences (compare), 2 bad input or damaged input, 3 internal error, "
     "4 the environment failed (disk full, file-size limit, unwritable path).";
 
+/// One thing wrong with an input: the field at fault (a parameter's name, "aircraft.table[2].T",
+/// an options struct's member such as "dpi") and what is wrong with it, what was expected.
+struct Problem {
+  std::string field;
+  std::string message;
+};
+
 class InputError : public std::runtime_error {
  public:
-  /// `where` is "FILE:LINE" (or an option name such as "--set"); `field` the key at fault.
+  /// `where` is "FILE:LINE" (or the source of a setting, such as the command line's "--set");
+  /// `field` the key at fault. Library code that checks a struct given in code leaves `where`
+  /// empty and names the struct's member in `field`: the command line maps such a field to its
+  /// option (cli/option_fields.cpp), so no library error names a command-line flag.
   InputError(std::string where, std::string field, std::string message);
   /// Without a location: the message alone (used when the place is already in the text).
   explicit InputError(std::string message);
+  /// Several problems at once (validate() of a library caller's Parameters and AircraftMotion):
+  /// what() lists them "FIELD: message; FIELD: message", after "WHERE: " when there is a where.
+  /// field() and message() are the first problem's. `problems` must not be empty.
+  InputError(std::string where, std::vector<Problem> problems);
 
   [[nodiscard]] const std::string& where() const noexcept { return where_; }
-  [[nodiscard]] const std::string& field() const noexcept { return field_; }
-  [[nodiscard]] const std::string& message() const noexcept { return message_; }
+  [[nodiscard]] const std::string& field() const noexcept { return problems_.front().field; }
+  [[nodiscard]] const std::string& message() const noexcept { return problems_.front().message; }
+  /// Every problem; one (field(), message()) for an error made from a single field and message.
+  [[nodiscard]] const std::vector<Problem>& problems() const noexcept { return problems_; }
 
  private:
-  std::string where_, field_, message_;
+  std::string where_;
+  std::vector<Problem> problems_;  ///< never empty
 };
 
 class InternalError : public std::runtime_error {

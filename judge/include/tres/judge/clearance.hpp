@@ -20,6 +20,10 @@
 
 namespace tres::judge {
 
+namespace geometry {
+struct PartWalk;  // judge/src/geometry_bvh.hpp: the per-part primitive queries
+}
+
 /// The judged parts, by their node names in the aircraft model, in the order of summary.json's
 /// `parts` (docs/model.md §10). Each is a closed solid but the propeller, a disc of zero thickness.
 inline constexpr std::array<std::string_view, 7> kJudgedParts = {
@@ -59,9 +63,10 @@ class AircraftSurfaces {
   /// Capsule from p0 to p1 (A axes, ft) of the given radius, against the parts in `parts`.
   [[nodiscard]] Proximity capsule(const Eigen::Vector3d& p0_A, const Eigen::Vector3d& p1_A, double radius_ft,
                                   PartMask parts = kAllParts) const;
-  /// The same by testing every triangle (the reference for tests).
-  [[nodiscard]] Proximity capsule_brute_force(const Eigen::Vector3d& p0_A, const Eigen::Vector3d& p1_A,
-                                              double radius_ft, PartMask parts = kAllParts) const;
+  /// The same logic on other per-part primitive queries: the tests' brute-force twins
+  /// (tests/support, tres::test_support::capsule_brute_force), the reference for capsule().
+  [[nodiscard]] Proximity capsule_with(const geometry::PartWalk& walk, const Eigen::Vector3d& p0_A,
+                                       const Eigen::Vector3d& p1_A, double radius_ft, PartMask parts = kAllParts) const;
   /// Bounding box of the judged parts, A axes, ft.
   [[nodiscard]] Eigen::AlignedBox3d bounds_ft() const;
   /// Bounding box of one judged part.

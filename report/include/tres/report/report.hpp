@@ -61,7 +61,7 @@ struct Plan {
 /// Reads groups.json. Throws tres::InputError naming the file for a missing or malformed one.
 [[nodiscard]] Plan load_plan(const std::filesystem::path& conditions_dir);
 /// "1,8,8b" -> {"1", "8", "8b"} in the plan's order; leading zeros are ignored ("08b" is "8b").
-/// Throws tres::InputError("--only", ...) naming an unknown run and listing the valid ones.
+/// Throws tres::InputError (field "only") naming an unknown run and listing the valid ones.
 [[nodiscard]] std::vector<std::string> parse_only(std::string_view text, const Plan& plan);
 
 /// One figure to draw: a flight-condition sheet (runs = one run per shown condition) or a

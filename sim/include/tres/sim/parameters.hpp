@@ -4,7 +4,11 @@
 // gives them and are divided by g where a mass is needed.
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
+
+#include "tres/common/error.hpp"
 
 #include "tres/sim/units.hpp"
 
@@ -101,9 +105,16 @@ struct ParameterInfo {
 /// `cg` or `distributed`, as written in files and shown by `tres params`.
 [[nodiscard]] const char* to_string(AeroLaw law);
 
+/// What is wrong with `value` (internal units) as the parameter `info`: empty when it is finite and
+/// within [min, max] of the table (min itself excluded when min_exclusive), else the text a file,
+/// a --set and validate() all give ("-3 lb is out of range; expected above 0 lb and at most ...").
+[[nodiscard]] std::string parameter_problem(const ParameterInfo& info, double value);
+
 /// Cross-field checks (mass stays positive through the burn, TL beyond the initial tie-point
-/// distance, timer ignition given its time). Returns an empty string or the problem, naming
-/// the field first ("TL: ...").
+/// distance, timer ignition given its time and before TMAX): every one that fails, each naming
+/// its field ("TL").
+[[nodiscard]] std::vector<tres::Problem> consistency_problems(const Parameters& p);
+/// The first of consistency_problems() as "FIELD: message", or an empty string.
 [[nodiscard]] std::string check_consistency(const Parameters& p);
 
 /// The distance between the line's tie points at launch (docs/model.md §5: TL must exceed it).

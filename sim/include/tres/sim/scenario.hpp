@@ -46,8 +46,10 @@ struct Scenario {
   [[nodiscard]] AircraftMotion motion_at_table_zero() const;
 };
 
-/// Reads a scenario file and applies `--set NAME=VALUE` overrides in order.
-[[nodiscard]] Scenario load_scenario(const std::filesystem::path& file, std::span<const std::string> sets = {});
+/// Reads a scenario file and applies NAME=VALUE overrides in order (apply_set_option, `sets_where`
+/// naming their source in messages: the command line passes "--set").
+[[nodiscard]] Scenario load_scenario(const std::filesystem::path& file, std::span<const std::string> sets = {},
+                                     const std::string& sets_where = "");
 /// Parses scenario text; `file` names it in messages, `base_dir` resolves table_csv.
 [[nodiscard]] Scenario parse_scenario(const std::string& text, const std::string& file,
                                       const std::filesystem::path& base_dir);
@@ -56,8 +58,8 @@ struct Scenario {
 /// source in messages ("--set", "sweep.yaml:12"). Names: any docs/model.md §9 parameter, ignition,
 /// TRF, PA2, airspeed, flight_path_angle, THAV, THAB, THAR, interpolation, start, dt.
 void apply_setting(Scenario& s, const std::string& name, const std::string& value, const std::string& where);
-/// "NAME=VALUE" form of apply_setting, for --set.
-void apply_set_option(Scenario& s, const std::string& name_equals_value);
+/// "NAME=VALUE" form of apply_setting; `where` names the source in messages as there.
+void apply_set_option(Scenario& s, const std::string& name_equals_value, const std::string& where);
 
 /// Replaces an aircraft table column (WA1..WA3, DVA1..DVA3) by a constant, internal units.
 void set_table_column(Scenario& s, const std::string& column, double value);

@@ -56,7 +56,9 @@ struct RunResult {
   long steps_accepted = 0, steps_rejected = 0;
 };
 
-/// Runs the model. Throws InternalError on a broken invariant (NaN in a state, a non-unit
+/// Runs the model. First checks the inputs (validate(), validate.hpp) and throws InputError
+/// carrying every problem (InputError::problems(); what() "FIELD: message; ...") when there are
+/// any. Throws InternalError on a broken invariant during the run (NaN in a state, a non-unit
 /// quaternion), naming the body and quantity.
 [[nodiscard]] RunResult simulate(const Parameters& params, const AircraftMotion& aircraft, const RunOptions& options);
 

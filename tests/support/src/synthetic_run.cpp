@@ -1,4 +1,4 @@
-#include "tres/render/synthetic_run.hpp"
+#include "tres/test_support/synthetic_run.hpp"
 
 #include <cmath>
 #include <fstream>
