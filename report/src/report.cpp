@@ -841,7 +841,7 @@ ReportSummary make_report(const ReportOptions& options) {
   const std::vector<std::string> selected = selected_runs(options, plan);
   const int hw = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const int jobs = options.jobs > 0 ? options.jobs : hw;
-  if (options.jobs > 1024) throw InputError("--jobs", "", fmt::format("{} is out of range; expected 1 to 1024", options.jobs));
+  if (options.jobs > 1024) throw InputError("", "jobs", fmt::format("{} is out of range; expected 1 to 1024", options.jobs));
   std::vector<SweepItem> sweeps = load_appendix_sweeps(options);
   summary.sweeps = static_cast<int>(sweeps.size());
   for (const auto& s : sweeps) summary.sweep_runs += s.sweep->info().runs;
@@ -872,7 +872,7 @@ ReportSummary make_report(const ReportOptions& options) {
   summary.figures_available = drawer != nullptr;
   if (!drawer) summary.figures = 0;
   if (options.animations && !animations_available()) {
-    throw InputError("--animations", "", "this tres was built without the renderer; animations cannot be made");
+    throw InputError("", "animations", "this tres was built without the renderer; animations cannot be made");
   }
   st.fingerprint = drawer ? drawer->fingerprint() : std::string();
   progress.set_totals(static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.stale; })), 0, 0);
