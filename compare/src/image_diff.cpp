@@ -238,14 +238,19 @@ PixelDiff diff_pixels(const Image& base, const Image& next, const PixelDiffOptio
   std::vector<std::uint8_t>& m = mask != nullptr ? *mask : local;
   m.clear();
   image::resize_for_overwrite(m, static_cast<std::size_t>(d.pixels));  // zeros
-  if (d.pixels == 0) return d;
+  if (d.pixels == 0) {
+    d.identical = true;
+    return d;
+  }
   const double max_delta2 = kMaxYiqDelta * options.threshold * options.threshold;
   const auto row_bytes = 4 * static_cast<std::size_t>(w);
   double max_d2 = 0.0;
+  d.identical = true;
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* pa = base.at(0, y);
     const std::uint8_t* pb = next.at(0, y);
     if (std::memcmp(pa, pb, row_bytes) == 0) continue;  // most rows of a figure are unchanged
+    d.identical = false;
     std::uint8_t* mrow = m.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
     for (int x = 0; x < w; ++x, pa += 4, pb += 4) {
       if (load32(pa) == load32(pb)) continue;
@@ -261,7 +266,7 @@ PixelDiff diff_pixels(const Image& base, const Image& next, const PixelDiffOptio
   d.max_yiq = std::sqrt(max_d2 / kMaxYiqDelta);
   d.fraction = static_cast<double>(d.differing) / static_cast<double>(d.pixels);
   if (d.differing > 0) largest_cluster(m, w, h, d);
-  if (max_d2 > 0.0 || !pixels_equal(base, next)) {
+  if (max_d2 > 0.0 || !d.identical) {
     const SsimResult s = min_ssim(base, next, std::max(2, options.ssim_window));
     d.min_ssim = s.min_ssim;
     d.ssim_x = s.x;
@@ -304,6 +309,46 @@ image::Image diff_image(const Image& base, std::span<const std::uint8_t> mask, c
       if (x < 0 || y < 0 || x >= base.width || y >= base.height) return;
       std::uint8_t* px = out.at(x, y);
       px[0] = 255; px[1] = 140; px[2] = 0; px[3] = 255;
+    };
+    for (int t = 0; t < 2; ++t) {
+      for (int x = x0; x <= x1; ++x) { put(x, y0 + t); put(x, y1 - t); }
+      for (int y = y0; y <= y1; ++y) { put(x0 + t, y); put(x1 - t, y); }
+    }
+  }
+  return out;
+}
+
+image::IndexedImage diff_image_indexed(const Image& base, std::span<const std::uint8_t> mask, const Box& highlight) {
+  const std::size_t n = static_cast<std::size_t>(base.width) * static_cast<std::size_t>(base.height);
+  if (base.empty() || mask.size() != n) throw InternalError("diff_image_indexed: the mask does not fit the image");
+  // Indices 0-25: grey 255 - i (the faded luma is 230-255); 26: red; 27: orange.
+  constexpr std::uint8_t kRed = 26, kOrange = 27;
+  image::IndexedImage out;
+  out.width = base.width;
+  out.height = base.height;
+  for (std::uint32_t i = 0; i < kRed; ++i) out.palette_rgb.push_back((255U - i) * 0x010101U);
+  out.palette_rgb.push_back(0xFF0000U);
+  out.palette_rgb.push_back(0xFF8C00U);
+  image::resize_for_overwrite(out.index, n);  // every byte is written below
+  const std::uint8_t* p = base.rgba.data();
+  std::uint8_t* q = out.index.data();
+  for (std::size_t k = 0; k < n; ++k, p += 4) {
+    if (mask[k] != 0) {
+      q[k] = kRed;
+    } else if (load32(p) == 0xFFFFFFFFU) {
+      q[k] = 0;
+    } else {  // as diff_image: luma faded to 10 % over white
+      const unsigned a = p[3];
+      const unsigned luma = (77U * p[0] + 150U * p[1] + 29U * p[2] + 128U) >> 8;
+      const unsigned over_white = 255U - ((255U - luma) * a + 127U) / 255U;
+      q[k] = static_cast<std::uint8_t>((255U - over_white) / 10U);
+    }
+  }
+  if (!highlight.empty()) {
+    const int x0 = highlight.x0 - 3, x1 = highlight.x1 + 3, y0 = highlight.y0 - 3, y1 = highlight.y1 + 3;
+    auto put = [&](int x, int y) {
+      if (x < 0 || y < 0 || x >= base.width || y >= base.height) return;
+      q[static_cast<std::size_t>(y) * static_cast<std::size_t>(base.width) + static_cast<std::size_t>(x)] = kOrange;
     };
     for (int t = 0; t < 2; ++t) {
       for (int x = x0; x <= x1; ++x) { put(x, y0 + t); put(x, y1 - t); }

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
+#include <future>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -100,8 +102,18 @@ class TreeComparer {
   TreeComparer(fs::path base, fs::path next, const CompareOptions& o) : base_(std::move(base)), next_(std::move(next)), o_(o) {}
 
   void png(FileResult& r, CompareResult& result, int index) {
-    const image::DecodedPng a = image::read_png(base_ / r.path);
-    const image::DecodedPng b = image::read_png(next_ / r.path);
+    // The two decodes (most of a page's comparison) run at once on two threads.
+    auto pending = std::async(std::launch::async, [&] { return image::read_png(base_ / r.path); });
+    std::exception_ptr next_error;
+    image::DecodedPng next_png;
+    try {
+      next_png = image::read_png(next_ / r.path);
+    } catch (...) {
+      next_error = std::current_exception();
+    }
+    const image::DecodedPng a = pending.get();  // BASE's error first, as when read one after the other
+    if (next_error) std::rethrow_exception(next_error);
+    const image::DecodedPng& b = next_png;
     const auto fp = [](const image::DecodedPng& d) {
       const auto it = d.metadata.find("stack_fingerprint");
       return it == d.metadata.end() ? std::string() : it->second;
@@ -154,7 +166,7 @@ class TreeComparer {
     d["max_yiq_distance"] = p.max_yiq;
     d["min_ssim"] = p.min_ssim;
     d["min_ssim_window"] = {{"x", p.ssim_x}, {"y", p.ssim_y}, {"size", o_.ssim_window}};
-    const bool identical = image::pixels_equal(a.image, b.image);
+    const bool identical = p.identical;
     const std::string counts = p.differing > 0
         ? fmt::format("{} px differ ({:.4f} %), {}, largest cluster {} px, min SSIM {:.3f}", p.differing,
                       100.0 * p.fraction, human_box(p.bbox), p.largest_cluster, p.min_ssim)
@@ -307,8 +319,9 @@ class TreeComparer {
     r.base_image = rel + "base.png";
     r.new_image = rel + "new.png";
     if (mask != nullptr && base_image != nullptr) {
-      // No row filter: on a faded page it is both faster and smaller (as for the sheets).
-      image::write_png(dir / "diff.png", diff_image(*base_image, *mask, cluster), {},
+      // As palette indices (a third of the bytes to deflate), without a row filter: on a faded
+      // page that is both faster and smaller (as for the sheets).
+      image::write_png(dir / "diff.png", diff_image_indexed(*base_image, *mask, cluster), {},
                        {.compression_level = 1, .filter = image::PngFilter::kNone});
       r.diff_image = rel + "diff.png";
     }

@@ -117,32 +117,28 @@ Image::Image(int width_px, int height_px, std::uint32_t rgba_fill) : width(width
   for (std::size_t i = 0; i < n; ++i) std::memcpy(rgba.data() + 4 * i, px, 4);
 }
 
-std::string encode_png(const Image& image, const Metadata& metadata, const PngOptions& options) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.rgba.size() != 4 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
-    throw std::invalid_argument(fmt::format("encode_png: {}x{} image with {} bytes", image.width, image.height,
-                                            image.rgba.size()));
-  }
+namespace {
+
+/// What one PNG encoding needs besides the pixels' rows: everything libpng reads is prepared
+/// before its jump point.
+struct EncodeJob {
+  int width = 0, height = 0;
+  int color_type = PNG_COLOR_TYPE_RGBA;
+  bool strip_filler = false;            ///< RGBA rows written as RGB (opaque images)
+  std::vector<png_bytep> rows{};
+  std::vector<png_color> palette{};     ///< colour type PALETTE only
+};
+
+void check_options(const Metadata& metadata, const PngOptions& options) {
   if (options.compression_level < 0 || options.compression_level > 9) {
     throw std::invalid_argument("encode_png: compression level must be 0-9");
   }
   for (const auto& [key, value] : metadata) {
     if (!valid_keyword(key)) throw std::invalid_argument(fmt::format("encode_png: '{}' is not a PNG keyword", key));
   }
-  // Opaque images are written as RGB (libpng strips the filler byte): a quarter less to filter
-  // and deflate, and decoders hand back the same RGBA.
-  const bool opaque = [&] {
-    for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
-      if (image.rgba[i] != 255) return false;
-    }
-    return true;
-  }();
+}
 
-  // Everything libpng reads is prepared before the jump point.
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y) {
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.at(0, y));  // libpng's API is not const
-  }
+std::string encode_job(EncodeJob& job, const Metadata& metadata, const PngOptions& options) {
   std::vector<png_text> texts;
   texts.reserve(metadata.size());
   for (const auto& [key, value] : metadata) {
@@ -158,7 +154,7 @@ std::string encode_png(const Image& image, const Metadata& metadata, const PngOp
     texts.push_back(t);
   }
   std::string out;
-  out.reserve(rows.size() * static_cast<std::size_t>(image.width));
+  out.reserve(job.rows.size() * static_cast<std::size_t>(job.width));
   ErrorSink sink;
 
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_png_error, on_png_warning);
@@ -173,9 +169,9 @@ std::string encode_png(const Image& image, const Metadata& metadata, const PngOp
     throw std::runtime_error(std::string("encode_png: libpng: ") + sink.message);
   }
   png_set_write_fn(png, &out, write_to_string, flush_nothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(job.width), static_cast<png_uint_32>(job.height), 8, job.color_type,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (!job.palette.empty()) png_set_PLTE(png, info, job.palette.data(), static_cast<int>(job.palette.size()));
   png_set_compression_level(png, options.compression_level);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, options.filter == PngFilter::kSub ? PNG_FILTER_SUB : PNG_FILTER_NONE);
   if (options.dpi > 0.0) {
@@ -184,14 +180,65 @@ std::string encode_png(const Image& image, const Metadata& metadata, const PngOp
   }
   if (!texts.empty()) png_set_text(png, info, texts.data(), static_cast<int>(texts.size()));
   png_write_info(png, info);
-  if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);
-  png_write_image(png, rows.data());
+  if (job.strip_filler) png_set_filler(png, 0, PNG_FILLER_AFTER);
+  png_write_image(png, job.rows.data());
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
   return out;
 }
 
+}  // namespace
+
+std::string encode_png(const Image& image, const Metadata& metadata, const PngOptions& options) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != 4 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
+    throw std::invalid_argument(fmt::format("encode_png: {}x{} image with {} bytes", image.width, image.height,
+                                            image.rgba.size()));
+  }
+  check_options(metadata, options);
+  // Opaque images are written as RGB (libpng strips the filler byte): a quarter less to filter
+  // and deflate, and decoders hand back the same RGBA.
+  const bool opaque = [&] {
+    for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
+      if (image.rgba[i] != 255) return false;
+    }
+    return true;
+  }();
+  EncodeJob job{.width = image.width, .height = image.height,
+                .color_type = opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, .strip_filler = opaque,
+                .rows = {}, .palette = {}};
+  job.rows.resize(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    job.rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.at(0, y));  // libpng's API is not const
+  }
+  return encode_job(job, metadata, options);
+}
+
+std::string encode_png(const IndexedImage& image, const Metadata& metadata, const PngOptions& options) {
+  const auto w = static_cast<std::size_t>(std::max(image.width, 0)), h = static_cast<std::size_t>(std::max(image.height, 0));
+  if (w == 0 || h == 0 || image.index.size() != w * h || image.palette_rgb.empty() || image.palette_rgb.size() > 256) {
+    throw std::invalid_argument(fmt::format("encode_png: {}x{} indexed image with {} bytes and {} colours", image.width,
+                                            image.height, image.index.size(), image.palette_rgb.size()));
+  }
+  const std::uint8_t top = *std::max_element(image.index.begin(), image.index.end());
+  if (top >= image.palette_rgb.size()) throw std::invalid_argument("encode_png: a palette index beyond the palette");
+  check_options(metadata, options);
+  EncodeJob job{.width = image.width, .height = image.height, .color_type = PNG_COLOR_TYPE_PALETTE, .strip_filler = false,
+                .rows = {}, .palette = {}};
+  for (const std::uint32_t c : image.palette_rgb) {
+    job.palette.push_back({static_cast<png_byte>(c >> 16), static_cast<png_byte>(c >> 8), static_cast<png_byte>(c)});
+  }
+  job.rows.resize(h);
+  for (std::size_t y = 0; y < h; ++y) job.rows[y] = const_cast<png_bytep>(image.index.data() + y * w);
+  return encode_job(job, metadata, options);
+}
+
 void write_png(const std::filesystem::path& path, const Image& image, const Metadata& metadata,
+               const PngOptions& options) {
+  write_file_atomic(path, encode_png(image, metadata, options));
+}
+
+void write_png(const std::filesystem::path& path, const IndexedImage& image, const Metadata& metadata,
                const PngOptions& options) {
   write_file_atomic(path, encode_png(image, metadata, options));
 }

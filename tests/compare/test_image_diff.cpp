@@ -157,5 +157,31 @@ TEST(DiffImage, MarksDifferingPixelsRed) {
   EXPECT_EQ(img.at(200, 290)[0], img.at(200, 290)[1]);  // grey elsewhere
 }
 
+TEST(DiffImage, IndexedPictureDecodesToTheSamePixels) {
+  auto a = make_figure();
+  // Translucent and coloured pixels too: every branch of the fading.
+  for (int x = 0; x < 40; ++x) {
+    std::uint8_t* px = a.at(x, 5);
+    px[0] = static_cast<std::uint8_t>(6 * x);
+    px[1] = 30;
+    px[2] = static_cast<std::uint8_t>(250 - 6 * x);
+    px[3] = static_cast<std::uint8_t>(7 * x);
+  }
+  auto b = a;
+  b.at(10, 10)[1] = 0;
+  b.at(1, 1)[2] = 9;  // a highlight box that runs off the page's corner
+  for (const bool band : {false, true}) {
+    if (band) {
+      for (int x = 100; x < 160; ++x) b.at(x, 200)[0] ^= 0x40;
+    }
+    std::vector<std::uint8_t> mask;
+    const PixelDiff d = diff_pixels(a, b, kExact, &mask);
+    const image::Image rgba = diff_image(a, mask, d.cluster_bbox);
+    const image::IndexedImage indexed = diff_image_indexed(a, mask, d.cluster_bbox);
+    const image::DecodedPng back = image::decode_png(image::encode_png(indexed, {}, {.filter = image::PngFilter::kNone}));
+    EXPECT_TRUE(image::pixels_equal(back.image, rgba)) << (band ? "band" : "two pixels");
+  }
+}
+
 }  // namespace
 }  // namespace tres::compare

@@ -36,6 +36,7 @@ struct PixelDiffOptions {
 
 struct PixelDiff {
   bool size_mismatch = false;      ///< then nothing else is computed
+  bool identical = false;          ///< same size and every RGBA byte equal
   std::int64_t pixels = 0;         ///< width x height of the base
   std::int64_t differing = 0;      ///< pixels that differ at the chosen level
   double fraction = 0.0;           ///< differing / pixels
@@ -73,5 +74,10 @@ struct SsimResult {
 /// and the largest cluster's box outlined in orange.
 [[nodiscard]] image::Image diff_image(const image::Image& base, std::span<const std::uint8_t> mask,
                                       const Box& highlight = {});
+/// The same picture as palette indices: its few colours (26 greys, red, orange) fit a palette,
+/// so its PNG deflates one byte per pixel instead of three. Expanded through its palette it is
+/// diff_image()'s pixels exactly (tested). `mask` must hold one byte per pixel of `base`.
+[[nodiscard]] image::IndexedImage diff_image_indexed(const image::Image& base, std::span<const std::uint8_t> mask,
+                                                     const Box& highlight = {});
 
 }  // namespace tres::compare

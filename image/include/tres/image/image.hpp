@@ -70,8 +70,23 @@ struct DecodedPng {
 /// or a keyword that PNG cannot carry.
 [[nodiscard]] std::string encode_png(const Image& image, const Metadata& metadata = {},
                                      const PngOptions& options = {});
+/// An image of at most 256 colours as palette indices: one byte per pixel instead of three or
+/// four, so a third of the bytes to deflate (the compare's diff picture). Decoders hand back
+/// the RGBA of palette[index] (decode_png does), opaque.
+struct IndexedImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> index;            ///< width * height bytes, rows top-down
+  std::vector<std::uint32_t> palette_rgb;     ///< 0xRRGGBB, at most 256, every index < its size
+};
+/// Encodes an IndexedImage as a palette PNG (colour type 3, 8 bits). Throws std::invalid_argument
+/// for an inconsistent image.
+[[nodiscard]] std::string encode_png(const IndexedImage& image, const Metadata& metadata = {},
+                                     const PngOptions& options = {});
 /// Encodes and writes atomically. Throws tres::InputError naming the file if it cannot be written.
 void write_png(const std::filesystem::path& path, const Image& image, const Metadata& metadata = {},
+               const PngOptions& options = {});
+void write_png(const std::filesystem::path& path, const IndexedImage& image, const Metadata& metadata = {},
                const PngOptions& options = {});
 
 /// Decodes PNG bytes; `name` is used in error messages. Throws tres::InputError.
