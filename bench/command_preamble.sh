@@ -1,5 +1,5 @@
-# Sourced (after `set -euo pipefail`) by the whole-process timing scripts bench/compare_command.sh
-# and bench/sheet_command.sh: their arguments [BUILD_DIR [BEFORE_TRES]], the runs per case
+# Sourced (after `set -euo pipefail`) by the whole-process timing scripts (bench/commands.sh,
+# run_command.sh, compare_command.sh, sheet_command.sh): their arguments [BUILD_DIR [BEFORE_TRES]], the runs per case
 # (TRES_BENCH_N, default 20), the environment (MESA_SHADER_CACHE_DIR defaults to
 # BUILD_DIR/.mesa_shader_cache), a scratch folder removed on exit, and the machine line.
 # Defines: here, build, before, n, tres, work; bench/time_commands.py does the timing.

@@ -18,17 +18,8 @@
 # bench/run_command.sh times `tres run` alone, with page faults and instruction counts.
 set -euo pipefail
 
-here=$(cd "$(dirname "$0")/.." && pwd)
-build=$(cd "${1:-$here/build}" && pwd)
-before=${2:-}
-n=${TRES_BENCH_N:-20}
-tres=$build/bin/tres
-[[ -x $tres ]] || { echo "no $tres: build first" >&2; exit 2; }
-[[ -z $before || -x $before ]] || { echo "no executable $before" >&2; exit 2; }
-export MESA_SHADER_CACHE_DIR=${MESA_SHADER_CACHE_DIR:-$build/.mesa_shader_cache} TZ=UTC LC_ALL=C.UTF-8
-
-work=$(mktemp -d /tmp/tres_bench_commands.XXXXXX)
-trap 'rm -rf "$work"' EXIT
+# shellcheck source=command_preamble.sh
+source "$(dirname "$0")/command_preamble.sh"
 
 # Inputs: condition 1's run directory, its sheet, and the one-pixel-different copy.
 "$tres" run "$here/report/conditions/condition-01.yaml" -o "$work/c01" -q
@@ -37,7 +28,6 @@ mkdir -p "$work/base" "$work/new"
 cp "$work/sheet.png" "$work/base/fig-10.png"
 "$build/bin/bench_change_one_pixel" "$work/sheet.png" "$work/new/fig-10.png"
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
 echo "start: $(uptime)"
 python3 - "$n" "$work" "$here" "$tres" "$before" <<'EOF'
 import os, statistics, sys, time

@@ -14,19 +14,8 @@
 #   bench/run_command.sh [BUILD_DIR [BEFORE_TRES]]     (N runs: TRES_BENCH_N, default 20)
 set -euo pipefail
 
-here=$(cd "$(dirname "$0")/.." && pwd)
-build=$(cd "${1:-$here/build}" && pwd)
-before=${2:-}
-n=${TRES_BENCH_N:-20}
-tres=$build/bin/tres
-[[ -x $tres ]] || { echo "no $tres: build first" >&2; exit 2; }
-[[ -z $before || -x $before ]] || { echo "no executable $before" >&2; exit 2; }
-export TZ=UTC LC_ALL=C.UTF-8
-
-work=$(mktemp -d /tmp/tres_bench_run.XXXXXX)
-trap 'rm -rf "$work"' EXIT
-
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
+# shellcheck source=command_preamble.sh
+source "$(dirname "$0")/command_preamble.sh"
 echo "start: $(uptime)"
 python3 - "$n" "$work" "$here" "$tres" "$before" "${TRES_BENCH_CALLGRIND:-0}" <<'PY'
 import os, statistics, subprocess, sys, time

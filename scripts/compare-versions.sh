@@ -8,8 +8,9 @@ usage() {
   cat <<'EOF'
 usage: scripts/compare-versions.sh BASE_REV [NEW_REV] -o DIFF [options]
 
-Builds BASE_REV and NEW_REV (default HEAD) of this repository in git worktrees (Release, only
-the tres program), runs `tres report` in each, and writes `tres compare BASE NEW -o DIFF`:
+Builds BASE_REV and then NEW_REV (default HEAD) of this repository in one git worktree and one
+build folder (Release, only the tres program; the second build is incremental), runs
+`tres report` for each, and writes `tres compare BASE NEW -o DIFF`:
 DIFF/index.html shows every figure and number that changed, DIFF/report.json the same for
 machines. The same revision twice is built and reported once.
 
@@ -64,8 +65,9 @@ new_sha="$(resolve "$new")"
 if [ -z "$work" ]; then work="$(mktemp -d "${TMPDIR:-/tmp}/tres-compare-versions.XXXXXX")"; fi
 mkdir -p "$work"
 work="$(cd "$work" && pwd)"
+src="$work/src" build="$work/build"
 cleanup() {
-  for wt in "$work"/src-*; do [ -d "$wt" ] && git -C "$repo" worktree remove --force "$wt" >/dev/null 2>&1 || true; done
+  [ -d "$src" ] && git -C "$repo" worktree remove --force "$src" >/dev/null 2>&1 || true
   git -C "$repo" worktree prune >/dev/null 2>&1 || true
   if [ "$keep" = 0 ]; then rm -rf "$work"; else echo "compare-versions: kept $work" >&2; fi
 }
@@ -74,13 +76,17 @@ trap cleanup EXIT
 launcher=()
 if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 
-# build_and_report SHA: a worktree at SHA, tres built, its report in $work/report-SHA.
+# One worktree and one build folder for both revisions, one after the other: the second build
+# is then incremental (only what the change touched is compiled again).
+git -C "$repo" worktree add --detach --force "$src" "$base_sha" >/dev/null 2>&1 || die "cannot make a worktree at $src" 3
+
+# build_and_report SHA: the worktree at SHA, tres built, its report in $work/report-SHA.
 build_and_report() {
   local sha="$1" short="${1:0:12}"
-  local src="$work/src-$short" build="$work/build-$short" report="$work/report-$short"
+  local report="$work/report-$short"
   local t0=$SECONDS
-  echo "compare-versions: $short: worktree, build, report" >&2
-  git -C "$repo" worktree add --detach --force "$src" "$sha" >/dev/null 2>&1 || die "$short: cannot make a worktree at $src" 3
+  echo "compare-versions: $short: build, report" >&2
+  git -C "$src" checkout --quiet --detach "$sha" || die "$short: cannot check it out in $src" 3
   cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >"$work/configure-$short.log" 2>&1 ||
     die "$short: configure failed (see $work/configure-$short.log; --keep keeps it)" 3
   cmake --build "$build" --target tres -j "$jobs" >"$work/build-$short.log" 2>&1 ||
@@ -97,7 +103,7 @@ build_and_report() {
 build_and_report "$base_sha"
 [ "$new_sha" = "$base_sha" ] || build_and_report "$new_sha"
 
-compare="${TRES_COMPARE:-$work/build-${new_sha:0:12}/bin/tres}"
+compare="${TRES_COMPARE:-$build/bin/tres}"
 [ -x "$compare" ] || die "no tres to compare with at $compare" 3
 set +e
 "$compare" compare "$work/report-${base_sha:0:12}" "$work/report-${new_sha:0:12}" -o "$out" -q

@@ -56,7 +56,7 @@ bash "$script" HEAD HEAD -o "$tmp/same" --jobs 1 2> "$tmp/err"; code=$?
 set -e
 [ "$code" = 0 ] || { cat "$tmp/err" >&2; fail "the same commit twice: exit $code, expected 0"; }
 grep -q '"verdict": "unchanged"' "$tmp/same/report.json" || fail "no unchanged verdict"
-[ "$(grep -c ': worktree, build, report' "$tmp/err")" = 1 ] || fail "the same commit was built twice"
+[ "$(grep -c ": build, report" "$tmp/err")" = 1 ] || fail "the same commit was built twice"
 
 set +e
 bash "$script" no-such-rev -o "$tmp/bad" 2> "$tmp/err"; code=$?
