@@ -104,11 +104,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     options.dpi = args->dpi;
     if (args->figure > 0) options.figure = args->figure;
     options.window = render::parse_window(args->window);
-    // First: the maker opens GL on a helper thread while the run and the model are read.
-    render::FigureMaker maker;
     std::vector<std::string> stamped;
     const render::RunData run = read_checked_run(args->runs.at(0), args->accept_damaged, stamped);
     const auto aircraft = try_load_aircraft();
+    render::FigureMaker maker;
     write_figure(maker, maker.result_sheet(run, aircraft.get(), options), stamped, args->out, args->dpi);
     exit_code = kExitOk;
   });
@@ -124,10 +123,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     render::SheetOptions options;
     options.dpi = args->dpi;
     if (args->figure > 0) options.figure = args->figure;
-    render::FigureMaker maker;  // GL on a helper thread while the runs are read
     std::vector<std::string> stamped;
     std::vector<render::RunData> runs;
     for (const auto& dir : args->runs) runs.push_back(read_checked_run(dir, args->accept_damaged, stamped));
+    render::FigureMaker maker;
     write_figure(maker, maker.conditions_sheet(runs, options), stamped, args->out, args->dpi);
     exit_code = kExitOk;
   });

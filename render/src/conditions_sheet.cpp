@@ -150,7 +150,7 @@ Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetO
     draw_frame(list, text, axes, decor, style);
   }
 
-  fig.image = renderer().render(list, text.atlas(), {.width_px = width, .height_px = height, .samples = options.samples});
+  fig.image = renderer_->render(list, text.atlas(), {.width_px = width, .height_px = height, .samples = options.samples});
   std::string conditions;
   for (std::size_t i = 0; i < labels.size(); ++i) conditions += (i ? "," : "") + labels[i];
   fig.metadata = {
@@ -159,7 +159,7 @@ Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetO
       {"tres_version", runs[0].summary.tres_version.empty() ? std::string(version()) : runs[0].summary.tres_version},
       {"conditions", conditions},
       {"figure", options.figure ? std::to_string(*options.figure) : ""},
-      {"stack_fingerprint", fingerprint()},
+      {"stack_fingerprint", fingerprint_},
   };
   return fig;
 }

@@ -12,33 +12,12 @@
 
 namespace tres::render {
 
-FigureMaker::FigureMaker()
-    : pending_(std::async(std::launch::async, [] {
-        auto renderer = std::make_unique<Renderer>();
-        renderer->release_current();  // made current here, drawn with on the thread that asks
-        return renderer;
-      })) {
-  text_ = std::make_unique<TextEngine>();  // meanwhile: layout needs the fonts, not GL
-}
+FigureMaker::FigureMaker() : FigureMaker(std::make_unique<Renderer>(), std::make_unique<TextEngine>()) {}
 
 FigureMaker::FigureMaker(std::unique_ptr<Renderer> renderer, std::unique_ptr<TextEngine> text)
     : renderer_(std::move(renderer)), text_(std::move(text)), fingerprint_(stack_fingerprint(*renderer_, *text_)) {}
 
-// A renderer still being built is waited for by the future's destructor, then destroyed here.
 FigureMaker::~FigureMaker() = default;
-
-Renderer& FigureMaker::ready() const {
-  if (!renderer_) {
-    renderer_ = pending_.get();  // rethrows what building it threw
-    fingerprint_ = stack_fingerprint(*renderer_, *text_);
-  }
-  return *renderer_;
-}
-
-const std::string& FigureMaker::fingerprint() const {
-  (void)ready();
-  return fingerprint_;
-}
 
 void FigureMaker::stamp_warning(Figure& fig, std::span<const std::string> lines) {
   if (lines.empty() || fig.image.empty()) return;
@@ -55,7 +34,7 @@ void FigureMaker::stamp_warning(Figure& fig, std::span<const std::string> lines)
     list.text(*text_, {0.02 * fig.image.width, line_px * (static_cast<double>(i) + 1.0)}, wrapped[i],
               {.size_px = size_px, .color = rgb(0xFFFFFF), .font = FontStyle::kBold});
   }
-  const image::Image strip = renderer().render(list, text_->atlas(), {.width_px = fig.image.width, .height_px = band});
+  const image::Image strip = renderer_->render(list, text_->atlas(), {.width_px = fig.image.width, .height_px = band});
   std::copy(strip.rgba.begin(), strip.rgba.end(), fig.image.rgba.begin());  // the top `band` rows
   std::string all;
   for (const auto& l : lines) all += (all.empty() ? "" : "\n") + l;

@@ -116,9 +116,6 @@ class OsmesaContext final : public GlContext {
       throw InternalError("OSMesa: cannot make the context current");
     }
   }
-  void release_current() override {
-    if (api_.GetCurrentContext() == context_) api_.MakeCurrent(nullptr, nullptr, 0, 0, 0);
-  }
   [[nodiscard]] std::string_view backend() const noexcept override { return "osmesa"; }
 
  private:

@@ -463,8 +463,6 @@ int Renderer::max_samples() const {
   return n;
 }
 
-void Renderer::release_current() { impl_->context->release_current(); }
-
 std::string stack_fingerprint(const Renderer& renderer, const TextEngine& text) {
   return fmt::format("GL_RENDERER={}; GL_VERSION={}; {}; libpng={}", renderer.gl_renderer(), renderer.gl_version(),
                      text.fingerprint(), image::png_library_version());

@@ -671,7 +671,7 @@ Figure FigureMaker::result_sheet(const RunData& run, const assets::Model* aircra
   if (aircraft == nullptr) fig.warnings.push_back("no aircraft model: the views have no silhouettes");
   SheetPainter painter(*text_, run, aircraft, options);
   painter.paint();
-  fig.image = renderer().render(painter.list(), text_->atlas(),
+  fig.image = renderer_->render(painter.list(), text_->atlas(),
                                 {.width_px = painter.width(), .height_px = painter.height(), .samples = options.samples});
   fig.metadata = {
       {"Software", fmt::format("tres {}", version())},
@@ -680,7 +680,7 @@ Figure FigureMaker::result_sheet(const RunData& run, const assets::Model* aircra
       {"scenario_hash", run.summary.scenario_hash},
       {"condition", run.condition()},
       {"figure", options.figure ? std::to_string(*options.figure) : ""},
-      {"stack_fingerprint", fingerprint()},
+      {"stack_fingerprint", fingerprint_},
   };
   return fig;
 }

@@ -35,9 +35,7 @@ BodySizes BodySizes::from(const Scenario& scenario) {
 std::span<const std::string_view> SceneTrack::required_columns() { return kColumns; }
 
 SceneTrack::SceneTrack(const History& history, const BodySizes& sizes) : history_(history), sizes_(sizes) {
-  static_assert(std::tuple_size_v<decltype(columns_)> == kColumns.size());
   history.require(kColumns, "the trajectory views");
-  for (std::size_t i = 0; i < kColumns.size(); ++i) columns_[i] = &history.column(kColumns[i]);
 }
 
 std::size_t SceneTrack::row_at(double t_s) const {
@@ -47,23 +45,22 @@ std::size_t SceneTrack::row_at(double t_s) const {
 }
 
 ScenePose SceneTrack::at_row(std::size_t r) const {
-  // Indices into kColumns: T, THAV, THAB, THAR, AMA1-3, ARA1-3, QM0-3, QR0-3.
-  const auto v = [&](std::size_t k) { return (*columns_[k])[r]; };
+  const auto v = [&](std::string_view name) { return history_.column(name)[r]; };
   ScenePose p;
-  p.t_s = v(0);
-  const Eigen::Matrix3d R_EA = (Eigen::AngleAxisd(-v(2) * kDeg, Eigen::Vector3d::UnitY()) *
-                                Eigen::AngleAxisd(v(1) * kDeg, Eigen::Vector3d::UnitZ()) *
-                                Eigen::AngleAxisd(v(3) * kDeg, Eigen::Vector3d::UnitX()))
+  p.t_s = v("T");
+  const Eigen::Matrix3d R_EA = (Eigen::AngleAxisd(-v("THAB") * kDeg, Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(v("THAV") * kDeg, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(v("THAR") * kDeg, Eigen::Vector3d::UnitX()))
                                    .toRotationMatrix();
-  const Eigen::Quaterniond q_EM(v(10), v(11), v(12), v(13));
-  const Eigen::Quaterniond q_ER(v(14), v(15), v(16), v(17));
+  const Eigen::Quaterniond q_EM(v("QM0"), v("QM1"), v("QM2"), v("QM3"));
+  const Eigen::Quaterniond q_ER(v("QR0"), v("QR1"), v("QR2"), v("QR3"));
   const Eigen::Matrix3d R_AM = R_EA.transpose() * q_EM.normalized().toRotationMatrix();
   const Eigen::Matrix3d R_AR = R_EA.transpose() * q_ER.normalized().toRotationMatrix();
-  p.p_AM_A = {v(4), v(5), v(6)};
+  p.p_AM_A = {v("AMA1"), v("AMA2"), v("AMA3")};
   p.head_A = p.p_AM_A + sizes_.hmh_ft * R_AM.col(1);
   p.feet_A = p.p_AM_A - sizes_.hmf_ft * R_AM.col(1);
   p.m1_A = R_AM.col(0);
-  p.p_AR_A = {v(7), v(8), v(9)};
+  p.p_AR_A = {v("ARA1"), v("ARA2"), v("ARA3")};
   // The tie point (tail end) is XLR behind the CG; the nose the rest of the length ahead.
   p.tail_A = p.p_AR_A - sizes_.xlr_ft * R_AR.col(0);
   p.nose_A = p.p_AR_A + (sizes_.rl_ft - sizes_.xlr_ft) * R_AR.col(0);

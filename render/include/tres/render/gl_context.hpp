@@ -23,9 +23,6 @@ class GlContext {
   /// Binds this context to the calling thread. A process may hold several contexts (the CLI's
   /// sheets and an animation); the Renderer calls this before each use.
   virtual void make_current() = 0;
-  /// Unbinds this context from the calling thread if it is current there, so that another
-  /// thread may make it current (a context made on a helper thread and used on the main one).
-  virtual void release_current() {}
   /// "osmesa" (or "egl" for a future backend).
   [[nodiscard]] virtual std::string_view backend() const noexcept = 0;
 };

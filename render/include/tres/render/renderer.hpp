@@ -83,9 +83,6 @@ class Renderer {
   [[nodiscard]] std::string gl_renderer() const;
   [[nodiscard]] std::string gl_version() const;
   [[nodiscard]] int max_samples() const;
-  /// Unbinds the context from the calling thread (a renderer built on a helper thread is
-  /// released there and used on another; every drawing call makes it current again).
-  void release_current();
 
  private:
   struct Impl;

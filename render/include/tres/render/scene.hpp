@@ -4,7 +4,6 @@
 // (docs/model.md §2, §8); for the animation, a plain scene description (objects with transforms and
 // colours, lines, camera, HUD text) that the GL code draws without knowing what a run is.
 //   R_EA = Ry(-THAB) Rz(THAV) Rx(THAR);  R_AM = R_EA^T R_EM (R_EM from QM), R_AR = R_EA^T R_ER.
-#include <array>
 #include <limits>
 #include <span>
 #include <string>
@@ -53,9 +52,6 @@ class SceneTrack {
  private:
   const History& history_;
   BodySizes sizes_;
-  /// The required columns in their order (required_columns()), looked up once: a sheet asks
-  /// for thousands of rows, and finding 18 columns by name for each was a tenth of its layout.
-  std::array<const std::vector<double>*, 18> columns_{};
 };
 
 // ---------------------------------------------------------------------------------------------

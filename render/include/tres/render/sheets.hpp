@@ -6,7 +6,6 @@
 //  - the flight-condition sheet (Figs. 2-9): airspeed, altitude, THAV/THAB/THAR unwrapped and
 //    WA1-3 vs time for a group of conditions.
 // Page 8.5 x 11 in at `dpi` (1700 x 2200 px at 200 dpi).
-#include <future>
 #include <memory>
 #include <optional>
 #include <span>
@@ -73,13 +72,6 @@ struct Figure {
 };
 
 /// Owns the GL context and the fonts; make one and draw many figures with it.
-///
-/// The default constructor builds the renderer on a helper thread: opening OSMesa and LLVM,
-/// creating the context and compiling the program take about as long as reading a run and
-/// laying out a sheet (docs/performance.md, "Whole commands"), so a cold `tres plot sheet`
-/// does both at once. The first call that needs the renderer (drawing, renderer(),
-/// fingerprint()) waits for it and rethrows what building it threw (a missing OSMesa is a
-/// tres::InputError). The fonts are loaded at once on the calling thread: layout needs them.
 class FigureMaker {
  public:
   FigureMaker();
@@ -97,19 +89,14 @@ class FigureMaker {
   /// docs/reliability.md) and records them in its metadata ("warning").
   void stamp_warning(Figure& fig, std::span<const std::string> lines);
 
-  [[nodiscard]] const std::string& fingerprint() const;
-  [[nodiscard]] Renderer& renderer() { return ready(); }
+  [[nodiscard]] const std::string& fingerprint() const noexcept { return fingerprint_; }
+  [[nodiscard]] Renderer& renderer() noexcept { return *renderer_; }
   [[nodiscard]] TextEngine& text() noexcept { return *text_; }
 
  private:
-  /// The renderer, collected from the helper thread on first use (hence the mutable members:
-  /// collecting it changes what is held, not what the maker draws).
-  Renderer& ready() const;
-
-  mutable std::unique_ptr<Renderer> renderer_;  ///< null until `pending_` is collected
+  std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<TextEngine> text_;
-  mutable std::string fingerprint_;             ///< empty until the renderer is there
-  mutable std::future<std::unique_ptr<Renderer>> pending_;
+  std::string fingerprint_;
 };
 
 /// Columns each sheet needs (an absent one is an InputError naming history.csv).
