@@ -4,6 +4,7 @@
 // FILE:LINE: FIELD; tres plot sweep draws the folder.
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -90,7 +91,10 @@ TEST(CliSweepOneAtATime, FiveRowsInOrderWithTheValuesEachRunUsed) {
   EXPECT_EQ(j["variables"][0]["base"], 2000.0);
   EXPECT_EQ(j["variables"][1]["high"], "distributed");
 
-  // The folder's figure: the tornado page, 1700 px wide at 200 dpi.
+  // The folder's figure: the tornado page, 1700 px wide at 200 dpi. Not under the sanitizers:
+  // Mesa's process-lifetime allocations are third-party leaks there (scripts/check-build.sh keeps
+  // the GL tests out of that stage; sanitize.sh sets ASAN_OPTIONS).
+  if (std::getenv("ASAN_OPTIONS") != nullptr) GTEST_SKIP() << "drawing is not checked under the sanitizers";
   const auto p = run_tres("plot sweep " + (tmp / "out").string() + " -o " + (tmp / "tornado.png").string(), tmp);
   if (p.exit_code != 0 && p.err.find("sweep") != std::string::npos && p.err.find("plot") == std::string::npos)
     GTEST_SKIP() << "tres built without the renderer";
