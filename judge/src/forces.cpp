@@ -69,25 +69,58 @@ struct RampInterval {
   }
 };
 
-/// Linear interpolation of (t, g) at time τ, taking the right limit at a repeated time.
-double value_right(std::span<const double> t_s, std::span<const double> g, double tau_s) {
-  const auto it = std::upper_bound(t_s.begin(), t_s.end(), tau_s);  // first sample after τ
-  if (it == t_s.begin()) return g.front();
-  if (it == t_s.end()) return g.back();
-  const auto i = static_cast<std::size_t>(it - t_s.begin());  // t[i-1] <= τ < t[i]
+/// g at the sample interval (t[i-1], t[i]) that holds τ; the ends clamp.
+double value_in(std::span<const double> t_s, std::span<const double> g, double tau_s, std::size_t i) {
+  if (i == 0) return g.front();
+  if (i == t_s.size()) return g.back();
   const double f = (tau_s - t_s[i - 1]) / (t_s[i] - t_s[i - 1]);
   return g[i - 1] + f * (g[i] - g[i - 1]);
 }
 
+/// Linear interpolation of (t, g) at time τ, taking the right limit at a repeated time.
+double value_right(std::span<const double> t_s, std::span<const double> g, double tau_s) {
+  const auto it = std::upper_bound(t_s.begin(), t_s.end(), tau_s);  // first sample after τ: t[i-1] <= τ < t[i]
+  return value_in(t_s, g, tau_s, static_cast<std::size_t>(it - t_s.begin()));
+}
+
 /// The same, taking the left limit at a repeated time.
 double value_left(std::span<const double> t_s, std::span<const double> g, double tau_s) {
-  const auto it = std::lower_bound(t_s.begin(), t_s.end(), tau_s);  // first sample at or after τ
-  if (it == t_s.begin()) return g.front();
-  if (it == t_s.end()) return g.back();
-  const auto i = static_cast<std::size_t>(it - t_s.begin());  // t[i-1] < τ <= t[i]
-  const double f = (tau_s - t_s[i - 1]) / (t_s[i] - t_s[i - 1]);
-  return g[i - 1] + f * (g[i] - g[i - 1]);
+  const auto it = std::lower_bound(t_s.begin(), t_s.end(), tau_s);  // first sample at or after τ: t[i-1] < τ <= t[i]
+  return value_in(t_s, g, tau_s, static_cast<std::size_t>(it - t_s.begin()));
 }
+
+/// value_right and value_left for a rising sequence of τ: the index of the last query moves
+/// forward instead of a binary search per query (the onset scan asks 8 per sample, which made
+/// it a sixth of a judged run). The index found is the binary search's, so the values are the
+/// same bits; a τ below the last one falls back to the search.
+class RisingLookup {
+ public:
+  RisingLookup(std::span<const double> t_s, std::span<const double> g) : t_s_(t_s), g_(g) {}
+  double right(double tau_s) {  // i: first sample after τ
+    std::size_t i = right_;
+    if (i > 0 && !(t_s_[i - 1] <= tau_s)) {
+      i = static_cast<std::size_t>(std::upper_bound(t_s_.begin(), t_s_.end(), tau_s) - t_s_.begin());
+    } else {
+      while (i < t_s_.size() && t_s_[i] <= tau_s) ++i;
+    }
+    right_ = i;
+    return value_in(t_s_, g_, tau_s, i);
+  }
+  double left(double tau_s) {  // i: first sample at or after τ
+    std::size_t i = left_;
+    if (i > 0 && !(t_s_[i - 1] < tau_s)) {
+      i = static_cast<std::size_t>(std::lower_bound(t_s_.begin(), t_s_.end(), tau_s) - t_s_.begin());
+    } else {
+      while (i < t_s_.size() && t_s_[i] < tau_s) ++i;
+    }
+    left_ = i;
+    return value_in(t_s_, g_, tau_s, i);
+  }
+
+ private:
+  std::span<const double> t_s_, g_;
+  std::size_t right_ = 0, left_ = 0;
+};
 
 }  // namespace
 
@@ -175,18 +208,23 @@ Peak peak_onset_rate(std::span<const double> t_s, std::span<const double> g, dou
   const double a_min = t_s.front();
   const double a_max = t_s.back() - window_s;
   Peak best{0.0, t_s.front()};
-  const auto consider = [&](double a, double b) {
+  // Each kind of window has its own lookups for its two ends: each sees a rising sequence.
+  struct Ends {
+    RisingLookup a, b;
+  };
+  const auto consider = [&](Ends& e, double a, double b) {
     if (a < a_min || a > a_max) return;
-    const double rate_right = std::abs(value_right(t_s, g, b) - value_right(t_s, g, a)) / window_s;
-    const double rate_left = std::abs(value_left(t_s, g, b) - value_left(t_s, g, a)) / window_s;
+    const double rate_right = std::abs(e.b.right(b) - e.a.right(a)) / window_s;
+    const double rate_left = std::abs(e.b.left(b) - e.a.left(a)) / window_s;
     const double rate = std::max(rate_right, rate_left);
     if (rate > best.value) best = {rate, 0.5 * (a + b)};
   };
+  Ends starting{{t_s, g}, {t_s, g}}, ending{{t_s, g}, {t_s, g}};
   for (const double ti : t_s) {
-    consider(ti, ti + window_s);  // window starting at a sample
-    consider(ti - window_s, ti);  // window ending at a sample
+    consider(starting, ti, ti + window_s);  // window starting at a sample
+    consider(ending, ti - window_s, ti);    // window ending at a sample
   }
-  consider(a_max, t_s.back());
+  consider(ending, a_max, t_s.back());
   return best;
 }
 

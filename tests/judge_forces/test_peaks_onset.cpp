@@ -2,7 +2,10 @@
 // answers are known by hand. Each bound states its tolerance and the measured error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <span>
 #include <vector>
 
 #include "tres/judge/forces.hpp"
@@ -144,6 +147,53 @@ TEST(ForceOnset, FallsCountLikeRisesAndShortTracks) {
               2000.0, 1e-9);
   EXPECT_NEAR(peak_onset_rate(std::vector<double>{0.0, 0.004}, std::vector<double>{0.0, 10.0}, 0.01).value, 2500.0, 1e-9);
   EXPECT_EQ(peak_onset_rate(std::vector<double>{0.2}, std::vector<double>{3.0}, 0.01).value, 0.0);
+}
+
+/// The onset scan as it was first written: a binary search for every window end. The product
+/// walks its lookups forward instead; the answer must be the same bits.
+tres::judge::Peak onset_by_binary_search(std::span<const double> t, std::span<const double> g, double w) {
+  const auto value = [&](double tau, bool right) {
+    const auto it = right ? std::upper_bound(t.begin(), t.end(), tau) : std::lower_bound(t.begin(), t.end(), tau);
+    if (it == t.begin()) return g.front();
+    if (it == t.end()) return g.back();
+    const auto i = static_cast<std::size_t>(it - t.begin());
+    const double f = (tau - t[i - 1]) / (t[i] - t[i - 1]);
+    return g[i - 1] + f * (g[i] - g[i - 1]);
+  };
+  const double a_min = t.front();
+  const double a_max = t.back() - w;
+  tres::judge::Peak best{0.0, t.front()};
+  const auto consider = [&](double a, double b) {
+    if (a < a_min || a > a_max) return;
+    const double rate = std::max(std::abs(value(b, true) - value(a, true)), std::abs(value(b, false) - value(a, false))) / w;
+    if (rate > best.value) best = {rate, 0.5 * (a + b)};
+  };
+  for (const double ti : t) {
+    consider(ti, ti + w);
+    consider(ti - w, ti);
+  }
+  consider(a_max, t.back());
+  return best;
+}
+
+TEST(ForceOnset, ForwardLookupsEqualBinarySearchBitForBit) {
+  // Irregular steps with repeated times (steps in g) and windows shorter and longer than the
+  // steps: value and time identical (EXPECT_EQ on doubles), 200 random tracks.
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> step(0.0005, 0.02), value(-30.0, 30.0), coin(0.0, 1.0);
+  for (int track = 0; track < 200; ++track) {
+    std::vector<double> t{0.0}, g{value(rng)};
+    for (int i = 1; i < 300; ++i) {
+      t.push_back(coin(rng) < 0.05 ? t.back() : t.back() + step(rng));
+      g.push_back(value(rng));
+    }
+    for (const double w : {0.001, 0.01, 0.05}) {
+      const auto expected = onset_by_binary_search(t, g, w);
+      const auto got = peak_onset_rate(t, g, w);
+      ASSERT_EQ(got.value, expected.value) << "track " << track << ", window " << w;
+      ASSERT_EQ(got.t_s, expected.t_s) << "track " << track << ", window " << w;
+    }
+  }
 }
 
 TEST(ForceJudge, DriFlagAndEmptyTrack) {
