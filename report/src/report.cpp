@@ -635,11 +635,16 @@ void sheets_stage(Stages& st, const std::vector<PlannedFigure>& figures, const s
           const FigureItem& item = todo[static_cast<std::size_t>(i)];
           std::vector<fs::path> dirs;
           for (const auto& r : item.figure->runs) dirs.push_back(st.out / "runs" / r);
-          (own ? *own : *st.drawer).draw(*item.figure, dirs, st.out, note);
+          // Counted once its files are on disk (the drawer's writer thread calls back).
           const std::string file = item.figure->file_name();
-          st.manifest.set("figures", file, item.hash, hash_files(st.out, {file, "thumbs/" + file}));
-          st.progress.figure_done(seconds_since(t0));
+          FigureDrawer& drawer = own ? *own : *st.drawer;
+          drawer.draw(*item.figure, dirs, st.out, note, [&st, &item, file, t0] {
+            st.manifest.set("figures", file, item.hash, hash_files(st.out, {file, "thumbs/" + file}));
+            st.progress.figure_done(seconds_since(t0));
+          });
+          if (own) own->flush();  // a thread's own drawer goes with the thread
         });
+    st.drawer->flush();
   }
   st.summary.figures_drawn = static_cast<int>(todo.size());
 }
@@ -671,11 +676,13 @@ void sequences_stage(Stages& st, const std::vector<RunItem>& runs) {
     std::vector<fs::path> pngs = {st.out / item.files.front()};
     if (fig1) pngs.push_back(st.out / "fig-01.png");
     st.drawer->draw_sequence(st.out / "runs" / *item.run, pngs, fig1 ? st.out / "thumbs" / "fig-01.png" : fs::path(),
-                             std::string(kCaptionNote));
-    st.manifest.set("sequences", *item.run, item.hash, hash_files(st.out, item.files));
-    st.progress.figure_done(seconds_since(t0));
+                             std::string(kCaptionNote), [&st, &item, t0] {
+                               st.manifest.set("sequences", *item.run, item.hash, hash_files(st.out, item.files));
+                               st.progress.figure_done(seconds_since(t0));
+                             });
     ++st.summary.sequences_drawn;
   }
+  st.drawer->flush();
 }
 
 /// 4. The appendix's sweeps: each run into sweeps/<name>/ over `jobs` threads (tres sweep

@@ -3,6 +3,8 @@
 // the animations.
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <system_error>
 
@@ -19,6 +21,8 @@
 #include "tres/render/sheets.hpp"
 #include "tres/render/sweep_plot.hpp"
 #include "tres/report/report.hpp"
+
+#include "background_writer.hpp"
 
 namespace tres::report {
 namespace {
@@ -57,39 +61,47 @@ class RenderFigureDrawer final : public FigureDrawer {
   [[nodiscard]] const std::string& fingerprint() const override { return maker_.fingerprint(); }
 
   void draw(const PlannedFigure& figure, const std::vector<fs::path>& run_dirs, const fs::path& out,
-            const std::string& note) override {
+            const std::string& note, std::function<void()> written) override {
     render::SheetOptions options;
     options.dpi = kDpi;
     options.figure = figure.figure;
-    render::Figure fig;
+    auto fig = std::make_shared<render::Figure>();
     if (figure.conditions_sheet) {
       std::vector<render::RunData> runs;
       for (const auto& d : run_dirs) runs.push_back(render::read_run(d));
-      fig = maker_.conditions_sheet(runs, options);
+      *fig = maker_.conditions_sheet(runs, options);
     } else {
-      fig = maker_.result_sheet(render::read_run(run_dirs.at(0)), aircraft_.get(), options);
+      *fig = maker_.result_sheet(render::read_run(run_dirs.at(0)), aircraft_.get(), options);
     }
-    add_note(fig.image, note);
-    fig.metadata["reconstruction_note"] = note;
-    image::write_png(out / figure.file_name(), fig.image, fig.metadata,
-                     {.compression_level = 1, .filter = image::PngFilter::kNone, .dpi = kDpi});
-    image::write_png(out / "thumbs" / figure.file_name(), shrink(fig.image, kThumbFactor),
-                     {{"Title", fmt::format("Fig. {} (thumbnail)", figure.figure)}, {"reconstruction_note", note}},
-                     {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kThumbFactor});
+    add_note(fig->image, note);
+    fig->metadata["reconstruction_note"] = note;
+    const fs::path png = out / figure.file_name(), thumb = out / "thumbs" / figure.file_name();
+    const std::string thumb_title = fmt::format("Fig. {} (thumbnail)", figure.figure);
+    writer_.post([fig, png, thumb, thumb_title, note, written = std::move(written)] {
+      image::write_png(png, fig->image, fig->metadata, {.compression_level = 1, .filter = image::PngFilter::kNone, .dpi = kDpi});
+      image::write_png(thumb, shrink(fig->image, kThumbFactor), {{"Title", thumb_title}, {"reconstruction_note", note}},
+                       {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kThumbFactor});
+      if (written) written();
+    });
   }
 
   void draw_sequence(const fs::path& run_dir, const std::vector<fs::path>& pngs, const fs::path& thumb,
-                     const std::string& note) override {
-    render::Figure fig = render::sequence_figure(maker_, render::read_run(run_dir));
-    fig.metadata["reconstruction_note"] = note;
-    for (const fs::path& png : pngs) {
-      image::write_png(png, fig.image, fig.metadata, {.compression_level = 6, .filter = image::PngFilter::kSub});
-    }
-    if (!thumb.empty()) {
-      image::write_png(thumb, shrink(fig.image, kThumbFactor), {{"Title", "Fig. 1 (thumbnail)"}, {"reconstruction_note", note}},
-                       {.compression_level = 6, .filter = image::PngFilter::kSub});
-    }
+                     const std::string& note, std::function<void()> written) override {
+    auto fig = std::make_shared<render::Figure>(render::sequence_figure(maker_, render::read_run(run_dir)));
+    fig->metadata["reconstruction_note"] = note;
+    writer_.post([fig, pngs, thumb, note, written = std::move(written)] {
+      for (const fs::path& png : pngs) {
+        image::write_png(png, fig->image, fig->metadata, {.compression_level = 6, .filter = image::PngFilter::kSub});
+      }
+      if (!thumb.empty()) {
+        image::write_png(thumb, shrink(fig->image, kThumbFactor), {{"Title", "Fig. 1 (thumbnail)"}, {"reconstruction_note", note}},
+                         {.compression_level = 6, .filter = image::PngFilter::kSub});
+      }
+      if (written) written();
+    });
   }
+
+  void flush() override { writer_.flush(); }
 
   void draw_sweep(const fs::path& sweep_dir, const fs::path& out, const std::string& file_name, const std::string& note) override {
     render::SweepPlotOptions options;
@@ -158,6 +170,7 @@ class RenderFigureDrawer final : public FigureDrawer {
 
   render::FigureMaker maker_;
   std::unique_ptr<assets::Model> aircraft_;
+  detail::BackgroundWriter writer_;  // last, so destroyed first: its thread ends before the maker goes
 };
 
 }  // namespace

@@ -159,18 +159,22 @@ class FigureDrawer {
   /// Everything that can change the pixels (tres::render::stack_fingerprint).
   [[nodiscard]] virtual const std::string& fingerprint() const = 0;
   /// Draws `figure` from `run_dirs` into `out`/fig-NN.png and `out`/thumbs/fig-NN.png.
-  /// `note` is printed under the caption and stored in the PNG's metadata.
+  /// `note` is printed under the caption and stored in the PNG's metadata. The files may be
+  /// written after the call returns, by the drawer's writer thread, which then calls `written`
+  /// (there: it must be thread-safe); flush() waits for them and throws a failed write's error.
   virtual void draw(const PlannedFigure& figure, const std::vector<std::filesystem::path>& run_dirs,
-                    const std::filesystem::path& out, const std::string& note) = 0;
+                    const std::filesystem::path& out, const std::string& note, std::function<void()> written) = 0;
   /// Draws the figure of the finished sweep folder `sweep_dir` (tres::render::sweep_figure)
   /// into `out`/`file_name` and `out`/thumbs/`file_name`, `note` in the PNG's metadata.
   virtual void draw_sweep(const std::filesystem::path& sweep_dir, const std::filesystem::path& out,
                           const std::string& file_name, const std::string& note) = 0;
   /// Draws the sequence still of `run_dir` (tres::render::sequence_figure) once and writes it
   /// to each of `pngs` (a run's sequence.png, and fig-01.png for run 1) and, when `thumb` is not
-  /// empty, its thumbnail there.
+  /// empty, its thumbnail there; written later, as draw() says.
   virtual void draw_sequence(const std::filesystem::path& run_dir, const std::vector<std::filesystem::path>& pngs,
-                             const std::filesystem::path& thumb, const std::string& note) = 0;
+                             const std::filesystem::path& thumb, const std::string& note, std::function<void()> written) = 0;
+  /// Waits until every file of draw() and draw_sequence() is written; throws the first error.
+  virtual void flush() = 0;
   /// Draws a launch-instant figure into `out`/`file_name` and `out`/thumbs/`file_name`.
   virtual void draw_launch(const LaunchPlot& plot, const std::filesystem::path& out, const std::string& file_name,
                            const std::string& note) = 0;
