@@ -87,7 +87,9 @@ class RenderFigureDrawer final : public FigureDrawer {
 
   void draw_sequence(const fs::path& run_dir, const std::vector<fs::path>& pngs, const fs::path& thumb,
                      const std::string& note, std::function<void()> written) override {
-    auto fig = std::make_shared<render::Figure>(render::sequence_figure(maker_, render::read_run(run_dir)));
+    // The three models once for all the report's stills (each load is an assimp import).
+    if (!sequence_models_) sequence_models_ = std::make_unique<render::SequenceModels>(render::SequenceModels::load());
+    auto fig = std::make_shared<render::Figure>(render::render_sequence(maker_, render::read_run(run_dir), *sequence_models_).figure);
     fig->metadata["reconstruction_note"] = note;
     writer_.post([fig, pngs, thumb, note, written = std::move(written)] {
       for (const fs::path& png : pngs) {
@@ -170,6 +172,7 @@ class RenderFigureDrawer final : public FigureDrawer {
 
   render::FigureMaker maker_;
   std::unique_ptr<assets::Model> aircraft_;
+  std::unique_ptr<render::SequenceModels> sequence_models_;
   detail::BackgroundWriter writer_;  // last, so destroyed first: its thread ends before the maker goes
 };
 
