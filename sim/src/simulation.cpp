@@ -15,6 +15,7 @@
 
 #include "escape_system.hpp"
 #include "tres/common/error.hpp"
+#include "tres/sim/bs23.hpp"
 #include "tres/sim/constants.hpp"
 #include "tres/sim/dopri5.hpp"
 #include "tres/sim/validate.hpp"
@@ -49,6 +50,7 @@ struct Watch {
   bool rising;
 };
 
+template <class Stepper>
 class Runner {
  public:
   Runner(const Parameters& p, const AircraftMotion& ac, const RunOptions& opt) : sys_(p, ac), opt_(opt), p_(p) {}
@@ -73,7 +75,7 @@ class Runner {
   Snapshot snapshots_[2];
   Snapshot* last_ = &snapshots_[0];
   Snapshot* start_ = &snapshots_[1];
-  Dopri5<kStateSize> rk_;
+  Stepper rk_;
   RunResult res_;
   double t_ = 0.0, h_ = 1e-4, err_prev_ = 1e-4;
   State y_, k1_;
@@ -321,7 +323,7 @@ class Runner {
                                 {opt_.rtol, opt_.atol});
     if (err > 1.0) {
       ++res_.steps_rejected;
-      h_ = Dopri5<kStateSize>::next_h(h, std::max(err, 1.0));
+      h_ = Stepper::next_h(h, std::max(err, 1.0));
       if (h_ < 1e-14) {
         // A non-finite state makes every error estimate infinite: name what went bad first.
         check_finite(rk_.y1(), t_);  // the last good instant
@@ -371,7 +373,7 @@ class Runner {
     y_ = y1;
     normalize(y_, t1);
     track_rail();
-    h_ = Dopri5<kStateSize>::next_h_accepted(h, err, err_prev_);
+    h_ = Stepper::next_h_accepted(h, err, err_prev_);
     err_prev_ = err;
     if (to_break) {
       at_breakpoint(t1);
@@ -507,7 +509,11 @@ RunResult simulate(const Parameters& params, const AircraftMotion& aircraft, con
   // The caller's mistake, named field by field, rather than a NaN met later and reported as a bug.
   if (std::vector<Problem> problems = validate(params, aircraft); !problems.empty())
     throw InputError("", std::move(problems));
-  Runner runner(params, aircraft, options);
+  if (options.integrator == Integrator::bs23) {
+    Runner<Bs23<kStateSize>> runner(params, aircraft, options);
+    return runner.run();
+  }
+  Runner<Dopri5<kStateSize>> runner(params, aircraft, options);
   return runner.run();
 }
 

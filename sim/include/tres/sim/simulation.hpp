@@ -18,11 +18,19 @@ enum class Recording {
   history,   ///< every output row
 };
 
+/// The integration method. DOPRI5 is the model's; BS23 is there for the work-precision study
+/// (docs/integrator.md) and is not offered by the command line.
+enum class Integrator {
+  dopri5,  ///< Dormand-Prince 5(4), six derivatives a step (dopri5.hpp)
+  bs23,    ///< Bogacki-Shampine 3(2), three a step (bs23.hpp)
+};
+
 struct RunOptions {
   double rtol = 1e-8;          ///< integrator relative tolerance: deploy and emergence to ~1e-10 s, apogee to ~6e-8 s (docs/verification.md)
   double atol = 1e-9;          ///< absolute tolerance, internal units
   double output_dt_s = 0.005;  ///< history interval
   Recording recording = Recording::history;
+  Integrator integrator = Integrator::dopri5;
   /// The aircraft's bounding box in A axes (ft) for the box_exit event (docs/model.md §7). By
   /// default the extent of the docs/aircraft.md layout; tres run passes the loaded model's bounds.
   Eigen::AlignedBox3d aircraft_box_A{Eigen::Vector3d(-24.85, -7.25, -25.0), Eigen::Vector3d(14.0, 6.5, 25.0)};

@@ -1,0 +1,149 @@
+// The work-precision study of docs/integrator.md (issue 18, item 3): condition 1
+// (report/conditions/condition-01.yaml) integrated by DOPRI5 and by Bogacki-Shampine 3(2) at
+// rtol 1e-5 to 1e-10 (atol = rtol / 10, the default's ratio), each against a tight DOPRI5
+// solution (rtol 1e-12, atol 1e-13). For each: the largest event-time error (every named event
+// and every rail and line event), the largest track error (the crewman's and the rocket's CG
+// in E, ft, over the output rows both runs have), derivative evaluations, and the fastest of N
+// runs without output (the benchmark's measure). Prints a Markdown table; with a file argument
+// also writes it as CSV (bench/work_precision_svg.py draws the diagram from that).
+//
+//   build/bin/work_precision [CSV] [N]      (N repetitions for the time, default 20)
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tres/sim/scenario.hpp"
+#include "tres/sim/simulation.hpp"
+
+namespace {
+
+using namespace tres::sim;
+
+struct Point {
+  const char* method;
+  double rtol;
+  long evaluations;
+  long steps;
+  double event_error_s;
+  double track_error_ft;
+  double time_ms;
+  bool events_match;
+};
+
+std::vector<std::optional<double>> named_events(const Events& e) {
+  return {e.deploy, e.ignition, e.emergence, e.burnout, e.release, e.apogee, e.box_exit};
+}
+
+/// The largest |t - t_ref| over the named events both have and the rail and line events in order;
+/// `match` false when the two runs do not have the same events.
+double event_error(const Events& e, const Events& ref, bool& match) {
+  match = true;
+  double worst = std::abs(e.end_s - ref.end_s);
+  const auto a = named_events(e), b = named_events(ref);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].has_value() != b[i].has_value()) match = false;
+    if (a[i] && b[i]) worst = std::max(worst, std::abs(*a[i] - *b[i]));
+  }
+  const auto list = [&](const std::vector<TimedEvent>& x, const std::vector<TimedEvent>& y) {
+    if (x.size() != y.size()) match = false;
+    for (std::size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
+      if (x[i].event != y[i].event) match = false;
+      worst = std::max(worst, std::abs(x[i].t_s - y[i].t_s));
+    }
+  };
+  list(e.rail, ref.rail);
+  list(e.line, ref.line);
+  return worst;
+}
+
+/// The largest distance between the crewman's (PM) and the rocket's (PR) CG positions at the
+/// output instants both histories have (rows at the same T; event rows differ between runs).
+double track_error(const History& h, const History& ref) {
+  std::map<double, const HistoryRow*> at;
+  for (const auto& row : ref.rows) at[row[T]] = &row;
+  double worst = 0.0;
+  for (const auto& row : h.rows) {
+    const auto it = at.find(row[T]);
+    if (it == at.end()) continue;
+    const HistoryRow& r = *it->second;
+    for (const int c : {PM1, PR1}) {
+      const double d = std::hypot(row[c] - r[c], row[c + 1] - r[c + 1], row[c + 2] - r[c + 2]);
+      worst = std::max(worst, d);
+    }
+  }
+  return worst;
+}
+
+double fastest_ms(const Scenario& s, RunOptions o, int n) {
+  o.recording = Recording::none;
+  double best = 1e300;
+  for (int i = 0; i < n; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const RunResult r = simulate(s.params, s.motion(), o);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (r.events.end_s <= 0.0) std::abort();  // keeps the run
+    best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string csv = argc > 1 ? argv[1] : "";
+  const int n = argc > 2 ? std::max(1, std::atoi(argv[2])) : 20;
+  const Scenario s = load_scenario(TRES_SOURCE_DIR "/report/conditions/condition-01.yaml");
+  RunOptions base;
+  base.output_dt_s = s.output_dt_s;
+
+  RunOptions tight = base;
+  tight.rtol = 1e-12;
+  tight.atol = 1e-13;
+  const RunResult ref = simulate(s.params, s.motion(), tight);
+
+  std::vector<Point> points;
+  for (const auto& [name, method] : {std::pair{"DOPRI5", Integrator::dopri5}, std::pair{"BS23", Integrator::bs23}}) {
+    for (const double rtol : {1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
+      RunOptions o = base;
+      o.integrator = method;
+      o.rtol = rtol;
+      o.atol = rtol / 10.0;
+      const RunResult r = simulate(s.params, s.motion(), o);
+      Point p{name, rtol, r.derivative_evaluations, r.steps_accepted, 0.0, 0.0, 0.0, true};
+      p.event_error_s = event_error(r.events, ref.events, p.events_match);
+      p.track_error_ft = track_error(r.history, ref.history);
+      p.time_ms = fastest_ms(s, o, n);
+      points.push_back(p);
+    }
+  }
+
+  fmt::print("Condition 1 against DOPRI5 at rtol 1e-12 ({} evaluations); atol = rtol / 10; time: fastest of {}\n\n",
+             ref.derivative_evaluations, n);
+  fmt::print("| method | rtol | evaluations | steps | event error (s) | track error (ft) | time (ms) |\n");
+  fmt::print("|---|---:|---:|---:|---:|---:|---:|\n");
+  for (const Point& p : points) {
+    fmt::print("| {} | {:.0e} | {} | {} | {:.1e}{} | {:.1e} | {:.3f} |\n", p.method, p.rtol, p.evaluations, p.steps,
+               p.event_error_s, p.events_match ? "" : " (events differ)", p.track_error_ft, p.time_ms);
+  }
+  if (!csv.empty()) {
+    std::ofstream out(csv);
+    out << "method,rtol,evaluations,steps,event_error_s,track_error_ft,time_ms,events_match\n";
+    for (const Point& p : points) {
+      out << fmt::format("{},{:g},{},{},{:.6e},{:.6e},{:.6f},{}\n", p.method, p.rtol, p.evaluations, p.steps,
+                         p.event_error_s, p.track_error_ft, p.time_ms, p.events_match ? 1 : 0);
+    }
+    if (!out) {
+      std::fprintf(stderr, "work_precision: cannot write %s\n", csv.c_str());
+      return 4;
+    }
+  }
+  return 0;
+}
