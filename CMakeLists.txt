@@ -19,15 +19,24 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
-# One interface target carries the warning flags so every module gets the same ones.
+# The install layout (bin/, lib/, include/, share/tres/) and how the data is found at run time,
+# in the build tree as in an installed tree (cmake/TresData.cmake, docs/installing.md).
+include(GNUInstallDirs)
+include(TresData)
+
+# One interface target carries the warning flags so every module gets the same ones. The static
+# libraries link it privately, so it is in the exported set (cmake/TresInstall.cmake), but its
+# flags are for this build only: a program that uses the installed libraries gets none of them.
 add_library(tres_warnings INTERFACE)
-target_compile_options(tres_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-                                               -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
-                                               -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+set(tres_warning_flags -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                       -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
+                       -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 if(TRES_WERROR)
-  target_compile_options(tres_warnings INTERFACE -Werror)
+  list(APPEND tres_warning_flags -Werror)
 endif()
+target_compile_options(tres_warnings INTERFACE "$<BUILD_INTERFACE:${tres_warning_flags}>")
 if(TRES_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -53,7 +62,8 @@ function(tres_soname_of var library_file default)
   set(${var} "${soname}" PARENT_SCOPE)
 endfunction()
 
-# Where the committed data lives; tests and the CLI find assets and conditions through these.
+# The source tree, for the test programs and benchmarks only (they read goldens and fixtures
+# from it); the libraries and tres find their data at run time (common/include/tres/common/data_dir.hpp).
 set(TRES_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(common)
@@ -72,6 +82,11 @@ add_subdirectory(cli)
 if(TRES_FUZZ)
   add_subdirectory(fuzz)
 endif()
+tres_data_folder(examples ${PROJECT_SOURCE_DIR}/examples PATTERNS *.yaml)
+
+# cmake --install: bin/tres, share/tres/, the static libraries, their headers and the CMake
+# package (find_package(tres)).
+include(TresInstall)
 
 # Test-only code (tests/support/CMakeLists.txt): not in the libraries nor in the tres binary.
 if(TRES_BUILD_TESTS OR TRES_BUILD_BENCH)

@@ -16,4 +16,5 @@ else()
 endif()
 
 target_link_libraries(tres_assets PUBLIC tres::common Eigen3::Eigen PRIVATE ${tres_assimp} tres_warnings)
-target_compile_definitions(tres_assets PRIVATE TRES_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The models are found at run time in share/tres/models (assets_dir(), cmake/TresData.cmake).
+tres_data_folder(models ${CMAKE_CURRENT_SOURCE_DIR}/models PATTERNS *.gltf *.bin)

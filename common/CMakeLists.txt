@@ -1,9 +1,10 @@
 # tres::common: what every module shares and nothing physical: input errors with file and line,
 # bounded reading of input files and their UTF-8 check, atomic file writing, content hashing,
 # self-checking run directories (XXH3-64, libxxhash-dev), shortest round-trip number formatting, a sweep folder's results
-# and a one_at_a_time sweep's sensitivity, the version.
+# and a one_at_a_time sweep's sensitivity, the version, and where the data is at run time (data_dir.cpp).
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(tres_common
+  src/data_dir.cpp
   src/error.cpp
   src/atomic_file.cpp
   src/hash.cpp
@@ -21,4 +22,8 @@ target_link_libraries(tres_common PRIVATE tres_warnings nlohmann_json::nlohmann_
 find_path(TRES_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 find_library(TRES_XXHASH_LIBRARY xxhash REQUIRED)
 target_include_directories(tres_common PRIVATE ${TRES_XXHASH_INCLUDE_DIR})
-target_link_libraries(tres_common PRIVATE ${TRES_XXHASH_LIBRARY})
+# The installed package names the library, not this machine's file of it (cmake/TresInstall.cmake).
+target_link_libraries(tres_common PRIVATE $<BUILD_INTERFACE:${TRES_XXHASH_LIBRARY}> $<INSTALL_INTERFACE:xxhash>)
+# The data beside the executable, relative (cmake/TresData.cmake): no absolute path compiled in.
+set_source_files_properties(src/data_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS "TRES_DATA_FROM_BIN=\"${TRES_DATA_FROM_BIN}\"")

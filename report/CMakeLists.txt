@@ -12,8 +12,10 @@ add_library(tres::report ALIAS tres_report)
 target_include_directories(tres_report PUBLIC include)
 target_link_libraries(tres_report PUBLIC tres::common tres::sim tres::judge tres::pipeline PRIVATE tres_warnings fmt::fmt)
 target_link_libraries(tres_report PRIVATE tres::assets tres::sweep)
-target_compile_definitions(tres_report PRIVATE TRES_CONDITIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/conditions"
-  TRES_SWEEPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/sweeps")
+# Found at run time in share/tres/conditions and share/tres/sweeps (cmake/TresData.cmake); the
+# sweeps name their base scenario as ../conditions/..., which the layout keeps.
+tres_data_folder(conditions ${CMAKE_CURRENT_SOURCE_DIR}/conditions PATTERNS *.yaml *.json *.csv README.md)
+tres_data_folder(sweeps ${CMAKE_CURRENT_SOURCE_DIR}/sweeps PATTERNS *.yaml appendix.txt README.md)
 if(TARGET tres::render)
   target_link_libraries(tres_report PRIVATE tres::render tres::image)
 endif()

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "tres/common/data_dir.hpp"
 #include "tres/common/error.hpp"
 
 namespace tres::assets {
@@ -119,10 +120,7 @@ std::size_t Model::triangle_count() const noexcept {
   return n;
 }
 
-std::filesystem::path assets_dir() {
-  if (const char* env = std::getenv("TRES_ASSETS_DIR"); env != nullptr && *env != '\0') return env;
-  return TRES_ASSETS_DIR;
-}
+std::filesystem::path assets_dir() { return data_folder("TRES_ASSETS_DIR", "", "models/"); }
 
 Model load_model(const std::filesystem::path& file) {
   const std::string name = file.string();

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "tres/common/data_dir.hpp"
 #include "tres/common/error.hpp"
 #include "tres/report/report.hpp"
 
@@ -34,8 +35,7 @@ const PlannedRun* Plan::find(std::string_view run) const {
 }
 
 std::filesystem::path default_conditions_dir() {
-  if (const char* env = std::getenv("TRES_CONDITIONS_DIR"); env != nullptr && *env != '\0') return env;
-  return TRES_CONDITIONS_DIR;
+  return data_folder("TRES_CONDITIONS_DIR", "conditions", "groups.json and the condition files");
 }
 
 Plan load_plan(const std::filesystem::path& conditions_dir) {

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "report_pages.hpp"
+#include "tres/common/data_dir.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/sensitivity.hpp"
 
@@ -508,10 +509,7 @@ SweepFinding counts_finding(const SweepData& t, SweepFinding f) {
 
 }  // namespace
 
-fs::path default_sweeps_dir() {
-  if (const char* env = std::getenv("TRES_SWEEPS_DIR"); env != nullptr && *env != '\0') return env;
-  return TRES_SWEEPS_DIR;
-}
+fs::path default_sweeps_dir() { return data_folder("TRES_SWEEPS_DIR", "sweeps", "appendix.txt and the sweep files"); }
 
 std::vector<fs::path> load_appendix_list(const fs::path& dir) {
   const fs::path list = dir / "appendix.txt";

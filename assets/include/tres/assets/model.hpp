@@ -55,7 +55,9 @@ struct Model {
   [[nodiscard]] std::size_t triangle_count() const noexcept;
 };
 
-/// The folder holding the committed models: $TRES_ASSETS_DIR if set, else the source tree's.
+/// The folder holding models/: $TRES_ASSETS_DIR if set, else tres's data folder, share/tres of
+/// the installed or build tree (tres::data_dir(), tres/common/data_dir.hpp). Throws
+/// tres::EnvironmentError (exit code 4) saying where it looked when there is none.
 [[nodiscard]] std::filesystem::path assets_dir();
 /// Loads a glTF 2.0 (or any assimp format) file. Throws tres::InputError naming the file.
 [[nodiscard]] Model load_model(const std::filesystem::path& file);

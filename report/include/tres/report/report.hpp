@@ -56,7 +56,9 @@ struct Plan {
   [[nodiscard]] const PlannedRun* find(std::string_view run) const;
 };
 
-/// The committed flight conditions: report/conditions of the source tree, or $TRES_CONDITIONS_DIR.
+/// The committed flight conditions: $TRES_CONDITIONS_DIR if set, else share/tres/conditions of
+/// the installed or build tree (tres::data_folder(), tres/common/data_dir.hpp; the build tree's
+/// links to report/conditions). Throws tres::EnvironmentError saying where it looked when there is none.
 [[nodiscard]] std::filesystem::path default_conditions_dir();
 /// Reads groups.json. Throws tres::InputError naming the file for a missing or malformed one.
 [[nodiscard]] Plan load_plan(const std::filesystem::path& conditions_dir);
@@ -77,8 +79,9 @@ struct PlannedFigure {
 /// each run's result sheet, in figure order.
 [[nodiscard]] std::vector<PlannedFigure> plan_figures(const Plan& plan, const std::vector<std::string>& selected);
 
-/// The appendix's envelope sweeps (docs/report.md, "Appendix"): report/sweeps of the source
-/// tree, or $TRES_SWEEPS_DIR. Its appendix.txt lists the sweep files the appendix shows.
+/// The appendix's envelope sweeps (docs/report.md, "Appendix"): $TRES_SWEEPS_DIR if set, else
+/// share/tres/sweeps of the installed or build tree (the build tree's links to report/sweeps;
+/// tres::data_folder()). Its appendix.txt lists the sweep files the appendix shows.
 [[nodiscard]] std::filesystem::path default_sweeps_dir();
 /// Reads `dir`/appendix.txt: one sweep file per line, relative to `dir`, in the appendix's
 /// order ('#' starts a comment). Throws tres::InputError "FILE:LINE: NAME: ..." for a missing
