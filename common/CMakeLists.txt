@@ -9,6 +9,7 @@ add_library(tres_common
   src/hash.cpp
   src/html.cpp
   src/input_file.cpp
+  src/names.cpp
   src/numfmt.cpp
   src/sensitivity.cpp
   src/sweep_results.cpp
@@ -22,3 +23,9 @@ find_path(TRES_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 find_library(TRES_XXHASH_LIBRARY xxhash REQUIRED)
 target_include_directories(tres_common PRIVATE ${TRES_XXHASH_INCLUDE_DIR})
 target_link_libraries(tres_common PRIVATE ${TRES_XXHASH_LIBRARY})
+
+# tres::yaml: the one YAML reading toolkit (yaml_reader.hpp) of the scenario and sweep readers,
+# a library of its own so that tres::common, which image and compare link, stays free of yaml-cpp.
+add_library(tres_yaml src/yaml_reader.cpp)
+add_library(tres::yaml ALIAS tres_yaml)
+target_link_libraries(tres_yaml PUBLIC tres::common yaml-cpp nlohmann_json::nlohmann_json PRIVATE tres_warnings fmt::fmt)

@@ -12,7 +12,7 @@ endif()
 
 # The libraries the targets reach are instrumented for coverage, which libFuzzer steers by. In
 # the test programs of the same build the hooks are the sanitizer runtime's empty defaults.
-foreach(lib tres_common tres_sim tres_sweep tres_render)
+foreach(lib tres_common tres_yaml tres_sim tres_sweep tres_render)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 

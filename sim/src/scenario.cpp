@@ -11,6 +11,7 @@
 #include "tres/common/hash.hpp"
 #include "tres/common/input_file.hpp"
 #include "tres/common/numfmt.hpp"
+#include "tres/common/yaml_reader.hpp"
 #include "input_checks.hpp"
 #include "tres/sim/constants.hpp"
 #include "tres/sim/validate.hpp"
@@ -45,36 +46,7 @@ constexpr FieldUnit kTime{dim::time, "s"};
 constexpr FieldUnit kAccel{dim::acceleration, "ft/s^2"};
 constexpr FieldUnit kRate{dim::angular_rate, "deg/s"};
 
-// Where a node is, for messages.
-struct Ctx {
-  std::string file;
-  std::string at(const YAML::Node& n) const { return location(file, n.Mark().line >= 0 ? n.Mark().line + 1 : 0); }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& msg) const {
-    throw InputError(at(n), field, msg);
-  }
-};
-
-std::string_view key_of(const YAML::Node& k) { return k.Scalar(); }
-
-// A scalar that goes into JSON (summary.json, the report), where it must be UTF-8: the file was,
-// but yaml-cpp's escapes may not be (kNotUtf8AfterYaml).
-const std::string& utf8_scalar(const Ctx& c, const YAML::Node& n, const std::string& field) {
-  if (!is_utf8(n.Scalar())) c.fail(n, field, std::string(kNotUtf8AfterYaml));
-  return n.Scalar();
-}
-
-void check_keys(const Ctx& c, const YAML::Node& map, std::span<const std::string_view> allowed, const std::string& prefix) {
-  for (const auto& kv : map) {
-    const std::string key(key_of(kv.first));
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    const std::string hint = nearest_name(key, allowed);
-    c.fail(kv.first, prefix + key,
-           hint.empty() ? fmt::format("unknown key; expected one of: {}", fmt::join(allowed, ", "))
-                        : fmt::format("unknown key; did you mean '{}'?", hint));
-  }
-}
-
-double read_value(const Ctx& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
+double read_value(const YamlContext& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
   if (!n.IsScalar() || n.Tag() == "tag:yaml.org,2002:null" || (n.Scalar() == "~" && n.Tag() == "?") || n.Scalar().empty())
     c.fail(n, field, fmt::format("expected a number{}, got {}", unit.bare_unit.empty() ? "" : fmt::format(" (in {} or with a unit)", unit.bare_unit),
                                  n.IsSequence() ? "a list" : n.IsMap() ? "a mapping" : "nothing"));
@@ -84,71 +56,17 @@ double read_value(const Ctx& c, const YAML::Node& n, const std::string& field, c
   return *v;
 }
 
-void check_range(const Ctx& c, const YAML::Node& n, const std::string& field, double v_bare, double lo, double hi,
+void check_range(const YamlContext& c, const YAML::Node& n, const std::string& field, double v_bare, double lo, double hi,
                  bool lo_exclusive, std::string_view unit) {
   if (std::string problem = range_problem(v_bare, lo, hi, lo_exclusive, unit); !problem.empty()) c.fail(n, field, problem);
 }
 
-Vec3 read_vec3(const Ctx& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
+Vec3 read_vec3(const YamlContext& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
   if (!n.IsSequence() || n.size() != 3)
     c.fail(n, field, fmt::format("expected a list of three numbers [{0}1, {0}2, {0}3]", field));
   Vec3 v;
   for (std::size_t i = 0; i < 3; ++i) v(static_cast<int>(i)) = read_value(c, n[i], fmt::format("{}[{}]", field, i + 1), unit);
   return v;
-}
-
-// meta is free-form, so it is copied as it is, but within bounds: YAML aliases can make a
-// short file expand into billions of values ("billion laughs") or gigabytes of text (one long
-// string aliased many times), or refer to themselves. meta labels a run (condition, notes) and
-// is copied into every summary.json: 1 MiB of text is a thousand times a generous one.
-constexpr long kMetaMaxValues = 100000;
-constexpr int kMetaMaxDepth = 64;
-constexpr std::size_t kMetaMaxBytes = std::size_t{1} << 20;
-
-struct MetaBudget {
-  long values = kMetaMaxValues;
-  std::size_t bytes = kMetaMaxBytes;  ///< of keys and strings
-};
-
-void spend_text(const Ctx& c, const YAML::Node& n, MetaBudget& budget, std::size_t bytes) {
-  if (bytes > budget.bytes) c.fail(n, "meta", "more than 1 MiB of text (YAML aliases expanding?); expected a small mapping");
-  budget.bytes -= bytes;
-}
-
-nlohmann::json to_json(const Ctx& c, const YAML::Node& n, MetaBudget& budget, int depth) {
-  if (--budget.values < 0) c.fail(n, "meta", fmt::format("more than {} values (YAML aliases expanding?); expected a small mapping", kMetaMaxValues));
-  if (depth > kMetaMaxDepth) c.fail(n, "meta", fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", kMetaMaxDepth));
-  if (n.IsMap()) {
-    nlohmann::json j = nlohmann::json::object();
-    for (const auto& kv : n) {
-      spend_text(c, kv.first, budget, kv.first.Scalar().size());
-      j[utf8_scalar(c, kv.first, "meta")] = to_json(c, kv.second, budget, depth + 1);
-    }
-    return j;
-  }
-  if (n.IsSequence()) {
-    nlohmann::json j = nlohmann::json::array();
-    for (const auto& e : n) j.push_back(to_json(c, e, budget, depth + 1));
-    return j;
-  }
-  if (!n.IsScalar() || n.IsNull()) return nullptr;
-  const std::string& s = utf8_scalar(c, n, "meta");
-  spend_text(c, n, budget, s.size());
-  if (n.Tag() != "!") {  // an unquoted scalar: YAML's plain types
-    if (s == "true" || s == "True") return true;
-    if (s == "false" || s == "False") return false;
-    if (s == "null" || s == "~") return nullptr;
-    try {
-      std::size_t used = 0;
-      const double d = std::stod(s, &used);
-      if (used == s.size() && std::isfinite(d)) {
-        if (s.find_first_of(".eE") == std::string::npos && std::abs(d) < 9e15) return static_cast<long long>(d);
-        return d;
-      }
-    } catch (const std::exception&) {
-    }
-  }
-  return s;
 }
 
 const FieldUnit& column_unit(std::string_view col) {
@@ -236,7 +154,7 @@ std::vector<std::vector<Cell>> read_csv_table(const fs::path& file, const std::s
   return rows;
 }
 
-void parse_aircraft(const Ctx& c, const YAML::Node& a, AircraftInput& ac, const fs::path& base_dir) {
+void parse_aircraft(const YamlContext& c, const YAML::Node& a, AircraftInput& ac, const fs::path& base_dir) {
   if (!a.IsMap()) c.fail(a, "aircraft", "expected a mapping with PA2, airspeed (or DPA), THAV, THAB, THAR and a table");
   check_keys(c, a, kAircraftKeys, "aircraft.");
   if (!a["PA2"]) c.fail(a, "aircraft.PA2", "missing required field (the altitude, e.g. PA2: 10000 ft)");
@@ -396,29 +314,6 @@ void check_start(const Scenario& s, const std::string& where) {
 
 }  // namespace
 
-std::string nearest_name(std::string_view word, std::span<const std::string_view> candidates) {
-  auto lower = [](char ch) { return static_cast<char>(std::tolower(static_cast<unsigned char>(ch))); };
-  auto distance = [&](std::string_view a, std::string_view b) {
-    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      cur[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j)
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
-      std::swap(prev, cur);
-    }
-    return prev[b.size()];
-  };
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (auto c : candidates) {
-    if ((word.size() > c.size() ? word.size() - c.size() : c.size() - word.size()) >= best_d) continue;  // distance >= length difference
-    const std::size_t d = distance(word, c);
-    if (d < best_d) { best_d = d; best = std::string(c); }
-  }
-  return best;
-}
-
 AircraftMotion Scenario::motion() const {
   if (aircraft.start_s == 0.0) return motion_at_table_zero();
   return enter_at(motion_at_table_zero(), aircraft.start_s);
@@ -450,14 +345,8 @@ AircraftMotion Scenario::motion_at_table_zero() const {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const fs::path& base_dir) {
-  const Ctx c{file};
-  check_input_text(text, file, "a YAML file");  // 16 MiB; UTF-8, as meta and title go into JSON
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(location(file, e.mark.line + 1), "", "YAML syntax error: " + e.msg);
-  }
+  const YamlContext c{file};
+  const YAML::Node root = load_yaml(text, file);  // 16 MiB; UTF-8, as meta and title go into JSON
   if (!root || root.IsNull() || (root.IsScalar() && root.Scalar().empty()))
     throw InputError(location(file, 1), "", "the file is empty; expected a scenario with aircraft: (and optionally title, meta, parameters, output)");
   if (!root.IsMap()) c.fail(root, "", "expected a mapping of title, meta, aircraft, parameters, output");
@@ -468,8 +357,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   s.title = root["title"] && root["title"].IsScalar() ? utf8_scalar(c, root["title"], "title") : fs::path(file).stem().string();
   if (root["meta"]) {
     if (!root["meta"].IsMap()) c.fail(root["meta"], "meta", "expected a mapping of free-form fields");
-    MetaBudget budget;
-    s.meta = to_json(c, root["meta"], budget, 0);
+    // Free-form, so copied as it is, within the walker's bounds (1 MiB of text: meta labels a
+    // run and is copied into every summary.json), unquoted scalars as YAML's plain types.
+    s.meta = yaml_to_json<nlohmann::json>(c, root["meta"], "meta", YamlScalars::typed);
   }
   if (!root["aircraft"]) c.fail(root, "aircraft", "missing required field (the flight condition)");
   parse_aircraft(c, root["aircraft"], s.aircraft, base_dir);

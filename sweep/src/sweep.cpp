@@ -14,8 +14,10 @@
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
 #include "tres/common/input_file.hpp"
+#include "tres/common/names.hpp"
 #include "tres/common/numfmt.hpp"
 #include "tres/common/version.hpp"
+#include "tres/common/yaml_reader.hpp"
 #include "tres/sim/parameters.hpp"
 #include "tres/sweep/random.hpp"
 
@@ -34,34 +36,6 @@ constexpr std::string_view kAeroLevels[] = {"cg", "distributed"};
 constexpr std::string_view kRangeKeys[] = {"from", "to", "steps"};
 constexpr std::string_view kDistributions[] = {"uniform", "normal"};
 constexpr std::int64_t kMaxRuns = 100'000'000;
-
-struct Ctx {
-  std::string file;
-  [[nodiscard]] std::string at(const YAML::Node& n) const {
-    return location(file, n.Mark().line >= 0 ? n.Mark().line + 1 : 0);
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& msg) const {
-    throw InputError(at(n), field, msg);
-  }
-};
-
-void check_keys(const Ctx& c, const YAML::Node& map, std::span<const std::string_view> allowed, const std::string& prefix) {
-  for (const auto& kv : map) {
-    const std::string key = kv.first.Scalar();
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    const std::string hint = sim::nearest_name(key, allowed);
-    c.fail(kv.first, prefix + key,
-           hint.empty() ? fmt::format("unknown key; expected one of: {}", fmt::join(allowed, ", "))
-                        : fmt::format("unknown key; did you mean '{}'?", hint));
-  }
-}
-
-// A scalar that goes into sweep.json, where it must be UTF-8: the file was, but yaml-cpp's
-// escapes may not be (kNotUtf8AfterYaml). Found by fuzzing: 'a: x<NUL>_' became 0xA0.
-const std::string& utf8_scalar(const Ctx& c, const YAML::Node& n, const std::string& field) {
-  if (!is_utf8(n.Scalar())) c.fail(n, field, std::string(kNotUtf8AfterYaml));
-  return n.Scalar();
-}
 
 /// The unit a variable's values are read in (same tables as the scenario reader).
 std::optional<sim::FieldUnit> variable_unit(std::string_view name) {
@@ -96,7 +70,7 @@ struct Quantity {
   std::string unit;     ///< as written; the bare unit when none was given
 };
 
-Quantity read_quantity(const Ctx& c, const YAML::Node& n, const std::string& field, const sim::FieldUnit& fu) {
+Quantity read_quantity(const YamlContext& c, const YAML::Node& n, const std::string& field, const sim::FieldUnit& fu) {
   if (!n.IsScalar() || n.Scalar().empty())
     c.fail(n, field, fmt::format("expected a number, bare in {} or with a unit", fu.bare_unit.empty() ? "no unit" : fu.bare_unit));
   const std::string text = trim(n.Scalar());
@@ -114,7 +88,7 @@ Quantity read_quantity(const Ctx& c, const YAML::Node& n, const std::string& fie
   return q;
 }
 
-void same_unit(const Ctx& c, const YAML::Node& n, const std::string& field, Variable& v, const Quantity& q, bool first) {
+void same_unit(const YamlContext& c, const YAML::Node& n, const std::string& field, Variable& v, const Quantity& q, bool first) {
   if (first) {
     v.unit = q.unit;
     return;
@@ -123,7 +97,7 @@ void same_unit(const Ctx& c, const YAML::Node& n, const std::string& field, Vari
     c.fail(n, field, fmt::format("mixed units '{}' and '{}'; give every value of one variable in the same unit", v.unit, q.unit));
 }
 
-std::int64_t read_int(const Ctx& c, const YAML::Node& n, const std::string& field, std::int64_t lo, std::int64_t hi) {
+std::int64_t read_int(const YamlContext& c, const YAML::Node& n, const std::string& field, std::int64_t lo, std::int64_t hi) {
   std::int64_t v = 0;
   const std::string text = n.IsScalar() ? trim(n.Scalar()) : std::string{};
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -133,14 +107,14 @@ std::int64_t read_int(const Ctx& c, const YAML::Node& n, const std::string& fiel
   return v;
 }
 
-Variable start_variable(const Ctx& c, const YAML::Node& key, const std::string& prefix) {
+Variable start_variable(const YamlContext& c, const YAML::Node& key, const std::string& prefix) {
   Variable v;
   v.name = key.Scalar();
   v.where = c.at(key);
   v.field = prefix + v.name;
   if (!variable_unit(v.name)) {
     const auto names = variable_names();
-    const std::string hint = sim::nearest_name(v.name, names);
+    const std::string hint = nearest_name(v.name, names);
     if (v.name == "ignition" || v.name == "interpolation" || v.name == "dt")
       c.fail(key, prefix + v.name, "not a numeric variable; set it in the base scenario or under set:");
     c.fail(key, prefix + v.name,
@@ -151,7 +125,7 @@ Variable start_variable(const Ctx& c, const YAML::Node& key, const std::string& 
   return v;
 }
 
-Variable read_grid_axis(const Ctx& c, const YAML::Node& key, const YAML::Node& n) {
+Variable read_grid_axis(const YamlContext& c, const YAML::Node& key, const YAML::Node& n) {
   Variable v = start_variable(c, key, "grid.");
   const std::string field = "grid." + v.name;
   const sim::FieldUnit fu = *variable_unit(v.name);
@@ -190,7 +164,7 @@ Variable read_grid_axis(const Ctx& c, const YAML::Node& key, const YAML::Node& n
   return v;
 }
 
-Variable read_sampled(const Ctx& c, const YAML::Node& key, const YAML::Node& n, const std::string& section) {
+Variable read_sampled(const YamlContext& c, const YAML::Node& key, const YAML::Node& n, const std::string& section) {
   Variable v = start_variable(c, key, section + ".vary.");
   const std::string field = section + ".vary." + v.name;
   const sim::FieldUnit fu = *variable_unit(v.name);
@@ -199,7 +173,7 @@ Variable read_sampled(const Ctx& c, const YAML::Node& key, const YAML::Node& n, 
   const auto kv = *n.begin();
   const std::string kind = kv.first.Scalar();
   if (std::find(std::begin(kDistributions), std::end(kDistributions), kind) == std::end(kDistributions)) {
-    const std::string hint = sim::nearest_name(kind, kDistributions);
+    const std::string hint = nearest_name(kind, kDistributions);
     c.fail(kv.first, field + "." + kind,
            hint.empty() ? "unknown distribution; expected uniform or normal"
                         : fmt::format("unknown distribution; did you mean '{}'? (uniform or normal)", hint));
@@ -236,14 +210,14 @@ std::string not_a_factor(const std::string& name) {
     return fmt::format("not an escape-system parameter; {}; vary it in a grid or fix it under set:", only);
   std::vector<std::string_view> names(std::begin(kChoices), std::end(kChoices));
   for (const auto& p : sim::parameter_table()) names.push_back(p.name);
-  const std::string hint = sim::nearest_name(name, names);
+  const std::string hint = nearest_name(name, names);
   return hint.empty() ? fmt::format("unknown parameter; {}", only)
                       : fmt::format("unknown parameter; did you mean '{}'? ({})", hint, only);
 }
 
 /// One factor of one_at_a_time: NAME: [LOW, HIGH], a parameter in its units or a choice by its
 /// level names, and the base scenario's value in the same display unit.
-Variable read_factor(const Ctx& c, const YAML::Node& key, const YAML::Node& n, const sim::Scenario& base) {
+Variable read_factor(const YamlContext& c, const YAML::Node& key, const YAML::Node& n, const sim::Scenario& base) {
   Variable v;
   v.name = key.Scalar();
   v.where = c.at(key);
@@ -287,7 +261,7 @@ Variable read_factor(const Ctx& c, const YAML::Node& key, const YAML::Node& n, c
 }
 
 /// one_at_a_time: {vary: {NAME: [LOW, HIGH], ...}}; the run count follows from the factors.
-void read_one_at_a_time(const Ctx& c, const YAML::Node& o, Sweep& sw) {
+void read_one_at_a_time(const YamlContext& c, const YAML::Node& o, Sweep& sw) {
   sw.sampling = Sampling::one_at_a_time;
   if (!o.IsMap()) c.fail(o, "one_at_a_time", "expected a mapping with vary:");
   for (const auto& kv : o) {
@@ -307,47 +281,6 @@ void read_one_at_a_time(const Ctx& c, const YAML::Node& o, Sweep& sw) {
     sw.variables.push_back(read_factor(c, kv.first, kv.second, sw.base));
   }
   sw.runs = 1 + 2 * static_cast<std::int64_t>(sw.variables.size());
-}
-
-// plot: is copied into sweep.json as it is, within the bounds of the scenario's meta
-// (sim/src/scenario.cpp): YAML aliases can make a short file expand into billions of values or
-// gigabytes of text, or refer to themselves ('plot: &p {x: *p}' recursed until the stack
-// overflowed). plot holds a few hints (x, y, panels): 1 MiB of text is far more than enough.
-constexpr long kPlotMaxValues = 100000;
-constexpr int kPlotMaxDepth = 64;
-constexpr std::size_t kPlotMaxBytes = std::size_t{1} << 20;
-
-struct PlotBudget {
-  long values = kPlotMaxValues;
-  std::size_t bytes = kPlotMaxBytes;  ///< of keys and strings
-};
-
-void spend_text(const Ctx& c, const YAML::Node& n, PlotBudget& budget, std::size_t bytes) {
-  if (bytes > budget.bytes) c.fail(n, "plot", "more than 1 MiB of text (YAML aliases expanding?); expected a small mapping");
-  budget.bytes -= bytes;
-}
-
-nlohmann::ordered_json to_json(const Ctx& c, const YAML::Node& n, PlotBudget& budget, int depth) {
-  if (--budget.values < 0) c.fail(n, "plot", fmt::format("more than {} values (YAML aliases expanding?); expected a small mapping", kPlotMaxValues));
-  if (depth > kPlotMaxDepth) c.fail(n, "plot", fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", kPlotMaxDepth));
-  if (n.IsMap()) {
-    nlohmann::ordered_json j = nlohmann::ordered_json::object();
-    for (const auto& kv : n) {
-      spend_text(c, kv.first, budget, kv.first.Scalar().size());
-      j[utf8_scalar(c, kv.first, "plot")] = to_json(c, kv.second, budget, depth + 1);
-    }
-    return j;
-  }
-  if (n.IsSequence()) {
-    nlohmann::ordered_json j = nlohmann::ordered_json::array();
-    for (const auto& e : n) j.push_back(to_json(c, e, budget, depth + 1));
-    return j;
-  }
-  if (n.IsScalar()) {
-    spend_text(c, n, budget, n.Scalar().size());
-    return utf8_scalar(c, n, "plot");
-  }
-  return nullptr;
 }
 
 /// one_at_a_time: the factor run `index` varies; none for run 0, the base.
@@ -391,14 +324,8 @@ std::string Variable::cell(double value) const {
 std::string Variable::text(double value) const { return unit.empty() ? cell(value) : cell(value) + " " + unit; }
 
 Sweep parse_sweep(const std::string& text, const fs::path& file) {
-  const Ctx c{file.string()};
-  check_input_text(text, c.file, "a YAML file");  // 16 MiB; UTF-8, as the title and the text go into sweep.json
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(location(c.file, e.mark.line + 1), "", "YAML syntax error: " + e.msg);
-  }
+  const YamlContext c{file.string()};
+  const YAML::Node root = load_yaml(text, c.file);  // 16 MiB; UTF-8, as the title and the text go into sweep.json
   if (!root || !root.IsMap())
     throw InputError(location(c.file, 1), "",
                      "expected a mapping with base: and one of grid:, latin_hypercube:, monte_carlo:, one_at_a_time:");
@@ -432,8 +359,9 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
   if (root["title"] && root["title"].IsScalar()) sw.base.title = utf8_scalar(c, root["title"], "title");
   if (root["plot"]) {
     if (!root["plot"].IsMap()) c.fail(root["plot"], "plot", "expected a mapping (x, y, panels)");
-    PlotBudget budget;
-    sw.plot = to_json(c, root["plot"], budget, 0);
+    // Copied into sweep.json as it is, every scalar as its text, within the walker's bounds (a
+    // few hints, x, y, panels: 1 MiB of text is far more than enough).
+    sw.plot = yaml_to_json<nlohmann::ordered_json>(c, root["plot"], "plot", YamlScalars::strings);
   }
 
   const int sections = (root["grid"] ? 1 : 0) + (root["latin_hypercube"] ? 1 : 0) + (root["monte_carlo"] ? 1 : 0) +

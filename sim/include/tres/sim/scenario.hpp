@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tres/common/names.hpp"
+
 #include "tres/sim/aircraft.hpp"
 #include "tres/sim/parameters.hpp"
 
@@ -70,7 +72,7 @@ void set_table_column(Scenario& s, const std::string& column, double value);
 /// FNV-1a of the resolved scenario (what the run used, not how the file spelled it).
 [[nodiscard]] std::string scenario_hash(const Scenario& s);
 
-/// Nearest of `candidates` to `word` by edit distance, for "did you mean" hints; empty if none is close.
-[[nodiscard]] std::string nearest_name(std::string_view word, std::span<const std::string_view> candidates);
+/// "Did you mean" hints (tres/common/names.hpp), here too for the readers of sim's names.
+using tres::nearest_name;
 
 }  // namespace tres::sim
