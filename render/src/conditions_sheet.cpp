@@ -36,99 +36,99 @@ struct Quantity {
   bool angle = false;  // unwrap
 };
 
-}  // namespace
+constexpr std::size_t kQuantities = 8;
+using Series = std::array<std::vector<double>, kQuantities>;
 
-std::span<const std::string_view> conditions_sheet_columns() { return kColumns; }
+/// The sheet's quantities, in panel order (2 columns x 4 rows).
+std::array<Quantity, kQuantities> sheet_quantities() {
+  return {Quantity{"Airspeed", "kt"},        Quantity{"Altitude PA2", "ft"},
+          Quantity{"Pitch THAV", "deg", true}, Quantity{"Heading THAB", "deg", true},
+          Quantity{"Bank THAR", "deg", true},  Quantity{"Roll rate WA1", "deg/s"},
+          Quantity{"Yaw rate WA2 (positive nose left)", "deg/s"}, Quantity{"Pitch rate WA3", "deg/s"}};
+}
 
-Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetOptions& options) {
-  if (runs.empty()) throw InputError("tres plot conditions", "", "no run directories given");
-  if (!(options.dpi >= 50.0 && options.dpi <= 600.0)) {
-    throw InputError("", "dpi", fmt::format("{} is out of range (50 to 600)", options.dpi));
+/// One run's series of every quantity, in sheet_quantities()' order.
+Series condition_series(const RunData& run) {
+  const History& h = run.history;
+  const auto& w = run.scenario.wind_ft_s;
+  const auto& d1 = h.column("DPA1");
+  const auto& d2 = h.column("DPA2");
+  const auto& d3 = h.column("DPA3");
+  Series s;
+  for (std::size_t i = 0; i < h.rows(); ++i) {
+    // True airspeed: the ground velocity less the wind.
+    s[0].push_back(std::hypot(d1[i] - w[0], d2[i] - w[1], d3[i] - w[2]) / kFtPerSecondPerKnot);
   }
-  for (const auto& run : runs) run.history.require(kColumns, "the flight-condition sheet");
-  Figure fig;
-  const double k = options.dpi / 200.0;
-  const auto px = [k](double v) { return v * k; };
-  const PlotStyle style = PlotStyle::for_dpi(options.dpi);
-  const int width = static_cast<int>(std::lround(8.5 * options.dpi));
-  const int height = static_cast<int>(std::lround(11.0 * options.dpi));
-  DrawList list;
-  TextEngine& text = *text_;
-  for (const auto& run : runs) fig.warnings.insert(fig.warnings.end(), run.warnings.begin(), run.warnings.end());
+  s[1] = h.column("PA2");
+  s[2] = unwrap_deg(h.column("THAV"));
+  s[3] = unwrap_deg(h.column("THAB"));
+  s[4] = unwrap_deg(h.column("THAR"));
+  s[5] = h.column("WA1");
+  s[6] = h.column("WA2");
+  s[7] = h.column("WA3");
+  return s;
+}
 
-  // Series per quantity per run.
-  const std::array<Quantity, 8> quantities = {
-      Quantity{"Airspeed", "kt"},        Quantity{"Altitude PA2", "ft"},
-      Quantity{"Pitch THAV", "deg", true}, Quantity{"Heading THAB", "deg", true},
-      Quantity{"Bank THAR", "deg", true},  Quantity{"Roll rate WA1", "deg/s"},
-      Quantity{"Yaw rate WA2 (positive nose left)", "deg/s"}, Quantity{"Pitch rate WA3", "deg/s"}};
-  std::vector<std::array<std::vector<double>, 8>> series(runs.size());
-  double t_max = 0.0;
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    const History& h = runs[r].history;
-    const auto& w = runs[r].scenario.wind_ft_s;
-    const auto& d1 = h.column("DPA1");
-    const auto& d2 = h.column("DPA2");
-    const auto& d3 = h.column("DPA3");
-    auto& s = series[r];
-    for (std::size_t i = 0; i < h.rows(); ++i) {
-      // True airspeed: the ground velocity less the wind.
-      s[0].push_back(std::hypot(d1[i] - w[0], d2[i] - w[1], d3[i] - w[2]) / kFtPerSecondPerKnot);
-    }
-    s[1] = h.column("PA2");
-    s[2] = unwrap_deg(h.column("THAV"));
-    s[3] = unwrap_deg(h.column("THAB"));
-    s[4] = unwrap_deg(h.column("THAR"));
-    s[5] = h.column("WA1");
-    s[6] = h.column("WA2");
-    s[7] = h.column("WA3");
-    t_max = std::max(t_max, h.column("T").back());
-  }
+/// The page's geometry and look, fixed by the dpi.
+struct Page {
+  double k = 1.0;  ///< pixels per pixel at 200 dpi
+  PlotStyle style;
+  int width = 0, height = 0;
+  double left = 0.0, right = 0.0;
+  [[nodiscard]] double px(double v) const { return v * k; }
+};
 
-  // Header: legend of conditions.
-  std::vector<std::string> labels;
-  for (const auto& run : runs) labels.push_back(run.condition());
-  const double left = px(170), right = width - px(70);
+/// The title, the subtitle and the legend of conditions; returns the legend's y.
+double draw_header(DrawList& list, TextEngine& text, const Page& page, std::span<const std::string> labels) {
+  const PlotStyle& style = page.style;
+  const double left = page.left;
   const int tsize = static_cast<int>(std::lround(12.0 * style.px_per_pt));
-  list.text(text, {left, px(70)}, "Aircraft flight conditions (prescribed motion)",
+  list.text(text, {left, page.px(70)}, "Aircraft flight conditions (prescribed motion)",
             {.size_px = tsize, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
-  list.text(text, {left, px(70) + 1.5 * tsize}, "Representative reconstructions of the spin-test manoeuvres, not the test data",
+  list.text(text, {left, page.px(70) + 1.5 * tsize}, "Representative reconstructions of the spin-test manoeuvres, not the test data",
             {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
   double legend_x = left;
-  const double legend_y = px(70) + 1.5 * tsize + 2.0 * style.tick_font_px;
-  for (std::size_t r = 0; r < runs.size(); ++r) {
+  const double legend_y = page.px(70) + 1.5 * tsize + 2.0 * style.tick_font_px;
+  for (std::size_t r = 0; r < labels.size(); ++r) {
     const std::string label = "Condition " + labels[r];
-    const double sample = px(70);
-    const double w = sample + px(12) + text.measure(label, style.label_font_px) + px(40);
-    if (legend_x + w > right) legend_x = left;  // (a second legend row is not laid out: few conditions per page)
+    const double sample = page.px(70);
+    const double w = sample + page.px(12) + text.measure(label, style.label_font_px) + page.px(40);
+    if (legend_x + w > page.right) legend_x = left;  // (a second legend row is not laid out: few conditions per page)
     const Point line[2] = {{legend_x, legend_y + 0.5 * style.label_font_px}, {legend_x + sample, legend_y + 0.5 * style.label_font_px}};
-    list.polyline(line, condition_stroke(r, k));
-    list.text(text, {legend_x + sample + px(12), legend_y + 0.5 * style.label_font_px}, label,
+    list.polyline(line, condition_stroke(r, page.k));
+    list.text(text, {legend_x + sample + page.px(12), legend_y + 0.5 * style.label_font_px}, label,
               {.size_px = style.label_font_px, .color = style.text_color, .valign = VAlign::kMiddle});
     legend_x += w;
   }
-  // Caption.
-  const int csize = static_cast<int>(std::lround(10.0 * style.px_per_pt));
-  std::string caption = "Aircraft Flight Simulation Conditions " + condition_list(labels);
-  if (options.figure) caption = fmt::format("Fig. {} {}", *options.figure, caption);
-  const auto caption_lines = wrap_text(text, caption, csize, width - px(240));
-  double cy = height - px(60) - 1.3 * csize * static_cast<double>(caption_lines.size() - 1);
-  const double caption_top = cy - csize - px(20);
+  return legend_y;
+}
+
+/// The caption, centred at the foot of the page, wrapped; returns the y above it.
+double draw_caption(DrawList& list, TextEngine& text, const Page& page, const std::string& caption) {
+  const int csize = static_cast<int>(std::lround(10.0 * page.style.px_per_pt));
+  const auto caption_lines = wrap_text(text, caption, csize, page.width - page.px(240));
+  double cy = page.height - page.px(60) - 1.3 * csize * static_cast<double>(caption_lines.size() - 1);
+  const double caption_top = cy - csize - page.px(20);
   for (const auto& line : caption_lines) {
-    list.text(text, {0.5 * width, cy}, line, {.size_px = csize, .color = style.text_color, .halign = HAlign::kCenter});
+    list.text(text, {0.5 * page.width, cy}, line, {.size_px = csize, .color = page.style.text_color, .halign = HAlign::kCenter});
     cy += 1.3 * csize;
   }
+  return caption_top;
+}
 
-  // Panels: 2 columns x 4 rows.
-  const double top = legend_y + px(140);
-  const double gap_x = px(190), gap_y = px(150);
-  const double pw = (right - left - gap_x) / 2.0;
-  const double ph = (caption_top - px(70) - top - 3 * gap_y) / 4.0;
+/// The 2 x 4 panels between `top` and `bottom`, every run's series of each quantity, the first
+/// run drawn last (on top).
+void draw_panels(DrawList& list, TextEngine& text, const Page& page, std::span<const RunData> runs,
+                 const std::vector<Series>& series, double t_max, double top, double bottom) {
+  const std::array<Quantity, kQuantities> quantities = sheet_quantities();
+  const double gap_x = page.px(190), gap_y = page.px(150);
+  const double pw = (page.right - page.left - gap_x) / 2.0;
+  const double ph = (bottom - page.px(70) - top - 3 * gap_y) / 4.0;
   const Ticks xt = loose_ticks(0.0, t_max, 6);
   for (std::size_t q = 0; q < quantities.size(); ++q) {
     const std::size_t col = q % 2, row = q / 2;
-    const Rect frame{left + static_cast<double>(col) * (pw + gap_x), top + static_cast<double>(row) * (ph + gap_y),
-                     left + static_cast<double>(col) * (pw + gap_x) + pw, top + static_cast<double>(row) * (ph + gap_y) + ph};
+    const double x0 = page.left + static_cast<double>(col) * (pw + gap_x), y0 = top + static_cast<double>(row) * (ph + gap_y);
+    const Rect frame{x0, y0, x0 + pw, y0 + ph};
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& s : series) {
       for (const double v : s[q]) {
@@ -143,14 +143,50 @@ Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetO
     const Axes axes(frame, xt.lo, xt.hi, yt.lo, yt.hi);
     const AxisDecor decor{.title = quantities[q].title, .x_label = row == 3 ? "T (s)" : "", .y_label = quantities[q].unit,
                           .x_ticks = xt, .y_ticks = yt};
-    draw_grid(list, axes, decor, style);
+    draw_grid(list, axes, decor, page.style);
     for (std::size_t r = runs.size(); r-- > 0;) {
-      plot_series(list, axes, runs[r].history.column("T"), series[r][q], condition_stroke(r, k));
+      plot_series(list, axes, runs[r].history.column("T"), series[r][q], condition_stroke(r, page.k));
     }
-    draw_frame(list, text, axes, decor, style);
+    draw_frame(list, text, axes, decor, page.style);
   }
+}
 
-  fig.image = renderer_->render(list, text.atlas(), {.width_px = width, .height_px = height, .samples = options.samples});
+}  // namespace
+
+std::span<const std::string_view> conditions_sheet_columns() { return kColumns; }
+
+Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetOptions& options) {
+  if (runs.empty()) throw InputError("tres plot conditions", "", "no run directories given");
+  if (!(options.dpi >= 50.0 && options.dpi <= 600.0)) {
+    throw InputError("", "dpi", fmt::format("{} is out of range (50 to 600)", options.dpi));
+  }
+  for (const auto& run : runs) run.history.require(kColumns, "the flight-condition sheet");
+  Figure fig;
+  Page page{.k = options.dpi / 200.0,
+            .style = PlotStyle::for_dpi(options.dpi),
+            .width = static_cast<int>(std::lround(8.5 * options.dpi)),
+            .height = static_cast<int>(std::lround(11.0 * options.dpi))};
+  page.left = page.px(170);
+  page.right = page.width - page.px(70);
+  DrawList list;
+  TextEngine& text = *text_;
+  for (const auto& run : runs) fig.warnings.insert(fig.warnings.end(), run.warnings.begin(), run.warnings.end());
+
+  std::vector<Series> series;
+  double t_max = 0.0;
+  for (const auto& run : runs) {
+    series.push_back(condition_series(run));
+    t_max = std::max(t_max, run.history.column("T").back());
+  }
+  std::vector<std::string> labels;
+  for (const auto& run : runs) labels.push_back(run.condition());
+  const double legend_y = draw_header(list, text, page, labels);
+  std::string caption = "Aircraft Flight Simulation Conditions " + condition_list(labels);
+  if (options.figure) caption = fmt::format("Fig. {} {}", *options.figure, caption);
+  const double caption_top = draw_caption(list, text, page, caption);
+  draw_panels(list, text, page, runs, series, t_max, legend_y + page.px(140), caption_top);
+
+  fig.image = renderer_->render(list, text.atlas(), {.width_px = page.width, .height_px = page.height, .samples = options.samples});
   std::string conditions;
   for (std::size_t i = 0; i < labels.size(); ++i) conditions += (i ? "," : "") + labels[i];
   fig.metadata = {

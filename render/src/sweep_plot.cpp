@@ -249,118 +249,159 @@ std::vector<MapContour> panel_contours(const MapGrid& g, std::size_t p) {
 }
 
 
+/// The success map's page: up to two panels per row.
+struct MapLayout {
+  double dpi = 200.0;
+  int width = 0, height = 0;
+  std::size_t cols = 1, rows = 1;
+  double left = 0.0, right = 0.0, top = 0.0, gap_x = 0.0, gap_y = 0.0, pw = 0.0, ph = 0.0;
+
+  /// A length given at 200 dpi, at this page's dpi.
+  [[nodiscard]] double px(double pt200) const { return pt200 * dpi / 200.0; }
+  /// Panel p's frame.
+  [[nodiscard]] Rect frame(std::size_t p) const {
+    const std::size_t col = p % cols, row = p / cols;
+    return {left + static_cast<double>(col) * (pw + gap_x), top + static_cast<double>(row) * (ph + gap_y),
+            left + static_cast<double>(col) * (pw + gap_x) + pw, top + static_cast<double>(row) * (ph + gap_y) + ph};
+  }
+};
+
+MapLayout map_layout(double dpi, std::size_t panels) {
+  MapLayout l;
+  l.dpi = dpi;
+  l.width = px_round(8.5 * dpi);
+  l.cols = panels == 1 ? 1 : 2;
+  l.rows = (panels + l.cols - 1) / l.cols;
+  l.left = l.px(170);
+  l.right = l.width - l.px(60);
+  l.top = l.px(370);
+  l.gap_x = l.px(170);
+  l.gap_y = l.px(190);
+  l.pw = (l.right - l.left - l.gap_x * static_cast<double>(l.cols - 1)) / static_cast<double>(l.cols);
+  l.ph = std::min(l.pw, l.px(1100));
+  l.height = px_round(l.top + static_cast<double>(l.rows) * l.ph + static_cast<double>(l.rows - 1) * l.gap_y + l.px(260));
+  return l;
+}
+
+/// The title and counts, the outcome legend and what the contours show.
+void draw_map_header(DrawList& list, TextEngine& text, const PlotStyle& style, const MapLayout& l, const SweepData& d,
+                     const MapGrid& g) {
+  const bool margin = g.field == ContourField::kMargin;
+  std::int64_t n_ok = 0;
+  for (const auto& r : d.rows) n_ok += r.success ? 1 : 0;
+  header(list, text, style, l.left, l.px(50), d.title.empty() ? "Sweep" : d.title,
+         fmt::format("Success map: {} runs, {} successful; tres {}", d.rows.size(), n_ok, d.tres_version));
+  outcome_legend(list, text, style, l.left, l.px(50) + l.px(110),
+                 margin ? "margin contour (ft), 0 = success boundary" : "clearance contour (ft)", l.right);
+  if (!std::isfinite(g.vmin)) return;
+  const std::string what =
+      margin ? "Contours of the margin (docs/model.md §10: the miss distance when clear, else the strike depth, \u2264 0)"
+             : "Contours of the clearance (an older sweep without margin_ft: the cockpit's figure, it ranks little)";
+  double ty = l.px(50) + l.px(195);
+  for (const auto& line : wrap_text(text, fmt::format("{}: {} to {} ft over the map; cell edges bound the runs' values.", what,
+                                                      format_number(g.vmin, 1), format_number(g.vmax, 1)),
+                                    style.tick_font_px, l.right - l.left)) {
+    list.text(text, {l.left, ty}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
+    ty += 1.3 * style.tick_font_px;
+  }
+}
+
+/// Panel p's contours of the field over the cell centres, each labelled at its middle segment;
+/// the margin's zero (the success boundary) thicker.
+void draw_map_contours(DrawList& list, TextEngine& text, const PlotStyle& style, const MapLayout& l, const MapGrid& g,
+                       std::size_t p, const Axes& axes) {
+  const bool margin = g.field == ContourField::kMargin;
+  for (const auto& c : panel_contours(g, p)) {
+    const bool zero = margin && c.level_ft == 0.0;
+    const double w = (zero ? 3.0 : 1.6) * style.grid_width_px;
+    std::vector<std::array<Point, 2>> segs;
+    for (const auto& e : c.segments) segs.push_back({axes.to_px(e[0].x(), e[0].y()), axes.to_px(e[1].x(), e[1].y())});
+    for (const auto& s : segs) list.segment(s[0], s[1], w, kContour);
+    if (segs.empty()) continue;
+    const double level = c.level_ft;
+    const auto& s = segs[segs.size() / 2];
+    const Point mid{0.5 * (s[0].x + s[1].x), 0.5 * (s[0].y + s[1].y)};
+    const std::string lab = fmt::format("{} ft", format_number(level, loose_ticks(g.vmin, g.vmax, 6).decimals));
+    const TextStyle ts{.size_px = style.tick_font_px, .color = kContour, .halign = HAlign::kCenter, .valign = VAlign::kMiddle};
+    const Rect box = DrawList::text_box(text, mid, lab, ts);
+    list.fill_rect(box.grown(l.px(3)), rgb(0xFFFFFF, 210));
+    list.text(text, mid, lab, ts);
+  }
+}
+
+/// Panel p's boundary, the cell edges between a successful and an unsuccessful cell
+/// (majority), and small dots at the values actually run.
+void draw_map_boundary(DrawList& list, const PlotStyle& style, const MapLayout& l, const MapGrid& g, std::size_t p,
+                       const Axes& axes, const std::vector<double>& xe, const std::vector<double>& ye) {
+  const std::size_t nx = g.xs.size(), ny = g.ys.size();
+  const auto& pc = g.cells[p];
+  auto good = [&](std::size_t a, std::size_t b) {
+    const MapGrid::Cell& c = pc[b * nx + a];
+    return c.runs > 0 && 2 * c.ok > c.runs;
+  };
+  const double bw = 2.0 * style.frame_width_px;
+  for (std::size_t b = 0; b < ny; ++b)
+    for (std::size_t a = 0; a + 1 < nx; ++a)
+      if (good(a, b) != good(a + 1, b)) list.segment(axes.to_px(xe[a + 1], ye[b]), axes.to_px(xe[a + 1], ye[b + 1]), bw, kBoundary);
+  for (std::size_t b = 0; b + 1 < ny; ++b)
+    for (std::size_t a = 0; a < nx; ++a)
+      if (good(a, b) != good(a, b + 1)) list.segment(axes.to_px(xe[a], ye[b + 1]), axes.to_px(xe[a + 1], ye[b + 1]), bw, kBoundary);
+  for (std::size_t b = 0; b < ny; ++b)
+    for (std::size_t a = 0; a < nx; ++a)
+      if (pc[b * nx + a].runs > 0 && nx * ny <= 900) list.dot(axes.to_px(g.xs[a], g.ys[b]), l.px(2.2), rgb(0x404040, 150));
+}
+
+/// Panel p: its cells coloured by outcome, the contours, the boundary, the run points, the frame.
+void draw_map_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const MapLayout& l, const SweepData& d,
+                    const MapGrid& g, std::size_t p, const Ticks& xt, const Ticks& yt) {
+  const std::vector<double> xe = edges_of(g.xs), ye = edges_of(g.ys);
+  const std::size_t nx = g.xs.size(), ny = g.ys.size();
+  const Rect frame = l.frame(p);
+  const Axes axes(frame, xe.front(), xe.back(), ye.front(), ye.back());
+  const auto variable = [&](int i) -> const SweepVariable& { return d.variables[static_cast<std::size_t>(i)]; };
+  const std::string ptitle = g.ip < 0 ? "" : fmt::format("{} = {}{}", variable(g.ip).name, value_label(g.ps[p]),
+                                                         variable(g.ip).unit.empty() ? "" : " " + variable(g.ip).unit);
+  const AxisDecor decor{.title = ptitle, .x_label = label_of(variable(g.ix)),
+                        .y_label = g.iy < 0 ? "" : label_of(variable(g.iy)), .x_ticks = xt, .y_ticks = yt, .grid = false};
+  list.set_clip(frame);
+  const auto& pc = g.cells[p];
+  for (std::size_t b = 0; b < ny; ++b) {
+    for (std::size_t a = 0; a < nx; ++a) {
+      const MapGrid::Cell& c = pc[b * nx + a];
+      const Point p0 = axes.to_px(xe[a], ye[b]), p1 = axes.to_px(xe[a + 1], ye[b + 1]);
+      list.fill_rect({std::min(p0.x, p1.x), std::min(p0.y, p1.y), std::max(p0.x, p1.x), std::max(p0.y, p1.y)},
+                     mix(c.ok, c.not_clear, c.not_extracted));
+    }
+  }
+  draw_map_contours(list, text, style, l, g, p, axes);
+  draw_map_boundary(list, style, l, g, p, axes, xe, ye);
+  list.clear_clip();
+  draw_frame(list, text, axes, decor, style);
+}
+
 Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOptions& o) {
   TextEngine& text = maker.text();
   const PlotStyle style = PlotStyle::for_dpi(o.dpi);
-  auto px = [&](double pt200) { return pt200 * o.dpi / 200.0; };
   const MapGrid g = map_grid(d, o);
-  const int ix = g.ix, iy = g.iy, ip = g.ip;
-  const std::vector<double>& xs = g.xs;
-  const std::vector<double>& ys = g.ys;
-  const std::vector<double>& ps = g.ps;
-  const std::size_t nx = xs.size(), ny = ys.size(), np = ps.size();
-  const double cmin = g.vmin, cmax = g.vmax;
-  const bool margin = g.field == ContourField::kMargin;
-
-  // Layout: up to two panels per row.
-  const int width = px_round(8.5 * o.dpi);
-  const std::size_t cols = np == 1 ? 1 : 2;
-  const std::size_t rows_n = (np + cols - 1) / cols;
-  const double left = px(170), right = width - px(60), top = px(370), gap_x = px(170), gap_y = px(190);
-  const double pw = (right - left - gap_x * static_cast<double>(cols - 1)) / static_cast<double>(cols);
-  const double ph = std::min(pw, px(1100));
-  const int height = px_round(top + static_cast<double>(rows_n) * ph + static_cast<double>(rows_n - 1) * gap_y + px(260));
+  const MapLayout l = map_layout(o.dpi, g.ps.size());
 
   Figure fig;
   DrawList list;
-  std::int64_t n_ok = 0;
-  for (const auto& r : d.rows) n_ok += r.success ? 1 : 0;
-  header(list, text, style, left, px(50), d.title.empty() ? "Sweep" : d.title,
-         fmt::format("Success map: {} runs, {} successful; tres {}", d.rows.size(), n_ok, d.tres_version));
-  outcome_legend(list, text, style, left, px(50) + px(110), margin ? "margin contour (ft), 0 = success boundary" : "clearance contour (ft)", right);
-  if (std::isfinite(cmin)) {
-    const std::string what =
-        margin ? "Contours of the margin (docs/model.md §10: the miss distance when clear, else the strike depth, \u2264 0)"
-               : "Contours of the clearance (an older sweep without margin_ft: the cockpit's figure, it ranks little)";
-    double ty = px(50) + px(195);
-    for (const auto& line : wrap_text(text, fmt::format("{}: {} to {} ft over the map; cell edges bound the runs' values.", what,
-                                                        format_number(cmin, 1), format_number(cmax, 1)),
-                                      style.tick_font_px, right - left)) {
-      list.text(text, {left, ty}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
-      ty += 1.3 * style.tick_font_px;
-    }
-  }
-
-  const std::vector<double> xe = edges_of(xs), ye = edges_of(ys);
+  draw_map_header(list, text, style, l, d, g);
+  const std::vector<double> xe = edges_of(g.xs), ye = edges_of(g.ys);
   const Ticks xt = inner_ticks(xe.front(), xe.back(), 6);
-  const Ticks yt = iy < 0 ? Ticks{.lo = 0, .hi = 1, .step = 1, .decimals = 0, .values = {}} : inner_ticks(ye.front(), ye.back(), 6);
-  for (std::size_t p = 0; p < np; ++p) {
-    const std::size_t col = p % cols, row = p / cols;
-    const Rect frame{left + static_cast<double>(col) * (pw + gap_x), top + static_cast<double>(row) * (ph + gap_y),
-                     left + static_cast<double>(col) * (pw + gap_x) + pw, top + static_cast<double>(row) * (ph + gap_y) + ph};
-    const Axes axes(frame, xe.front(), xe.back(), ye.front(), ye.back());
-    const std::string ptitle = ip < 0 ? "" : fmt::format("{} = {}{}", d.variables[static_cast<std::size_t>(ip)].name, value_label(ps[p]),
-                                                          d.variables[static_cast<std::size_t>(ip)].unit.empty() ? "" : " " + d.variables[static_cast<std::size_t>(ip)].unit);
-    const AxisDecor decor{.title = ptitle, .x_label = label_of(d.variables[static_cast<std::size_t>(ix)]),
-                          .y_label = iy < 0 ? "" : label_of(d.variables[static_cast<std::size_t>(iy)]), .x_ticks = xt, .y_ticks = yt,
-                          .grid = false};
-    list.set_clip(frame);
-    const auto& pc = g.cells[p];
-    for (std::size_t b = 0; b < ny; ++b) {
-      for (std::size_t a = 0; a < nx; ++a) {
-        const MapGrid::Cell& c = pc[b * nx + a];
-        const Point p0 = axes.to_px(xe[a], ye[b]), p1 = axes.to_px(xe[a + 1], ye[b + 1]);
-        list.fill_rect({std::min(p0.x, p1.x), std::min(p0.y, p1.y), std::max(p0.x, p1.x), std::max(p0.y, p1.y)},
-                       mix(c.ok, c.not_clear, c.not_extracted));
-      }
-    }
-    // Contours of the field over the cell centres; the margin's zero (the success boundary) thicker.
-    for (const auto& c : panel_contours(g, p)) {
-      const bool zero = margin && c.level_ft == 0.0;
-      const double w = (zero ? 3.0 : 1.6) * style.grid_width_px;
-      std::vector<std::array<Point, 2>> segs;
-      for (const auto& e : c.segments) segs.push_back({axes.to_px(e[0].x(), e[0].y()), axes.to_px(e[1].x(), e[1].y())});
-      for (const auto& s : segs) list.segment(s[0], s[1], w, kContour);
-      if (!segs.empty()) {
-        const double level = c.level_ft;
-        const auto& s = segs[segs.size() / 2];
-        const Point mid{0.5 * (s[0].x + s[1].x), 0.5 * (s[0].y + s[1].y)};
-        const std::string lab = fmt::format("{} ft", format_number(level, loose_ticks(cmin, cmax, 6).decimals));
-        const TextStyle ts{.size_px = style.tick_font_px, .color = kContour, .halign = HAlign::kCenter, .valign = VAlign::kMiddle};
-        const Rect box = DrawList::text_box(text, mid, lab, ts);
-        list.fill_rect(box.grown(px(3)), rgb(0xFFFFFF, 210));
-        list.text(text, mid, lab, ts);
-      }
-    }
-    // The boundary: cell edges between a successful and an unsuccessful cell (majority).
-    auto good = [&](std::size_t a, std::size_t b) {
-      const MapGrid::Cell& c = pc[b * nx + a];
-      return c.runs > 0 && 2 * c.ok > c.runs;
-    };
-    const double bw = 2.0 * style.frame_width_px;
-    for (std::size_t b = 0; b < ny; ++b)
-      for (std::size_t a = 0; a + 1 < nx; ++a)
-        if (good(a, b) != good(a + 1, b)) list.segment(axes.to_px(xe[a + 1], ye[b]), axes.to_px(xe[a + 1], ye[b + 1]), bw, kBoundary);
-    for (std::size_t b = 0; b + 1 < ny; ++b)
-      for (std::size_t a = 0; a < nx; ++a)
-        if (good(a, b) != good(a, b + 1)) list.segment(axes.to_px(xe[a], ye[b + 1]), axes.to_px(xe[a + 1], ye[b + 1]), bw, kBoundary);
-    // Run points: small dots at the values actually run.
-    for (std::size_t b = 0; b < ny; ++b)
-      for (std::size_t a = 0; a < nx; ++a)
-        if (pc[b * nx + a].runs > 0 && nx * ny <= 900) list.dot(axes.to_px(xs[a], ys[b]), px(2.2), rgb(0x404040, 150));
-    list.clear_clip();
-    draw_frame(list, text, axes, decor, style);
-  }
+  const Ticks yt = g.iy < 0 ? Ticks{.lo = 0, .hi = 1, .step = 1, .decimals = 0, .values = {}} : inner_ticks(ye.front(), ye.back(), 6);
+  for (std::size_t p = 0; p < g.ps.size(); ++p) draw_map_panel(list, text, style, l, d, g, p, xt, yt);
   const int csize = px_round(8.0 * style.px_per_pt);
-  double cy = height - px(130);
+  double cy = l.height - l.px(130);
   for (const auto& line : wrap_text(text, "Cells: outcome of the run at the cell's centre values (a blend where several runs share a cell). "
                                           "Base scenarios are representative reconstructions of the report's flight conditions, not the test data.",
-                                    csize, right - left)) {
-    list.text(text, {0.5 * (left + right), cy}, line, {.size_px = csize, .color = rgb(0x505050), .halign = HAlign::kCenter});
+                                    csize, l.right - l.left)) {
+    list.text(text, {0.5 * (l.left + l.right), cy}, line, {.size_px = csize, .color = rgb(0x505050), .halign = HAlign::kCenter});
     cy += 1.3 * csize;
   }
 
-  fig.image = maker.renderer().render(list, text.atlas(), {.width_px = width, .height_px = height, .samples = o.samples});
+  fig.image = maker.renderer().render(list, text.atlas(), {.width_px = l.width, .height_px = l.height, .samples = o.samples});
   fig.metadata = {{"Software", fmt::format("tres {}", version())},
                   {"Title", d.title},
                   {"tres_version", d.tres_version},

@@ -198,64 +198,59 @@ std::string result_row(const Sweep& sw, std::int64_t index, const pipeline::Outc
   return row;
 }
 
-RunReport run_sweep(const Sweep& sw, const fs::path& dir, const pipeline::Judge& judge, const RunOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  fs::create_directories(dir / "parts");
-  std::vector<std::string> redone_early;
-  const std::string fingerprint = sweep_fingerprint(sw);
+namespace {
 
-  // sweep.json: the record of what this folder holds. A rerun must be the same sweep and shard.
+/// sweep.json: the record of what this folder holds, written when absent. A rerun must be the
+/// same sweep and shard: another throws; a damaged record (unreadable, or this very sweep and
+/// shard with other bytes) is rewritten, and results.csv beside it removed. Returns what was redone.
+std::vector<std::string> claim_folder(const Sweep& sw, const fs::path& dir, const RunOptions& options,
+                                      const std::string& fingerprint) {
   const std::string meta = json_text(sweep_json(sw, options.shard));
   const fs::path meta_file = dir / "sweep.json";
-  if (fs::exists(meta_file)) {
-    const std::string old = read_text(meta_file);
-    if (old != meta) {
-      // Damage (unreadable, or this very sweep and shard with other bytes) is rewritten: the
-      // parts carry the sweep's fingerprint in their hashes and results.csv its check file.
-      std::string why = "holds a different sweep";
-      bool damaged = true;
-      try {
-        const auto j = nlohmann::ordered_json::parse(old);
-        const auto mine = nlohmann::ordered_json::parse(meta);
-        if (j.is_object() && j.value("fingerprint", "") == sweep_fingerprint(sw)) {
-          damaged = j.value("shard", nlohmann::ordered_json()) == mine.value("shard", nlohmann::ordered_json());
-          why = "holds another shard of this sweep";
-        } else {
-          damaged = !j.is_object() || !j.contains("fingerprint");
-        }
-      } catch (const nlohmann::json::exception&) {
-      }
-      if (!damaged) throw InputError(dir.string(), "--out", why + "; give another --out or remove the folder");
-      redone_early.push_back("sweep.json: damaged or edited: rewritten");
-      std::error_code ec;
-      fs::remove(dir / "results.csv", ec);  // not to be trusted beside a damaged record
-      write_file_atomic(meta_file, meta);
-    }
-  } else {
+  if (!fs::exists(meta_file)) {
     write_file_atomic(meta_file, meta);
+    return {};
   }
-
-  const auto [first, last] = shard_range(sw.runs, options.shard);
-  RunReport rep;
-  rep.runs = last - first;
-  rep.redone = std::move(redone_early);
-  const fs::path results = dir / "results.csv";
-  std::error_code results_ec;
-  if (fs::exists(results, results_ec)) {
-    if (const std::string why = results_problem(dir); why.empty()) {
-      rep.resumed = rep.runs;
-      rep.complete = true;
-      if (options.progress) options.progress({rep.runs, rep.runs, rep.runs, seconds()});
-      return rep;
+  const std::string old = read_text(meta_file);
+  if (old == meta) return {};
+  // The parts carry the sweep's fingerprint in their hashes and results.csv its check file.
+  std::string why = "holds a different sweep";
+  bool damaged = true;
+  try {
+    const auto j = nlohmann::ordered_json::parse(old);
+    const auto mine = nlohmann::ordered_json::parse(meta);
+    if (j.is_object() && j.value("fingerprint", "") == fingerprint) {
+      damaged = j.value("shard", nlohmann::ordered_json()) == mine.value("shard", nlohmann::ordered_json());
+      why = "holds another shard of this sweep";
     } else {
-      rep.redone.push_back(why + ": the sweep is run again");
-      fs::remove(results, results_ec);
+      damaged = !j.is_object() || !j.contains("fingerprint");
     }
+  } catch (const nlohmann::json::exception&) {
   }
+  if (!damaged) throw InputError(dir.string(), "--out", why + "; give another --out or remove the folder");
+  std::error_code ec;
+  fs::remove(dir / "results.csv", ec);  // not to be trusted beside a damaged record
+  write_file_atomic(meta_file, meta);
+  return {"sweep.json: damaged or edited: rewritten"};
+}
 
+/// Whether DIR/results.csv is there and verifies (the sweep is done); a damaged one is removed
+/// and the reason added to rep.redone.
+bool results_verified(const fs::path& dir, RunReport& rep) {
+  const fs::path results = dir / "results.csv";
+  std::error_code ec;
+  if (!fs::exists(results, ec)) return false;
+  const std::string why = results_problem(dir);
+  if (why.empty()) return true;
+  rep.redone.push_back(why + ": the sweep is run again");
+  fs::remove(results, ec);
+  return false;
+}
+
+/// The chunks of `all` without a part that verifies; the verified ones count as resumed.
+std::vector<Chunk> pending_chunks(const std::vector<Chunk>& all, const fs::path& dir, const std::string& fingerprint,
+                                  RunReport& rep) {
   std::vector<Chunk> pending;
-  const std::vector<Chunk> all = chunks_of(first, last);
   for (const auto& c : all) {
     std::string why;
     if (verified_part(c.record(dir), c, fingerprint, why)) {
@@ -265,8 +260,32 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const pipeline::Judge&
       pending.push_back(c);
     }
   }
-  if (options.histories) fs::create_directories(dir / "runs");
+  return pending;
+}
 
+/// Runs one chunk's runs and returns its rows (empty when `stop` was raised meanwhile: another
+/// thread failed); `done` counts the runs.
+std::string chunk_rows(const Sweep& sw, const Chunk& c, const fs::path& dir, const pipeline::Judge& judge,
+                       const RunOptions& options, const std::atomic<bool>& stop, std::atomic<std::int64_t>& done) {
+  std::string rows;
+  for (std::int64_t i = c.first; i < c.end && !stop.load(); ++i) {
+    const sim::Scenario s = run_scenario(sw, i);
+    const pipeline::JudgedRun jr = pipeline::run_and_judge(judge, s, sim::RunOptions{});
+    rows += result_row(sw, i, jr.outcome, jr.result);
+    rows += '\n';
+    if (options.histories)
+      sim::write_run_directory(dir / "runs" / fmt::format("run-{:06d}", i), s, jr.result, jr.outcome.json);
+    done.fetch_add(1);
+  }
+  return rows;
+}
+
+/// Runs the pending chunks on options.jobs threads, each recorded in its part as it finishes,
+/// with progress about twice a second. Returns how many chunks were recorded; the first
+/// failure stops the others and is rethrown.
+std::int64_t run_chunks(const Sweep& sw, const std::vector<Chunk>& pending, const fs::path& dir, const pipeline::Judge& judge,
+                        const RunOptions& options, const std::string& fingerprint, RunReport& rep,
+                        const std::function<double()>& seconds) {
   std::atomic<std::size_t> next{0};
   std::atomic<std::int64_t> done{rep.resumed};
   std::atomic<std::int64_t> finished_chunks{0};
@@ -284,16 +303,7 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const pipeline::Judge&
         if (k >= pending.size()) break;
         if (options.stop_after_chunks >= 0 && static_cast<std::int64_t>(k) >= options.stop_after_chunks) break;
         const Chunk& c = pending[k];
-        std::string rows;
-        for (std::int64_t i = c.first; i < c.end && !stop.load(); ++i) {
-          const sim::Scenario s = run_scenario(sw, i);
-          const pipeline::JudgedRun jr = pipeline::run_and_judge(judge, s, sim::RunOptions{});
-          rows += result_row(sw, i, jr.outcome, jr.result);
-          rows += '\n';
-          if (options.histories)
-            sim::write_run_directory(dir / "runs" / fmt::format("run-{:06d}", i), s, jr.result, jr.outcome.json);
-          done.fetch_add(1);
-        }
+        const std::string rows = chunk_rows(sw, c, dir, judge, options, stop, done);
         if (stop.load()) break;
         write_file_atomic(c.record(dir), sealed_part(fingerprint, rows));
         finished_chunks.fetch_add(1);
@@ -325,10 +335,12 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const pipeline::Judge&
   for (auto& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
   rep.computed = done.load() - rep.resumed;
-  rep.elapsed_s = seconds();
-  if (static_cast<std::size_t>(finished_chunks.load()) < pending.size()) return rep;  // stopped early (tests)
+  return finished_chunks.load();
+}
 
-  // Every chunk is recorded: join them in run order into results.csv, atomically.
+/// Every chunk is recorded: joins them in run order into results.csv, atomically, with its
+/// check file, and removes the parts.
+void join_parts(const Sweep& sw, const std::vector<Chunk>& all, const fs::path& dir, const std::string& fingerprint) {
   std::string csv = results_header(sw) + "\n";
   for (const auto& c : all) {
     std::string why;
@@ -340,6 +352,34 @@ RunReport run_sweep(const Sweep& sw, const fs::path& dir, const pipeline::Judge&
   write_results(dir, csv);
   std::error_code ec;
   fs::remove_all(dir / "parts", ec);  // redundant once results.csv exists
+}
+
+}  // namespace
+
+RunReport run_sweep(const Sweep& sw, const fs::path& dir, const pipeline::Judge& judge, const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::function<double()> seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  fs::create_directories(dir / "parts");
+  const std::string fingerprint = sweep_fingerprint(sw);
+  RunReport rep;
+  rep.redone = claim_folder(sw, dir, options, fingerprint);
+
+  const auto [first, last] = shard_range(sw.runs, options.shard);
+  rep.runs = last - first;
+  if (results_verified(dir, rep)) {
+    rep.resumed = rep.runs;
+    rep.complete = true;
+    if (options.progress) options.progress({rep.runs, rep.runs, rep.runs, seconds()});
+    return rep;
+  }
+  const std::vector<Chunk> all = chunks_of(first, last);
+  const std::vector<Chunk> pending = pending_chunks(all, dir, fingerprint, rep);
+  if (options.histories) fs::create_directories(dir / "runs");
+  const std::int64_t recorded = run_chunks(sw, pending, dir, judge, options, fingerprint, rep, seconds);
+  rep.elapsed_s = seconds();
+  if (static_cast<std::size_t>(recorded) < pending.size()) return rep;  // stopped early (tests)
+
+  join_parts(sw, all, dir, fingerprint);
   rep.complete = true;
   if (options.progress) options.progress({rep.runs, rep.runs, rep.resumed, rep.elapsed_s});
   return rep;

@@ -323,6 +323,98 @@ std::string Variable::cell(double value) const {
 
 std::string Variable::text(double value) const { return unit.empty() ? cell(value) : cell(value) + " " + unit; }
 
+namespace {
+
+/// base: the base scenario, relative to the sweep file, loaded; then set:, the fixed settings
+/// applied to it, each refused at its key.
+void read_base(const YamlContext& c, const YAML::Node& root, const fs::path& file, Sweep& sw) {
+  if (!root["base"] || !root["base"].IsScalar() || root["base"].Scalar().empty())
+    c.fail(root["base"] ? root["base"] : root, "base", "missing; expected the base scenario file, relative to this file");
+  sw.base_file = file.parent_path() / root["base"].Scalar();
+  // A device or a pipe here is a mistake (base: /dev/stdin used to wait for ever).
+  if (const std::string problem = input_file_problem(sw.base_file, FileKinds::regular_only); problem == "not found")
+    c.fail(root["base"], "base", fmt::format("'{}' not found", sw.base_file.string()));
+  else if (!problem.empty())
+    c.fail(root["base"], "base", fmt::format("'{}' {}; expected a scenario file", sw.base_file.string(), problem));
+  sw.base = sim::load_scenario(sw.base_file);
+  const auto& set = root["set"];
+  if (!set) return;
+  if (!set.IsMap()) c.fail(set, "set", "expected a mapping NAME: VALUE of fixed settings");
+  for (const auto& kv : set) {
+    const std::string name = kv.first.Scalar();
+    if (!kv.second.IsScalar()) c.fail(kv.second, "set." + name, "expected a value");
+    try {
+      sim::apply_setting(sw.base, name, kv.second.Scalar(), c.at(kv.first));
+    } catch (const InputError& e) {
+      throw InputError(c.at(kv.first), "set." + e.field(), e.message());
+    }
+    sw.fixed.emplace_back(name, utf8_scalar(c, kv.second, "set." + name));
+  }
+}
+
+/// A variable named twice in one section.
+void check_duplicate(const YamlContext& c, const Sweep& sw, const YAML::Node& key, const std::string& field) {
+  for (const auto& v : sw.variables)
+    if (v.name == key.Scalar()) c.fail(key, field, "given twice");
+}
+
+/// grid: {NAME: values, ...}; the runs are the product of the axes' sizes.
+void read_grid(const YamlContext& c, const YAML::Node& g, Sweep& sw) {
+  sw.sampling = Sampling::grid;
+  if (!g.IsMap() || g.size() == 0) c.fail(g, "grid", "expected a mapping of variables to their values");
+  std::int64_t runs = 1;
+  for (const auto& kv : g) {
+    check_duplicate(c, sw, kv.first, "grid." + kv.first.Scalar());
+    sw.variables.push_back(read_grid_axis(c, kv.first, kv.second));
+    runs *= static_cast<std::int64_t>(sw.variables.back().values.size());
+    if (runs > kMaxRuns) c.fail(kv.first, "grid", fmt::format("more than {} runs", kMaxRuns));
+  }
+  sw.runs = runs;
+}
+
+/// latin_hypercube: or monte_carlo: {runs, seed, vary: {NAME: distribution, ...}}, and a Latin
+/// hypercube's strata.
+void read_sampling(const YamlContext& c, const YAML::Node& root, bool lhs, Sweep& sw) {
+  const std::string section = lhs ? "latin_hypercube" : "monte_carlo";
+  sw.sampling = lhs ? Sampling::latin_hypercube : Sampling::monte_carlo;
+  const YAML::Node& m = root[section];
+  if (!m.IsMap()) c.fail(m, section, "expected a mapping with runs, seed and vary");
+  check_keys(c, m, kSampleKeys, section + ".");
+  if (!m["runs"]) c.fail(m, section + ".runs", "missing; the number of runs");
+  sw.runs = read_int(c, m["runs"], section + ".runs", 1, lhs ? 10'000'000 : kMaxRuns);
+  if (!m["seed"]) c.fail(m, section + ".seed", "missing; an integer, so the sample can be reproduced");
+  sw.seed = static_cast<std::uint64_t>(read_int(c, m["seed"], section + ".seed", 0, std::numeric_limits<std::int64_t>::max()));
+  if (!m["vary"] || !m["vary"].IsMap() || m["vary"].size() == 0)
+    c.fail(m["vary"] ? m["vary"] : m, section + ".vary", "expected a mapping of variables to distributions");
+  for (const auto& kv : m["vary"]) {
+    check_duplicate(c, sw, kv.first, section + ".vary." + kv.first.Scalar());
+    sw.variables.push_back(read_sampled(c, kv.first, kv.second, section));
+  }
+  if (!lhs) return;
+  // Each variable's strata: a Fisher-Yates shuffle of 0..runs-1 drawn from stream ~v.
+  for (std::size_t v = 0; v < sw.variables.size(); ++v) {
+    std::vector<std::uint32_t> perm(static_cast<std::size_t>(sw.runs));
+    std::iota(perm.begin(), perm.end(), 0U);
+    Xoshiro256 shuffle(stream_key(sw.seed, ~static_cast<std::uint64_t>(v)));
+    for (std::size_t j = perm.size(); j-- > 1;) std::swap(perm[j], perm[shuffle.below(j + 1)]);
+    sw.strata.push_back(std::move(perm));
+  }
+}
+
+/// Every value must be one apply_setting accepts: each grid value alone, then every run
+/// (run_scenario names the run in its message).
+void check_every_run(const Sweep& sw) {
+  for (const auto& v : sw.variables) {
+    for (const double x : v.values) {
+      sim::Scenario s = sw.base;
+      apply_variable(s, v, x, "");
+    }
+  }
+  for (std::int64_t i = 0; i < sw.runs; ++i) (void)run_scenario(sw, i);
+}
+
+}  // namespace
+
 Sweep parse_sweep(const std::string& text, const fs::path& file) {
   const YamlContext c{file.string()};
   const YAML::Node root = load_yaml(text, c.file);  // 16 MiB; UTF-8, as the title and the text go into sweep.json
@@ -334,28 +426,7 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
   Sweep sw;
   sw.file = file;
   sw.text = text;
-  if (!root["base"] || !root["base"].IsScalar() || root["base"].Scalar().empty())
-    c.fail(root["base"] ? root["base"] : root, "base", "missing; expected the base scenario file, relative to this file");
-  sw.base_file = file.parent_path() / root["base"].Scalar();
-  // A device or a pipe here is a mistake (base: /dev/stdin used to wait for ever).
-  if (const std::string problem = input_file_problem(sw.base_file, FileKinds::regular_only); problem == "not found")
-    c.fail(root["base"], "base", fmt::format("'{}' not found", sw.base_file.string()));
-  else if (!problem.empty())
-    c.fail(root["base"], "base", fmt::format("'{}' {}; expected a scenario file", sw.base_file.string(), problem));
-  sw.base = sim::load_scenario(sw.base_file);
-  if (const auto& set = root["set"]) {
-    if (!set.IsMap()) c.fail(set, "set", "expected a mapping NAME: VALUE of fixed settings");
-    for (const auto& kv : set) {
-      const std::string name = kv.first.Scalar();
-      if (!kv.second.IsScalar()) c.fail(kv.second, "set." + name, "expected a value");
-      try {
-        sim::apply_setting(sw.base, name, kv.second.Scalar(), c.at(kv.first));
-      } catch (const InputError& e) {
-        throw InputError(c.at(kv.first), "set." + e.field(), e.message());
-      }
-      sw.fixed.emplace_back(name, utf8_scalar(c, kv.second, "set." + name));
-    }
-  }
+  read_base(c, root, file, sw);
   if (root["title"] && root["title"].IsScalar()) sw.base.title = utf8_scalar(c, root["title"], "title");
   if (root["plot"]) {
     if (!root["plot"].IsMap()) c.fail(root["plot"], "plot", "expected a mapping (x, y, panels)");
@@ -370,62 +441,10 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
     c.fail(root, sections == 0 ? "grid" : "monte_carlo",
            sections == 0 ? "missing; give one of grid:, latin_hypercube:, monte_carlo:, one_at_a_time:"
                          : "give only one of grid:, latin_hypercube:, monte_carlo:, one_at_a_time:");
-  auto check_duplicate = [&](const YAML::Node& key, const std::string& field) {
-    for (const auto& v : sw.variables)
-      if (v.name == key.Scalar()) c.fail(key, field, "given twice");
-  };
-  if (const auto& g = root["grid"]) {
-    sw.sampling = Sampling::grid;
-    if (!g.IsMap() || g.size() == 0) c.fail(g, "grid", "expected a mapping of variables to their values");
-    std::int64_t runs = 1;
-    for (const auto& kv : g) {
-      check_duplicate(kv.first, "grid." + kv.first.Scalar());
-      sw.variables.push_back(read_grid_axis(c, kv.first, kv.second));
-      runs *= static_cast<std::int64_t>(sw.variables.back().values.size());
-      if (runs > kMaxRuns) c.fail(kv.first, "grid", fmt::format("more than {} runs", kMaxRuns));
-    }
-    sw.runs = runs;
-  } else if (const auto& o = root["one_at_a_time"]) {
-    read_one_at_a_time(c, o, sw);
-  } else {
-    const bool lhs = static_cast<bool>(root["latin_hypercube"]);
-    const std::string section = lhs ? "latin_hypercube" : "monte_carlo";
-    sw.sampling = lhs ? Sampling::latin_hypercube : Sampling::monte_carlo;
-    const YAML::Node& m = root[section];
-    if (!m.IsMap()) c.fail(m, section, "expected a mapping with runs, seed and vary");
-    check_keys(c, m, kSampleKeys, section + ".");
-    if (!m["runs"]) c.fail(m, section + ".runs", "missing; the number of runs");
-    sw.runs = read_int(c, m["runs"], section + ".runs", 1, lhs ? 10'000'000 : kMaxRuns);
-    if (!m["seed"]) c.fail(m, section + ".seed", "missing; an integer, so the sample can be reproduced");
-    sw.seed = static_cast<std::uint64_t>(read_int(c, m["seed"], section + ".seed", 0, std::numeric_limits<std::int64_t>::max()));
-    if (!m["vary"] || !m["vary"].IsMap() || m["vary"].size() == 0)
-      c.fail(m["vary"] ? m["vary"] : m, section + ".vary", "expected a mapping of variables to distributions");
-    for (const auto& kv : m["vary"]) {
-      check_duplicate(kv.first, section + ".vary." + kv.first.Scalar());
-      sw.variables.push_back(read_sampled(c, kv.first, kv.second, section));
-    }
-    if (lhs) {
-      // Each variable's strata: a Fisher-Yates shuffle of 0..runs-1 drawn from stream ~v.
-      for (std::size_t v = 0; v < sw.variables.size(); ++v) {
-        std::vector<std::uint32_t> perm(static_cast<std::size_t>(sw.runs));
-        std::iota(perm.begin(), perm.end(), 0U);
-        Xoshiro256 shuffle(stream_key(sw.seed, ~static_cast<std::uint64_t>(v)));
-        for (std::size_t j = perm.size(); j-- > 1;) std::swap(perm[j], perm[shuffle.below(j + 1)]);
-        sw.strata.push_back(std::move(perm));
-      }
-    }
-  }
-  // Every value must be one apply_setting accepts: check each grid value alone, then every run.
-  for (const auto& v : sw.variables) {
-    for (const double x : v.values) {
-      sim::Scenario s = sw.base;
-      apply_variable(s, v, x, "");
-    }
-  }
-  for (std::int64_t i = 0; i < sw.runs; ++i) {
-    // (run_scenario names the run in its message)
-    (void)run_scenario(sw, i);
-  }
+  if (const auto& g = root["grid"]) read_grid(c, g, sw);
+  else if (const auto& o = root["one_at_a_time"]) read_one_at_a_time(c, o, sw);
+  else read_sampling(c, root, static_cast<bool>(root["latin_hypercube"]), sw);
+  check_every_run(sw);
   return sw;
 }
 
