@@ -29,3 +29,6 @@ target_link_libraries(tres_common PRIVATE ${TRES_XXHASH_LIBRARY})
 add_library(tres_yaml src/yaml_reader.cpp)
 add_library(tres::yaml ALIAS tres_yaml)
 target_link_libraries(tres_yaml PUBLIC tres::common yaml-cpp nlohmann_json::nlohmann_json PRIVATE tres_warnings fmt::fmt)
+# parallel_for.hpp, the one worker pool, starts std::threads.
+find_package(Threads REQUIRED)
+target_link_libraries(tres_common PUBLIC Threads::Threads)

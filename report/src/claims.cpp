@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "parallel_for.hpp"
+#include "tres/common/parallel_for.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
 #include "tres/common/version.hpp"
@@ -702,7 +702,7 @@ std::vector<ClaimResult> test_claims(const Judge& judge, const fs::path& conditi
     for (std::size_t t = 0; t < n_tilt; ++t)
       tasks.emplace_back([&judge, &rotating, &runs, k, t] { runs.by_condition[k][t] = run(judge, rotating[k][t]); });
   }
-  detail::parallel_for(static_cast<int>(tasks.size()), jobs, [&tasks](int i) { tasks[static_cast<std::size_t>(i)](); });
+  parallel_for(static_cast<int>(tasks.size()), jobs, [&tasks](int i) { tasks[static_cast<std::size_t>(i)](); });
 
   return {claim_a(thrust), claim_b(weight, thrust), claim_c(runs)};
 }

@@ -27,7 +27,7 @@
 #include "appendix_sweep.hpp"
 #include "claims.hpp"
 #include "launch_study.hpp"
-#include "parallel_for.hpp"
+#include "tres/common/parallel_for.hpp"
 #include "report_pages.hpp"
 #include "tres/assets/model.hpp"
 #include "tres/common/atomic_file.hpp"
@@ -335,7 +335,7 @@ std::vector<LaunchItem> launch_stage(const std::vector<RunItem>& runs, const fs:
     std::vector<std::vector<detail::LaunchPoint>> points(todo.size(), std::vector<detail::LaunchPoint>(detail::kLaunchInstants));
     const Judge judge;
     std::atomic<std::int64_t> done{0};
-    detail::parallel_for(n, jobs, [&](int i) {
+    parallel_for(n, jobs, [&](int i) {
       const auto r = static_cast<std::size_t>(i / detail::kLaunchInstants);
       const auto k = static_cast<std::size_t>(i % detail::kLaunchInstants);
       const double t0_s = detail::launch_instants(todo[r].study.period_s)[k];
@@ -592,7 +592,7 @@ void run_stage(Stages& st, const std::vector<RunItem>& runs) {
   if (!todo.empty()) {
     const assets::Model aircraft = assets::load_aircraft();
     const Judge judge(aircraft);
-    detail::parallel_for(static_cast<int>(todo.size()), st.jobs, [&](int i) {
+    parallel_for(static_cast<int>(todo.size()), st.jobs, [&](int i) {
       const auto t0 = Clock::now();
       const RunItem& r = *todo[static_cast<std::size_t>(i)];
       const JudgedRun jr = run_and_judge(judge, r.scenario, sim::RunOptions{});
@@ -627,7 +627,7 @@ void sheets_stage(Stages& st, const std::vector<PlannedFigure>& figures, const s
   const std::string note(kCaptionNote);
   const int threads = std::max(1, st.options.figure_threads);
   if (!todo.empty()) {
-    detail::parallel_for_with(
+    parallel_for_with(
         static_cast<int>(todo.size()), threads,
         [&]() -> std::unique_ptr<FigureDrawer> { return threads == 1 ? nullptr : make_figure_drawer(); },
         [&](const std::unique_ptr<FigureDrawer>& own, int i) {

@@ -3,20 +3,17 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/numfmt.hpp"
+#include "tres/common/parallel_for.hpp"
 #include "tres/common/verify.hpp"
 #include "tres/sim/run_directory.hpp"
 
@@ -280,60 +277,35 @@ std::string chunk_rows(const Sweep& sw, const Chunk& c, const fs::path& dir, con
   return rows;
 }
 
-/// Runs the pending chunks on options.jobs threads, each recorded in its part as it finishes,
-/// with progress about twice a second. Returns how many chunks were recorded; the first
-/// failure stops the others and is rethrown.
+/// Runs the pending chunks on options.jobs threads (the one worker pool), each recorded in its
+/// part as it finishes, with progress about twice a second. Returns how many chunks were
+/// recorded; the first failure stops the others, mid-chunk too, and is rethrown.
 std::int64_t run_chunks(const Sweep& sw, const std::vector<Chunk>& pending, const fs::path& dir, const pipeline::Judge& judge,
                         const RunOptions& options, const std::string& fingerprint, RunReport& rep,
                         const std::function<double()>& seconds) {
-  std::atomic<std::size_t> next{0};
   std::atomic<std::int64_t> done{rep.resumed};
   std::atomic<std::int64_t> finished_chunks{0};
-  std::atomic<bool> stop{false};
-  std::mutex mu;
-  std::condition_variable cv;
-  std::exception_ptr failure;
-  int active = std::max(1, options.jobs);
-
-  auto worker = [&] {
-    try {
-      for (;;) {
-        if (stop.load()) break;
-        const std::size_t k = next.fetch_add(1);
-        if (k >= pending.size()) break;
-        if (options.stop_after_chunks >= 0 && static_cast<std::int64_t>(k) >= options.stop_after_chunks) break;
-        const Chunk& c = pending[k];
-        const std::string rows = chunk_rows(sw, c, dir, judge, options, stop, done);
-        if (stop.load()) break;
-        write_file_atomic(c.record(dir), sealed_part(fingerprint, rows));
-        finished_chunks.fetch_add(1);
-      }
-    } catch (...) {
-      std::lock_guard lock(mu);
-      if (!failure) failure = std::current_exception();
-      stop = true;
-    }
-    std::lock_guard lock(mu);
-    --active;
-    cv.notify_all();
-  };
-  std::vector<std::thread> threads;
-  const int n_threads = active;
-  threads.reserve(static_cast<std::size_t>(n_threads));
-  for (int t = 0; t < n_threads; ++t) threads.emplace_back(worker);
-  {
-    std::unique_lock lock(mu);
-    while (active > 0) {
-      cv.wait_for(lock, std::chrono::milliseconds(500), [&] { return active == 0; });
-      if (options.progress) {
-        lock.unlock();
-        options.progress({done.load(), rep.runs, rep.resumed, seconds()});
-        lock.lock();
-      }
-    }
-  }
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  std::atomic<bool> stop{false};  // the pool stops taking chunks; this stops the runs of those begun
+  const auto limit = options.stop_after_chunks >= 0 ? std::min<std::int64_t>(options.stop_after_chunks, static_cast<std::int64_t>(pending.size()))
+                                                    : static_cast<std::int64_t>(pending.size());
+  parallel_for_watched(
+      static_cast<int>(limit), std::max(1, options.jobs), [] { return 0; },
+      [&](int, int k) {
+        try {
+          const Chunk& c = pending[static_cast<std::size_t>(k)];
+          const std::string rows = chunk_rows(sw, c, dir, judge, options, stop, done);
+          if (stop.load()) return;
+          write_file_atomic(c.record(dir), sealed_part(fingerprint, rows));
+          finished_chunks.fetch_add(1);
+        } catch (...) {
+          stop = true;
+          throw;
+        }
+      },
+      std::chrono::milliseconds(500),
+      [&] {
+        if (options.progress) options.progress({done.load(), rep.runs, rep.resumed, seconds()});
+      });
   rep.computed = done.load() - rep.resumed;
   return finished_chunks.load();
 }
