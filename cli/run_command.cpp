@@ -58,14 +58,8 @@ void params() {
     fmt::print("{:<17} {:>9} {:<11} {}{}\n", info.name, fmt::format("{:g}", v), info.unit.bare_unit, info.meaning,
                info.choice ? " [choice]" : "");
   }
-  fmt::print("{:<17} {:>9} {:<11} {}\n", "ignition", "deploy", "", "deploy (at deployment + TDB) or timer (at TRF)");
-  fmt::print("{:<17} {:>9} {:<11} {}\n", "TRF", "-", "s", "timer ignition time, with ignition: timer");
-  fmt::print("{:<17} {:>9} {:<11} {}\n", "JUDGE_HORIZON", "exit", "",
-             "strikes decide until the first box exit (exit) or to the run's end (end) [choice]");
-  fmt::print("{:<17} {:>9} {:<11} {}\n", "ROCKET_AERO", "cg", "",
-             "rocket lateral drag at the CG (cg) or at four stations along it (distributed) [choice]");
-  fmt::print("{:<17} {:>9} {:<11} {}\n", "CREW_AERO", "cg", "",
-             "crewman frontal and lateral drag at the centre of pressure (cg) or at four stations along his body (distributed) [choice]");
+  for (const auto& info : sim::named_parameter_table())
+    fmt::print("{:<17} {:>9} {:<11} {}{}\n", info.name, info.default_text, info.unit, info.meaning, info.choice ? " [choice]" : "");
 }
 
 }  // namespace

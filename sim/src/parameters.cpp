@@ -79,9 +79,20 @@ const std::array kTable{
     ParameterInfo{"CHIMNEY_HEIGHT", &P::CHIMNEY_HEIGHT, kFt, "height of the egress chimney above HTSTR", true, 0.0, 20.0, true},
     ParameterInfo{"SNATCH_WINDOW", &P::SNATCH_WINDOW, kS, "the snatch window after the line first comes taut", true, 0.0, 0.5, true},
 };
+
+const std::array kNamedTable{
+    NamedParameterInfo{"ignition", "deploy", "", "deploy (at deployment + TDB) or timer (at TRF)", false},
+    NamedParameterInfo{"TRF", "-", "s", "timer ignition time, with ignition: timer", false},
+    NamedParameterInfo{"JUDGE_HORIZON", "exit", "", "strikes decide until the first box exit (exit) or to the run's end (end)", true},
+    NamedParameterInfo{"ROCKET_AERO", "cg", "", "rocket lateral drag at the CG (cg) or at four stations along it (distributed)", true},
+    NamedParameterInfo{"CREW_AERO", "cg", "",
+                       "crewman frontal and lateral drag at the centre of pressure (cg) or at four stations along his body (distributed)",
+                       true},
+};
 }  // namespace
 
 std::span<const ParameterInfo> parameter_table() { return kTable; }
+std::span<const NamedParameterInfo> named_parameter_table() { return kNamedTable; }
 
 const ParameterInfo* find_parameter(std::string_view name) {
   for (const auto& info : kTable)

@@ -56,9 +56,50 @@ double read_value(const YamlContext& c, const YAML::Node& n, const std::string& 
   return *v;
 }
 
-void check_range(const YamlContext& c, const YAML::Node& n, const std::string& field, double v_bare, double lo, double hi,
-                 bool lo_exclusive, std::string_view unit) {
-  if (std::string problem = range_problem(v_bare, lo, hi, lo_exclusive, unit); !problem.empty()) c.fail(n, field, problem);
+// The numeric aircraft and output fields: the one table of their units and ranges, which a
+// scenario file (parse_aircraft) and a setting (apply_setting: --set, a sweep) both read.
+struct AircraftField {
+  std::string_view name;
+  FieldUnit unit;                ///< how the value is read
+  double lo, hi;                 ///< its range, in range_unit
+  bool lo_exclusive;             ///< lo itself is not allowed
+  std::string_view range_unit;   ///< the unit the range and its message are in
+  double to_range;               ///< internal value * to_range = the value in range_unit
+};
+
+constexpr AircraftField kAircraftFields[] = {
+    {"PA2", kAltitude, 0.0, checks::kMaxAltitude_ft, true, "ft", 1.0},
+    {"airspeed", kSpeed, 0.0, 3000.0, false, "ft/s", 1.0},
+    {"flight_path_angle", kAngle, -90.0, 90.0, false, "deg", kRadToDeg},
+    {"THAV", kAngle, -90.0, 90.0, false, "deg", kRadToDeg},
+    {"THAB", kAngle, -360.0, 360.0, false, "deg", kRadToDeg},
+    {"THAR", kAngle, -360.0, 360.0, false, "deg", kRadToDeg},
+    {"dt", kTime, kMinOutputDt_s, kMaxOutputDt_s, false, "s", 1.0},
+};
+
+const AircraftField* find_aircraft_field(std::string_view name) {
+  for (const auto& f : kAircraftFields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+const AircraftField& aircraft_field(std::string_view name) {
+  if (const AircraftField* f = find_aircraft_field(name)) return *f;
+  throw InternalError(fmt::format("no aircraft field '{}'", name));
+}
+
+/// What is wrong with `v` (internal units) as the field `f`, or "".
+std::string field_problem(const AircraftField& f, double v) {
+  return range_problem(v * f.to_range, f.lo, f.hi, f.lo_exclusive, f.range_unit);
+}
+
+/// The field `name` of the mapping `m` (which has it), read and checked; `field` names it in messages.
+double read_field(const YamlContext& c, const YAML::Node& m, std::string_view name, const std::string& field) {
+  const AircraftField& f = aircraft_field(name);
+  const YAML::Node n = m[std::string(name)];
+  const double v = read_value(c, n, field, f.unit);
+  if (std::string problem = field_problem(f, v); !problem.empty()) c.fail(n, field, problem);
+  return v;
 }
 
 Vec3 read_vec3(const YamlContext& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
@@ -158,31 +199,21 @@ void parse_aircraft(const YamlContext& c, const YAML::Node& a, AircraftInput& ac
   if (!a.IsMap()) c.fail(a, "aircraft", "expected a mapping with PA2, airspeed (or DPA), THAV, THAB, THAR and a table");
   check_keys(c, a, kAircraftKeys, "aircraft.");
   if (!a["PA2"]) c.fail(a, "aircraft.PA2", "missing required field (the altitude, e.g. PA2: 10000 ft)");
-  ac.PA2_ft = read_value(c, a["PA2"], "aircraft.PA2", kAltitude);
-  check_range(c, a["PA2"], "aircraft.PA2", ac.PA2_ft, 0.0, 60000.0, true, "ft");
+  ac.PA2_ft = read_field(c, a, "PA2", "aircraft.PA2");
   if (a["airspeed"] && a["DPA"]) c.fail(a["DPA"], "aircraft.DPA", "give either airspeed or DPA, not both");
   if (!a["airspeed"] && !a["DPA"]) c.fail(a, "aircraft.airspeed", "missing required field (airspeed, e.g. 110 kt, or DPA: [..] in E)");
-  if (a["airspeed"]) {
-    ac.airspeed_ft_s = read_value(c, a["airspeed"], "aircraft.airspeed", kSpeed);
-    check_range(c, a["airspeed"], "aircraft.airspeed", *ac.airspeed_ft_s, 0.0, 3000.0, false, "ft/s");
-  }
+  if (a["airspeed"]) ac.airspeed_ft_s = read_field(c, a, "airspeed", "aircraft.airspeed");
   if (a["flight_path_angle"]) {
     if (!a["airspeed"]) c.fail(a["flight_path_angle"], "aircraft.flight_path_angle", "goes with airspeed; with DPA the flight path is DPA itself");
-    ac.flight_path_angle_rad = read_value(c, a["flight_path_angle"], "aircraft.flight_path_angle", kAngle);
-    check_range(c, a["flight_path_angle"], "aircraft.flight_path_angle", *ac.flight_path_angle_rad * kRadToDeg, -90, 90, false, "deg");
+    ac.flight_path_angle_rad = read_field(c, a, "flight_path_angle", "aircraft.flight_path_angle");
   }
   if (a["DPA"]) {
     ac.DPA_E_ft_s = read_vec3(c, a["DPA"], "aircraft.DPA", kSpeed);
     if (ac.DPA_E_ft_s->norm() > 3000.0) c.fail(a["DPA"], "aircraft.DPA", "speed above 3000 ft/s; expected a ground velocity in ft/s");
   }
-  auto angle = [&](const char* key, double& out, double lim) {
-    if (!a[key]) return;
-    out = read_value(c, a[key], std::string("aircraft.") + key, kAngle);
-    check_range(c, a[key], std::string("aircraft.") + key, out * kRadToDeg, -lim, lim, false, "deg");
-  };
-  angle("THAV", ac.THAV_rad, 90.0);
-  angle("THAB", ac.THAB_rad, 360.0);
-  angle("THAR", ac.THAR_rad, 360.0);
+  if (a["THAV"]) ac.THAV_rad = read_field(c, a, "THAV", "aircraft.THAV");
+  if (a["THAB"]) ac.THAB_rad = read_field(c, a, "THAB", "aircraft.THAB");
+  if (a["THAR"]) ac.THAR_rad = read_field(c, a, "THAR", "aircraft.THAR");
   if (a["interpolation"]) {
     const auto& n = a["interpolation"];
     const std::string v = n.IsScalar() ? n.Scalar() : "";
@@ -277,7 +308,8 @@ void parse_parameter(Parameters& p, const std::string& name, const std::string& 
   }
   const ParameterInfo* info = find_parameter(name);
   if (!info) {
-    std::vector<std::string_view> names{"ignition", "TRF", "JUDGE_HORIZON", "ROCKET_AERO", "CREW_AERO"};
+    std::vector<std::string_view> names;
+    for (const auto& i : named_parameter_table()) names.push_back(i.name);
     for (const auto& i : parameter_table()) names.push_back(i.name);
     const std::string hint = nearest_name(name, names);
     throw InputError(where, field, hint.empty() ? "unknown parameter; `tres params` lists them"
@@ -376,10 +408,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   if (const auto& out = root["output"]) {
     if (!out.IsMap()) c.fail(out, "output", "expected a mapping (dt)");
     check_keys(c, out, kOutputKeys, "output.");
-    if (out["dt"]) {
-      s.output_dt_s = read_value(c, out["dt"], "output.dt", kTime);
-      check_range(c, out["dt"], "output.dt", s.output_dt_s, kMinOutputDt_s, kMaxOutputDt_s, false, "s");
-    }
+    if (out["dt"]) s.output_dt_s = read_field(c, out, "dt", "output.dt");
   }
   check_scenario(s, c.at(root["parameters"] ? root["parameters"] : root));
   check_start(s, s.aircraft.start_where.empty() ? c.at(root["aircraft"]) : s.aircraft.start_where);
@@ -404,13 +433,16 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     if (!v) throw InputError(where, name, err);
     return *v;
   };
-  auto range = [&](double v, double lo, double hi, bool lo_excl, std::string_view unit) {
-    if (std::string problem = range_problem(v, lo, hi, lo_excl, unit); !problem.empty()) throw InputError(where, name, problem);
+  // A field of the table, read and checked by its rule.
+  auto read_checked = [&](std::string_view field) {
+    const AircraftField& f = aircraft_field(field);
+    const double v = read(f.unit);
+    if (std::string problem = field_problem(f, v); !problem.empty()) throw InputError(where, name, problem);
+    return v;
   };
-  if (name == "PA2") { a.PA2_ft = read(kAltitude); range(a.PA2_ft, 0, 60000, true, "ft"); }
+  if (name == "PA2") a.PA2_ft = read_checked(name);
   else if (name == "airspeed") {
-    const double V = read(kSpeed);
-    range(V, 0, 3000, false, "ft/s");
+    const double V = read_checked(name);
     if (a.DPA_E_ft_s) {
       // On a base that gives DPA, the airspeed scales that vector, keeping its direction.
       const double n = a.DPA_E_ft_s->norm();
@@ -419,12 +451,10 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     } else {
       a.airspeed_ft_s = V;
     }
-  } else if (name == "flight_path_angle") {
-    a.flight_path_angle_rad = read(kAngle);
-    range(*a.flight_path_angle_rad * kRadToDeg, -90, 90, false, "deg");
-  } else if (name == "THAV") { a.THAV_rad = read(kAngle); range(a.THAV_rad * kRadToDeg, -90, 90, false, "deg"); }
-  else if (name == "THAB") { a.THAB_rad = read(kAngle); range(a.THAB_rad * kRadToDeg, -360, 360, false, "deg"); }
-  else if (name == "THAR") { a.THAR_rad = read(kAngle); range(a.THAR_rad * kRadToDeg, -360, 360, false, "deg"); }
+  } else if (name == "flight_path_angle") a.flight_path_angle_rad = read_checked(name);
+  else if (name == "THAV") a.THAV_rad = read_checked(name);
+  else if (name == "THAB") a.THAB_rad = read_checked(name);
+  else if (name == "THAR") a.THAR_rad = read_checked(name);
   else if (name == "interpolation") {
     if (value == "hold") a.interpolation = Interpolation::hold;
     else if (value == "linear") a.interpolation = Interpolation::linear;
@@ -435,8 +465,7 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     a.start_s = *v;
     a.start_where = where;
   } else if (name == "dt") {
-    s.output_dt_s = read(kTime);
-    range(s.output_dt_s, kMinOutputDt_s, kMaxOutputDt_s, false, "s");
+    s.output_dt_s = read_checked(name);
   } else if (std::find(std::begin(kTableColumns) + 1, std::end(kTableColumns), name) != std::end(kTableColumns)) {
     // A table column given as a constant replaces that column for the whole run.
     const double v = read(column_unit(name));

@@ -28,7 +28,7 @@ struct Parameters {
   double TKL = 2800.0;       ///< lbf/ft, line stiffness (both strands)
   double TVL = 45.0;         ///< lbf/(ft/s), line damping
   double TBYO = 5.0;         ///< lbf, payout resistance
-  double TBYD = 0.0;         ///< lbf/ft, its rate with length
+  double TBYD = 0.0;         ///< lbf/ft, payout resistance rate with length
   double CROPE = 1.2;        ///< line drag coefficient
   double WROPE = 0.0;        ///< lbf, line weight [choice]
   // Rocket (docs/model.md §4)
@@ -36,54 +36,54 @@ struct Parameters {
   double XLR = 1.2;          ///< ft, rocket CG to tie point, aft
   double WTR = 21.0;         ///< lbf, rocket weight at launch
   double DWTR = 15.5;        ///< lbf/s, propellant burn rate
-  double ACDR1 = 0.086;      ///< ft^2, end-on drag area
-  double ACDR2 = 0.6;        ///< ft^2, lateral drag area
-  double ACDR3 = 0.6;        ///< ft^2, lateral drag area
-  double XJR1 = 0.007;       ///< slug ft^2, axial moment of inertia
-  double XJR2 = 0.06;        ///< slug ft^2, central moment of inertia
-  double XJR3 = 0.06;        ///< slug ft^2, central moment of inertia
+  double ACDR1 = 0.086;      ///< ft^2, rocket end-on drag area
+  double ACDR2 = 0.6;        ///< ft^2, rocket lateral drag area
+  double ACDR3 = 0.6;        ///< ft^2, rocket lateral drag area
+  double XJR1 = 0.007;       ///< slug ft^2, rocket axial moment of inertia [choice]
+  double XJR2 = 0.06;        ///< slug ft^2, rocket central moment of inertia
+  double XJR3 = 0.06;        ///< slug ft^2, rocket central moment of inertia
   double TBR = 0.5;          ///< s, burn time
   double TDB = 0.0;          ///< s, ignition delay after deployment
-  Ignition ignition = Ignition::deploy;  ///< at deployment + TDB, or at TRF
-  std::optional<double> TRF;  ///< s, timer ignition time (with ignition = timer)
+  Ignition ignition = Ignition::deploy;  ///< deploy (at deployment + TDB) or timer (at TRF)
+  std::optional<double> TRF;  ///< s, timer ignition time, with ignition: timer
   double TTB = 0.03;         ///< s, thrust build-up time constant
   double TTD = 0.03;         ///< s, thrust tail-off time constant [choice]
   double LJTMAX = 2000.0;    ///< lbf, maximum thrust
-  double RELEASE_FRACTION = 0.01;  ///< line released at this fraction of LJTMAX in tail-off [choice]
-  AeroLaw ROCKET_AERO = AeroLaw::cg;  ///< lateral drag at the CG, or at four stations along RL [choice]
+  double RELEASE_FRACTION = 0.01;  ///< line released when the thrust falls to this fraction of LJTMAX [choice]
+  AeroLaw ROCKET_AERO = AeroLaw::cg;  ///< rocket lateral drag at the CG (cg) or at four stations along it (distributed) [choice]
   // Crewman (docs/model.md §6)
   double WTM = 200.0;        ///< lbf, crewman with equipment
-  double XJM1 = 8.0;         ///< slug ft^2, about m1 (perpendicular)
-  double XJM2 = 1.5;         ///< slug ft^2, about m2 (axial, foot-to-head)
-  double XJM3 = 8.0;         ///< slug ft^2, about m3 (perpendicular)
-  double ACDM1 = 10.0;       ///< ft^2, frontal drag area (flow along m1)
-  double ACDM2 = 1.2;        ///< ft^2, head-on drag area (along m2)
-  double ACDM3 = 7.0;        ///< ft^2, lateral drag area (along m3)
-  double HMH = 2.5;          ///< ft, CG to head
-  double HMF = 3.5;          ///< ft, CG to feet
-  double HMA = 0.5;          ///< ft, CG to centre of pressure, toward the feet [choice of direction]
-  double XLM1 = 0.0;         ///< ft, harness forward of the CG [choice]
-  double XLM2 = 1.5;         ///< ft, harness above the CG [choice]
-  AeroLaw CREW_AERO = AeroLaw::cg;  ///< frontal and lateral drag at the centre of pressure, or at four stations along his body [choice]
+  double XJM1 = 8.0;         ///< slug ft^2, crewman moment about m1 (perpendicular)
+  double XJM2 = 1.5;         ///< slug ft^2, crewman moment about m2 (axial)
+  double XJM3 = 8.0;         ///< slug ft^2, crewman moment about m3 (perpendicular)
+  double ACDM1 = 10.0;       ///< ft^2, crewman frontal drag area
+  double ACDM2 = 1.2;        ///< ft^2, crewman head-on drag area
+  double ACDM3 = 7.0;        ///< ft^2, crewman lateral drag area
+  double HMH = 2.5;          ///< ft, crewman CG to head
+  double HMF = 3.5;          ///< ft, crewman CG to feet
+  double HMA = 0.5;          ///< ft, crewman CG to centre of pressure, toward the feet [choice]
+  double XLM1 = 0.0;         ///< ft, harness forward of the crewman CG [choice]
+  double XLM2 = 1.5;         ///< ft, harness above the crewman CG [choice]
+  AeroLaw CREW_AERO = AeroLaw::cg;  ///< crewman frontal and lateral drag at the centre of pressure (cg) or at four stations along his body (distributed) [choice]
   // Seat, rail and launcher
-  double GAMM = 7.0 * 0.017453292519943295;    ///< rad, seat-back rail aft of vertical
-  double THARV = 77.0 * 0.017453292519943295;  ///< rad, launcher elevation
+  double GAMM = 7.0 * 0.017453292519943295;  ///< rad, seat-back rail aft of vertical
+  double THARV = 77.0 * 0.017453292519943295;  ///< rad, launcher elevation above the aircraft's 1-3 plane
   double THARB = 0.0;        ///< rad, launcher bearing, positive to the right
   double VRL = 115.0;        ///< ft/s, catapult velocity
-  double DR1 = -1.7;         ///< ft, rocket relative to the crewman, A axis 1
-  double DR2 = 2.6;          ///< ft, A axis 2
-  double DR3 = 0.0;          ///< ft, A axis 3
+  double DR1 = -1.7;         ///< ft, rocket forward of the crewman, A axes
+  double DR2 = 2.6;          ///< ft, rocket above the crewman, A axes
+  double DR3 = 0.0;          ///< ft, rocket right of the crewman, A axes
   double CFR1C = 0.1;        ///< rail friction coefficient
   double WRO = 0.0;          ///< rad/s, rocket spin rate
   double HTSTR = 0.5;        ///< ft, fuselage structure above the seated CG
   // Run and judging
   double TMAX = 6.0;         ///< s, longest run
   double BOX_MARGIN = 10.0;  ///< ft, growth of the aircraft's bounding box [choice]
-  double CREW_RADIUS = 0.75; ///< ft, crewman capsule radius [choice]
-  double CLEAR_MARGIN = 0.0; ///< ft, least clearance that counts as clear [choice]
-  double CHIMNEY_HEIGHT = 6.0;  ///< ft, egress chimney above HTSTR, in (0, 20] [choice]
-  JudgeHorizon JUDGE_HORIZON = JudgeHorizon::exit;  ///< strikes decide until the first box exit, or the end [choice]
-  double SNATCH_WINDOW = 0.06;  ///< s, the snatch window after the line first comes taut, in (0, 0.5] [choice]
+  double CREW_RADIUS = 0.75;  ///< ft, radius of the crewman's capsule [choice]
+  double CLEAR_MARGIN = 0.0;  ///< ft, least clearance that counts as clear [choice]
+  double CHIMNEY_HEIGHT = 6.0;  ///< ft, height of the egress chimney above HTSTR [choice]
+  JudgeHorizon JUDGE_HORIZON = JudgeHorizon::exit;  ///< strikes decide until the first box exit (exit) or to the run's end (end) [choice]
+  double SNATCH_WINDOW = 0.06;  ///< s, the snatch window after the line first comes taut [choice]
 };
 
 /// One row of the parameter table: how a numeric field is named, read, checked and shown.
@@ -98,9 +98,24 @@ struct ParameterInfo {
 };
 
 /// Every numeric parameter of docs/model.md §9 in the table's order (TRF, ignition, JUDGE_HORIZON,
-/// ROCKET_AERO and CREW_AERO excluded: they are handled by name).
+/// ROCKET_AERO and CREW_AERO excluded: they are handled by name). The one parameter table: the
+/// field comments above, `tres params` and the checks (parameter_problem, validate()) all come
+/// from it; tests/sim/test_scenario_parameter_doc.cpp fails when a comment disagrees with it.
 [[nodiscard]] std::span<const ParameterInfo> parameter_table();
 [[nodiscard]] const ParameterInfo* find_parameter(std::string_view name);
+
+/// One of the parameters read by name, not as a number of the table: a mode, an optional time
+/// or a choice of law, as `tres params` shows it.
+struct NamedParameterInfo {
+  std::string_view name;
+  std::string_view default_text;  ///< "deploy", "-" (none)
+  std::string_view unit;          ///< of a number, or ""
+  std::string_view meaning;
+  bool choice;                    ///< marked [choice] in docs/model.md
+};
+
+/// ignition, TRF, JUDGE_HORIZON, ROCKET_AERO and CREW_AERO, in `tres params` order.
+[[nodiscard]] std::span<const NamedParameterInfo> named_parameter_table();
 
 /// `cg` or `distributed`, as written in files and shown by `tres params`.
 [[nodiscard]] const char* to_string(AeroLaw law);
