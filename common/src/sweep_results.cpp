@@ -81,6 +81,10 @@ std::string SweepVariable::text(double value) const {
   return unit.empty() ? s : s + " " + unit;
 }
 
+std::int64_t successes(std::span<const SweepRow> rows) {
+  return std::count_if(rows.begin(), rows.end(), [](const SweepRow& r) { return r.success; });
+}
+
 Interval wilson_interval(std::int64_t k, std::int64_t n) {
   if (n <= 0) return {0.0, 1.0};
   const double z = 1.959963984540054;

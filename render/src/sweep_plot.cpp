@@ -287,10 +287,8 @@ MapLayout map_layout(double dpi, std::size_t panels) {
 void draw_map_header(DrawList& list, TextEngine& text, const PlotStyle& style, const MapLayout& l, const SweepData& d,
                      const MapGrid& g) {
   const bool margin = g.field == ContourField::kMargin;
-  std::int64_t n_ok = 0;
-  for (const auto& r : d.rows) n_ok += r.success ? 1 : 0;
   header(list, text, style, l.left, l.px(50), d.title.empty() ? "Sweep" : d.title,
-         fmt::format("Success map: {} runs, {} successful; tres {}", d.rows.size(), n_ok, d.tres_version));
+         fmt::format("Success map: {} runs, {} successful; tres {}", d.rows.size(), successes(d.rows), d.tres_version));
   outcome_legend(list, text, style, l.left, l.px(50) + l.px(110),
                  margin ? "margin contour (ft), 0 = success boundary" : "clearance contour (ft)", l.right);
   if (!std::isfinite(g.vmin)) return;
@@ -558,9 +556,9 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
   auto px = [&](double pt200) { return pt200 * o.dpi / 200.0; };
   const int width = px_round(8.5 * o.dpi), height = px_round(11.0 * o.dpi);
   const std::int64_t n = static_cast<std::int64_t>(d.rows.size());
-  std::int64_t k = 0, k_ext = 0, k_clear = 0;
+  const std::int64_t k = successes(d.rows);
+  std::int64_t k_ext = 0, k_clear = 0;
   for (const auto& r : d.rows) {
-    k += r.success ? 1 : 0;
     k_ext += r.extracted ? 1 : 0;
     k_clear += r.clear ? 1 : 0;
   }

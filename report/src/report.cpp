@@ -803,9 +803,9 @@ detail::PageInput page_stage(Stages& st, const std::vector<RunItem>& runs, const
     page.runs.push_back(std::move(rp));
   }
   const detail::Confusion matrix = detail::confusion(page.runs);
+  summary.successes = detail::successes(page.runs);
   for (const auto& rp : page.runs) {
     const std::string ours = detail::our_outcome(rp.summary);
-    summary.successes += ours == "success" ? 1 : 0;
     summary.agreements += !ours.empty() && ours == rp.plan->reference_outcome ? 1 : 0;
   }
   summary.both_success = matrix.both_success;

@@ -242,6 +242,10 @@ std::string our_outcome(const nlohmann::json& summary) {
   return *success ? "success" : "failure";
 }
 
+int successes(const std::vector<RunPage>& runs) {
+  return static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const RunPage& r) { return our_outcome(r.summary) == "success"; }));
+}
+
 namespace {
 
 /// `ours(run)`: "success", "failure" or "" (not compared).
@@ -289,12 +293,10 @@ std::string report_json(const PageInput& in) {
   j["tres_version"] = std::string(version());
   j["stack_fingerprint"] = in.fingerprint.empty() ? Json(nullptr) : Json(in.fingerprint);
   j["reconstruction_note"] = in.plan->reconstruction_note;
-  int successes = 0;
   Json runs = Json::array();
   for (const auto& r : in.runs) {
     const auto& o = outcome_of(r.summary);
     const std::string ours = our_outcome(r.summary);
-    successes += ours == "success" ? 1 : 0;
     Json e;
     e["run"] = r.plan->run;
     e["condition"] = r.plan->condition;
@@ -325,7 +327,7 @@ std::string report_json(const PageInput& in) {
   const Confusion matrix = confusion(in.runs);
   Json counts;
   counts["runs"] = in.runs.size();
-  counts["successes"] = successes;
+  counts["successes"] = successes(in.runs);
   counts["agreements"] = matrix.agreements();
   counts["confusion"] = confusion_json(matrix);
   counts["not_compared"] = matrix.not_compared;  // no stated outcome, or not judged
@@ -405,14 +407,13 @@ namespace {
 std::string counts_html(const PageInput& in) {
   std::string h;
   auto add = [&h](std::string_view s) { h += s; };
-  int successes = 0;
-  for (const auto& r : in.runs) successes += our_outcome(r.summary) == "success" ? 1 : 0;
+  const int n_success = successes(in.runs);
   const Confusion matrix = confusion(in.runs);
   const auto count = [](std::size_t n, const char* one, const char* many) { return fmt::format("{} {}", n, n == 1 ? one : many); };
   const auto runs_of = [&count](int n) { return count(static_cast<std::size_t>(n), "run", "runs"); };
   add(fmt::format("<p>{}: {} (extracted and clear). Our outcomes against the report&#39;s stated outcomes (the "
                   "conditions were not tuned to match them):</p>\n",
-                  count(in.runs.size(), "run", "runs"), count(static_cast<std::size_t>(successes), "success", "successes")));
+                  count(in.runs.size(), "run", "runs"), count(static_cast<std::size_t>(n_success), "success", "successes")));
   add(fmt::format("<table id=\"confusion\">\n<thead><tr><th></th><th>report: success</th><th>report: failure</th></tr></thead>\n"
                   "<tbody>\n<tr><th>ours: success</th><td class=\"num\" id=\"both-success\">{}</td>"
                   "<td class=\"num\" id=\"ours-success-report-failure\">{}</td></tr>\n"

@@ -86,6 +86,9 @@ struct PageInput {
 
 /// Our outcome of a run from its summary: "success", "failure" or "" (not judged).
 [[nodiscard]] std::string our_outcome(const nlohmann::json& summary);
+/// How many of `runs` are our successes: the one tally of report.json's counts, the counts'
+/// HTML and the command's closing line.
+[[nodiscard]] int successes(const std::vector<RunPage>& runs);
 
 /// Our outcomes against the report's stated ones (report.json's counts.confusion). A run
 /// without a stated outcome ("success" or "failure") or without ours is not compared.

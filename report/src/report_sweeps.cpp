@@ -543,7 +543,7 @@ namespace detail {
 SweepFinding sweep_finding(const SweepData& t, const SweepInfo& info) {
   SweepFinding f;
   f.runs = static_cast<std::int64_t>(t.rows.size());
-  for (const auto& r : t.rows) f.successes += r.success ? 1 : 0;
+  f.successes = tres::successes(t.rows);
   f.numbers = Json::object();
   if (t.rows.empty()) {
     f.text = "No runs.";

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ struct SweepData {
 
 /// Reads DIR/sweep.json and DIR/results.csv. Throws InputError naming the file and line.
 [[nodiscard]] SweepData read_sweep_results(const std::filesystem::path& dir);
+
+/// How many of `rows` succeeded (extracted and clear): the one tally of the success map, the
+/// Monte Carlo page and the report's sweep findings.
+[[nodiscard]] std::int64_t successes(std::span<const SweepRow> rows);
 
 /// 95 % Wilson score interval of k successes in n trials (z = 1.959963984540054); [0, 1] for n = 0.
 struct Interval { double lo = 0.0, hi = 0.0; };
