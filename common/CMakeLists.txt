@@ -10,6 +10,7 @@ add_library(tres_common
   src/hash.cpp
   src/html.cpp
   src/input_file.cpp
+  src/names.cpp
   src/numfmt.cpp
   src/sensitivity.cpp
   src/sweep_results.cpp
@@ -27,3 +28,12 @@ target_link_libraries(tres_common PRIVATE $<BUILD_INTERFACE:${TRES_XXHASH_LIBRAR
 # The data beside the executable, relative (cmake/TresData.cmake): no absolute path compiled in.
 set_source_files_properties(src/data_dir.cpp PROPERTIES
   COMPILE_DEFINITIONS "TRES_DATA_FROM_BIN=\"${TRES_DATA_FROM_BIN}\"")
+
+# tres::yaml: the one YAML reading toolkit (yaml_reader.hpp) of the scenario and sweep readers,
+# a library of its own so that tres::common, which image and compare link, stays free of yaml-cpp.
+add_library(tres_yaml src/yaml_reader.cpp)
+add_library(tres::yaml ALIAS tres_yaml)
+target_link_libraries(tres_yaml PUBLIC tres::common yaml-cpp nlohmann_json::nlohmann_json PRIVATE tres_warnings fmt::fmt)
+# parallel_for.hpp, the one worker pool, starts std::threads.
+find_package(Threads REQUIRED)
+target_link_libraries(tres_common PUBLIC Threads::Threads)

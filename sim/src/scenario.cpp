@@ -11,6 +11,7 @@
 #include "tres/common/hash.hpp"
 #include "tres/common/input_file.hpp"
 #include "tres/common/numfmt.hpp"
+#include "tres/common/yaml_reader.hpp"
 #include "input_checks.hpp"
 #include "tres/sim/constants.hpp"
 #include "tres/sim/validate.hpp"
@@ -45,36 +46,7 @@ constexpr FieldUnit kTime{dim::time, "s"};
 constexpr FieldUnit kAccel{dim::acceleration, "ft/s^2"};
 constexpr FieldUnit kRate{dim::angular_rate, "deg/s"};
 
-// Where a node is, for messages.
-struct Ctx {
-  std::string file;
-  std::string at(const YAML::Node& n) const { return location(file, n.Mark().line >= 0 ? n.Mark().line + 1 : 0); }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& msg) const {
-    throw InputError(at(n), field, msg);
-  }
-};
-
-std::string_view key_of(const YAML::Node& k) { return k.Scalar(); }
-
-// A scalar that goes into JSON (summary.json, the report), where it must be UTF-8: the file was,
-// but yaml-cpp's escapes may not be (kNotUtf8AfterYaml).
-const std::string& utf8_scalar(const Ctx& c, const YAML::Node& n, const std::string& field) {
-  if (!is_utf8(n.Scalar())) c.fail(n, field, std::string(kNotUtf8AfterYaml));
-  return n.Scalar();
-}
-
-void check_keys(const Ctx& c, const YAML::Node& map, std::span<const std::string_view> allowed, const std::string& prefix) {
-  for (const auto& kv : map) {
-    const std::string key(key_of(kv.first));
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    const std::string hint = nearest_name(key, allowed);
-    c.fail(kv.first, prefix + key,
-           hint.empty() ? fmt::format("unknown key; expected one of: {}", fmt::join(allowed, ", "))
-                        : fmt::format("unknown key; did you mean '{}'?", hint));
-  }
-}
-
-double read_value(const Ctx& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
+double read_value(const YamlContext& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
   if (!n.IsScalar() || n.Tag() == "tag:yaml.org,2002:null" || (n.Scalar() == "~" && n.Tag() == "?") || n.Scalar().empty())
     c.fail(n, field, fmt::format("expected a number{}, got {}", unit.bare_unit.empty() ? "" : fmt::format(" (in {} or with a unit)", unit.bare_unit),
                                  n.IsSequence() ? "a list" : n.IsMap() ? "a mapping" : "nothing"));
@@ -84,71 +56,58 @@ double read_value(const Ctx& c, const YAML::Node& n, const std::string& field, c
   return *v;
 }
 
-void check_range(const Ctx& c, const YAML::Node& n, const std::string& field, double v_bare, double lo, double hi,
-                 bool lo_exclusive, std::string_view unit) {
-  if (std::string problem = range_problem(v_bare, lo, hi, lo_exclusive, unit); !problem.empty()) c.fail(n, field, problem);
+// The numeric aircraft and output fields: the one table of their units and ranges, which a
+// scenario file (parse_aircraft) and a setting (apply_setting: --set, a sweep) both read.
+struct AircraftField {
+  std::string_view name;
+  FieldUnit unit;                ///< how the value is read
+  double lo, hi;                 ///< its range, in range_unit
+  bool lo_exclusive;             ///< lo itself is not allowed
+  std::string_view range_unit;   ///< the unit the range and its message are in
+  double to_range;               ///< internal value * to_range = the value in range_unit
+};
+
+constexpr AircraftField kAircraftFields[] = {
+    {"PA2", kAltitude, 0.0, checks::kMaxAltitude_ft, true, "ft", 1.0},
+    {"airspeed", kSpeed, 0.0, 3000.0, false, "ft/s", 1.0},
+    {"flight_path_angle", kAngle, -90.0, 90.0, false, "deg", kRadToDeg},
+    {"THAV", kAngle, -90.0, 90.0, false, "deg", kRadToDeg},
+    {"THAB", kAngle, -360.0, 360.0, false, "deg", kRadToDeg},
+    {"THAR", kAngle, -360.0, 360.0, false, "deg", kRadToDeg},
+    {"dt", kTime, kMinOutputDt_s, kMaxOutputDt_s, false, "s", 1.0},
+};
+
+const AircraftField* find_aircraft_field(std::string_view name) {
+  for (const auto& f : kAircraftFields)
+    if (f.name == name) return &f;
+  return nullptr;
 }
 
-Vec3 read_vec3(const Ctx& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
+const AircraftField& aircraft_field(std::string_view name) {
+  if (const AircraftField* f = find_aircraft_field(name)) return *f;
+  throw InternalError(fmt::format("no aircraft field '{}'", name));
+}
+
+/// What is wrong with `v` (internal units) as the field `f`, or "".
+std::string field_problem(const AircraftField& f, double v) {
+  return range_problem(v * f.to_range, f.lo, f.hi, f.lo_exclusive, f.range_unit);
+}
+
+/// The field `name` of the mapping `m` (which has it), read and checked; `field` names it in messages.
+double read_field(const YamlContext& c, const YAML::Node& m, std::string_view name, const std::string& field) {
+  const AircraftField& f = aircraft_field(name);
+  const YAML::Node n = m[std::string(name)];
+  const double v = read_value(c, n, field, f.unit);
+  if (std::string problem = field_problem(f, v); !problem.empty()) c.fail(n, field, problem);
+  return v;
+}
+
+Vec3 read_vec3(const YamlContext& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
   if (!n.IsSequence() || n.size() != 3)
     c.fail(n, field, fmt::format("expected a list of three numbers [{0}1, {0}2, {0}3]", field));
   Vec3 v;
   for (std::size_t i = 0; i < 3; ++i) v(static_cast<int>(i)) = read_value(c, n[i], fmt::format("{}[{}]", field, i + 1), unit);
   return v;
-}
-
-// meta is free-form, so it is copied as it is, but within bounds: YAML aliases can make a
-// short file expand into billions of values ("billion laughs") or gigabytes of text (one long
-// string aliased many times), or refer to themselves. meta labels a run (condition, notes) and
-// is copied into every summary.json: 1 MiB of text is a thousand times a generous one.
-constexpr long kMetaMaxValues = 100000;
-constexpr int kMetaMaxDepth = 64;
-constexpr std::size_t kMetaMaxBytes = std::size_t{1} << 20;
-
-struct MetaBudget {
-  long values = kMetaMaxValues;
-  std::size_t bytes = kMetaMaxBytes;  ///< of keys and strings
-};
-
-void spend_text(const Ctx& c, const YAML::Node& n, MetaBudget& budget, std::size_t bytes) {
-  if (bytes > budget.bytes) c.fail(n, "meta", "more than 1 MiB of text (YAML aliases expanding?); expected a small mapping");
-  budget.bytes -= bytes;
-}
-
-nlohmann::json to_json(const Ctx& c, const YAML::Node& n, MetaBudget& budget, int depth) {
-  if (--budget.values < 0) c.fail(n, "meta", fmt::format("more than {} values (YAML aliases expanding?); expected a small mapping", kMetaMaxValues));
-  if (depth > kMetaMaxDepth) c.fail(n, "meta", fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", kMetaMaxDepth));
-  if (n.IsMap()) {
-    nlohmann::json j = nlohmann::json::object();
-    for (const auto& kv : n) {
-      spend_text(c, kv.first, budget, kv.first.Scalar().size());
-      j[utf8_scalar(c, kv.first, "meta")] = to_json(c, kv.second, budget, depth + 1);
-    }
-    return j;
-  }
-  if (n.IsSequence()) {
-    nlohmann::json j = nlohmann::json::array();
-    for (const auto& e : n) j.push_back(to_json(c, e, budget, depth + 1));
-    return j;
-  }
-  if (!n.IsScalar() || n.IsNull()) return nullptr;
-  const std::string& s = utf8_scalar(c, n, "meta");
-  spend_text(c, n, budget, s.size());
-  if (n.Tag() != "!") {  // an unquoted scalar: YAML's plain types
-    if (s == "true" || s == "True") return true;
-    if (s == "false" || s == "False") return false;
-    if (s == "null" || s == "~") return nullptr;
-    try {
-      std::size_t used = 0;
-      const double d = std::stod(s, &used);
-      if (used == s.size() && std::isfinite(d)) {
-        if (s.find_first_of(".eE") == std::string::npos && std::abs(d) < 9e15) return static_cast<long long>(d);
-        return d;
-      }
-    } catch (const std::exception&) {
-    }
-  }
-  return s;
 }
 
 const FieldUnit& column_unit(std::string_view col) {
@@ -236,35 +195,25 @@ std::vector<std::vector<Cell>> read_csv_table(const fs::path& file, const std::s
   return rows;
 }
 
-void parse_aircraft(const Ctx& c, const YAML::Node& a, AircraftInput& ac, const fs::path& base_dir) {
+void parse_aircraft(const YamlContext& c, const YAML::Node& a, AircraftInput& ac, const fs::path& base_dir) {
   if (!a.IsMap()) c.fail(a, "aircraft", "expected a mapping with PA2, airspeed (or DPA), THAV, THAB, THAR and a table");
   check_keys(c, a, kAircraftKeys, "aircraft.");
   if (!a["PA2"]) c.fail(a, "aircraft.PA2", "missing required field (the altitude, e.g. PA2: 10000 ft)");
-  ac.PA2_ft = read_value(c, a["PA2"], "aircraft.PA2", kAltitude);
-  check_range(c, a["PA2"], "aircraft.PA2", ac.PA2_ft, 0.0, 60000.0, true, "ft");
+  ac.PA2_ft = read_field(c, a, "PA2", "aircraft.PA2");
   if (a["airspeed"] && a["DPA"]) c.fail(a["DPA"], "aircraft.DPA", "give either airspeed or DPA, not both");
   if (!a["airspeed"] && !a["DPA"]) c.fail(a, "aircraft.airspeed", "missing required field (airspeed, e.g. 110 kt, or DPA: [..] in E)");
-  if (a["airspeed"]) {
-    ac.airspeed_ft_s = read_value(c, a["airspeed"], "aircraft.airspeed", kSpeed);
-    check_range(c, a["airspeed"], "aircraft.airspeed", *ac.airspeed_ft_s, 0.0, 3000.0, false, "ft/s");
-  }
+  if (a["airspeed"]) ac.airspeed_ft_s = read_field(c, a, "airspeed", "aircraft.airspeed");
   if (a["flight_path_angle"]) {
     if (!a["airspeed"]) c.fail(a["flight_path_angle"], "aircraft.flight_path_angle", "goes with airspeed; with DPA the flight path is DPA itself");
-    ac.flight_path_angle_rad = read_value(c, a["flight_path_angle"], "aircraft.flight_path_angle", kAngle);
-    check_range(c, a["flight_path_angle"], "aircraft.flight_path_angle", *ac.flight_path_angle_rad * kRadToDeg, -90, 90, false, "deg");
+    ac.flight_path_angle_rad = read_field(c, a, "flight_path_angle", "aircraft.flight_path_angle");
   }
   if (a["DPA"]) {
     ac.DPA_E_ft_s = read_vec3(c, a["DPA"], "aircraft.DPA", kSpeed);
     if (ac.DPA_E_ft_s->norm() > 3000.0) c.fail(a["DPA"], "aircraft.DPA", "speed above 3000 ft/s; expected a ground velocity in ft/s");
   }
-  auto angle = [&](const char* key, double& out, double lim) {
-    if (!a[key]) return;
-    out = read_value(c, a[key], std::string("aircraft.") + key, kAngle);
-    check_range(c, a[key], std::string("aircraft.") + key, out * kRadToDeg, -lim, lim, false, "deg");
-  };
-  angle("THAV", ac.THAV_rad, 90.0);
-  angle("THAB", ac.THAB_rad, 360.0);
-  angle("THAR", ac.THAR_rad, 360.0);
+  if (a["THAV"]) ac.THAV_rad = read_field(c, a, "THAV", "aircraft.THAV");
+  if (a["THAB"]) ac.THAB_rad = read_field(c, a, "THAB", "aircraft.THAB");
+  if (a["THAR"]) ac.THAR_rad = read_field(c, a, "THAR", "aircraft.THAR");
   if (a["interpolation"]) {
     const auto& n = a["interpolation"];
     const std::string v = n.IsScalar() ? n.Scalar() : "";
@@ -359,7 +308,8 @@ void parse_parameter(Parameters& p, const std::string& name, const std::string& 
   }
   const ParameterInfo* info = find_parameter(name);
   if (!info) {
-    std::vector<std::string_view> names{"ignition", "TRF", "JUDGE_HORIZON", "ROCKET_AERO", "CREW_AERO"};
+    std::vector<std::string_view> names;
+    for (const auto& i : named_parameter_table()) names.push_back(i.name);
     for (const auto& i : parameter_table()) names.push_back(i.name);
     const std::string hint = nearest_name(name, names);
     throw InputError(where, field, hint.empty() ? "unknown parameter; `tres params` lists them"
@@ -396,29 +346,6 @@ void check_start(const Scenario& s, const std::string& where) {
 
 }  // namespace
 
-std::string nearest_name(std::string_view word, std::span<const std::string_view> candidates) {
-  auto lower = [](char ch) { return static_cast<char>(std::tolower(static_cast<unsigned char>(ch))); };
-  auto distance = [&](std::string_view a, std::string_view b) {
-    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      cur[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j)
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
-      std::swap(prev, cur);
-    }
-    return prev[b.size()];
-  };
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (auto c : candidates) {
-    if ((word.size() > c.size() ? word.size() - c.size() : c.size() - word.size()) >= best_d) continue;  // distance >= length difference
-    const std::size_t d = distance(word, c);
-    if (d < best_d) { best_d = d; best = std::string(c); }
-  }
-  return best;
-}
-
 AircraftMotion Scenario::motion() const {
   if (aircraft.start_s == 0.0) return motion_at_table_zero();
   return enter_at(motion_at_table_zero(), aircraft.start_s);
@@ -450,14 +377,8 @@ AircraftMotion Scenario::motion_at_table_zero() const {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const fs::path& base_dir) {
-  const Ctx c{file};
-  check_input_text(text, file, "a YAML file");  // 16 MiB; UTF-8, as meta and title go into JSON
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(location(file, e.mark.line + 1), "", "YAML syntax error: " + e.msg);
-  }
+  const YamlContext c{file};
+  const YAML::Node root = load_yaml(text, file);  // 16 MiB; UTF-8, as meta and title go into JSON
   if (!root || root.IsNull() || (root.IsScalar() && root.Scalar().empty()))
     throw InputError(location(file, 1), "", "the file is empty; expected a scenario with aircraft: (and optionally title, meta, parameters, output)");
   if (!root.IsMap()) c.fail(root, "", "expected a mapping of title, meta, aircraft, parameters, output");
@@ -468,8 +389,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   s.title = root["title"] && root["title"].IsScalar() ? utf8_scalar(c, root["title"], "title") : fs::path(file).stem().string();
   if (root["meta"]) {
     if (!root["meta"].IsMap()) c.fail(root["meta"], "meta", "expected a mapping of free-form fields");
-    MetaBudget budget;
-    s.meta = to_json(c, root["meta"], budget, 0);
+    // Free-form, so copied as it is, within the walker's bounds (1 MiB of text: meta labels a
+    // run and is copied into every summary.json), unquoted scalars as YAML's plain types.
+    s.meta = yaml_to_json<nlohmann::json>(c, root["meta"], "meta", YamlScalars::typed);
   }
   if (!root["aircraft"]) c.fail(root, "aircraft", "missing required field (the flight condition)");
   parse_aircraft(c, root["aircraft"], s.aircraft, base_dir);
@@ -486,10 +408,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   if (const auto& out = root["output"]) {
     if (!out.IsMap()) c.fail(out, "output", "expected a mapping (dt)");
     check_keys(c, out, kOutputKeys, "output.");
-    if (out["dt"]) {
-      s.output_dt_s = read_value(c, out["dt"], "output.dt", kTime);
-      check_range(c, out["dt"], "output.dt", s.output_dt_s, kMinOutputDt_s, kMaxOutputDt_s, false, "s");
-    }
+    if (out["dt"]) s.output_dt_s = read_field(c, out, "dt", "output.dt");
   }
   check_scenario(s, c.at(root["parameters"] ? root["parameters"] : root));
   check_start(s, s.aircraft.start_where.empty() ? c.at(root["aircraft"]) : s.aircraft.start_where);
@@ -514,13 +433,16 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     if (!v) throw InputError(where, name, err);
     return *v;
   };
-  auto range = [&](double v, double lo, double hi, bool lo_excl, std::string_view unit) {
-    if (std::string problem = range_problem(v, lo, hi, lo_excl, unit); !problem.empty()) throw InputError(where, name, problem);
+  // A field of the table, read and checked by its rule.
+  auto read_checked = [&](std::string_view field) {
+    const AircraftField& f = aircraft_field(field);
+    const double v = read(f.unit);
+    if (std::string problem = field_problem(f, v); !problem.empty()) throw InputError(where, name, problem);
+    return v;
   };
-  if (name == "PA2") { a.PA2_ft = read(kAltitude); range(a.PA2_ft, 0, 60000, true, "ft"); }
+  if (name == "PA2") a.PA2_ft = read_checked(name);
   else if (name == "airspeed") {
-    const double V = read(kSpeed);
-    range(V, 0, 3000, false, "ft/s");
+    const double V = read_checked(name);
     if (a.DPA_E_ft_s) {
       // On a base that gives DPA, the airspeed scales that vector, keeping its direction.
       const double n = a.DPA_E_ft_s->norm();
@@ -529,12 +451,10 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     } else {
       a.airspeed_ft_s = V;
     }
-  } else if (name == "flight_path_angle") {
-    a.flight_path_angle_rad = read(kAngle);
-    range(*a.flight_path_angle_rad * kRadToDeg, -90, 90, false, "deg");
-  } else if (name == "THAV") { a.THAV_rad = read(kAngle); range(a.THAV_rad * kRadToDeg, -90, 90, false, "deg"); }
-  else if (name == "THAB") { a.THAB_rad = read(kAngle); range(a.THAB_rad * kRadToDeg, -360, 360, false, "deg"); }
-  else if (name == "THAR") { a.THAR_rad = read(kAngle); range(a.THAR_rad * kRadToDeg, -360, 360, false, "deg"); }
+  } else if (name == "flight_path_angle") a.flight_path_angle_rad = read_checked(name);
+  else if (name == "THAV") a.THAV_rad = read_checked(name);
+  else if (name == "THAB") a.THAB_rad = read_checked(name);
+  else if (name == "THAR") a.THAR_rad = read_checked(name);
   else if (name == "interpolation") {
     if (value == "hold") a.interpolation = Interpolation::hold;
     else if (value == "linear") a.interpolation = Interpolation::linear;
@@ -545,8 +465,7 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     a.start_s = *v;
     a.start_where = where;
   } else if (name == "dt") {
-    s.output_dt_s = read(kTime);
-    range(s.output_dt_s, kMinOutputDt_s, kMaxOutputDt_s, false, "s");
+    s.output_dt_s = read_checked(name);
   } else if (std::find(std::begin(kTableColumns) + 1, std::end(kTableColumns), name) != std::end(kTableColumns)) {
     // A table column given as a constant replaces that column for the whole run.
     const double v = read(column_unit(name));
