@@ -57,6 +57,7 @@ endfunction()
 set(TRES_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(common)
+add_subdirectory(model)
 add_subdirectory(image)
 add_subdirectory(sim)
 add_subdirectory(assets)

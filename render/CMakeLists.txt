@@ -16,5 +16,5 @@ target_include_directories(tres_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 set_source_files_properties(src/gl_context_osmesa.cpp PROPERTIES
   COMPILE_DEFINITIONS "TRES_OSMESA_SONAME=\"${tres_osmesa_soname}\"")
 target_link_libraries(tres_render
-  PUBLIC tres::common tres::image tres::assets
+  PUBLIC tres::common tres::model tres::image tres::assets
   PRIVATE Freetype::Freetype nlohmann_json::nlohmann_json yaml-cpp fmt::fmt tres_warnings ${CMAKE_DL_LIBS})

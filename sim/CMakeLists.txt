@@ -5,5 +5,5 @@ add_library(tres_sim ${sim_sources})
 add_library(tres::sim ALIAS tres_sim)
 target_include_directories(tres_sim PUBLIC include)
 target_link_libraries(tres_sim
-  PUBLIC tres::common Eigen3::Eigen
+  PUBLIC tres::common tres::model Eigen3::Eigen
   PUBLIC nlohmann_json::nlohmann_json PRIVATE tres_warnings yaml-cpp fmt::fmt)

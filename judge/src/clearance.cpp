@@ -623,7 +623,7 @@ ClearanceResult judge_clearance(const AircraftSurfaces& aircraft, const Track& t
 
   const Primitive crew{[&](const TrackPath::Pose& p) {
                          const Vector3d m2 = p.q_AM * Vector3d::UnitY();
-                         return std::pair<Vector3d, Vector3d>{p.p_AM_A - sizes.feet_ft * m2, p.p_AM_A + sizes.head_ft * m2};
+                         return std::pair<Vector3d, Vector3d>{model::feet_point(p.p_AM_A, m2, sizes), model::head_point(p.p_AM_A, m2, sizes)};
                        },
                        sizes.crew_radius_ft, &path.crew_rate()};
   const Primitive rocket{[&](const TrackPath::Pose& p) {

@@ -279,9 +279,8 @@ class SheetPainter {
       }
     }
     if (panel.view == View::kSide) {  // the seat-back rail, for orientation
-      const double g = sizes_.gamm_deg * std::numbers::pi / 180.0;
-      const Eigen::Vector3d u_A(-std::sin(g), std::cos(g), 0.0);
-      list_.segment(to_px(-sizes_.hmf_ft * u_A), to_px((4.0) * u_A), px(2.0), rgb(0x7A6A50));
+      const Eigen::Vector3d u_A = model::rail_axis_A(sizes_);
+      list_.segment(to_px(model::feet_point(Eigen::Vector3d::Zero(), u_A, sizes_)), to_px((4.0) * u_A), px(2.0), rgb(0x7A6A50));
     }
     // Tracks.
     const std::size_t n = run_.history.rows();
@@ -313,8 +312,8 @@ class SheetPainter {
       arrow_head(tail, nose, std::max(px(9), 0.55 * px_per_ft), kRocketColor);
       // Crewman: a stick figure head to feet with a chest tick and a head disc.
       const Point head = to_px(p.head_A), feet = to_px(p.feet_A);
-      const Point chest = to_px(p.p_AM_A + 0.9 * (p.head_A - p.p_AM_A) / sizes_.hmh_ft * 1.0);
-      const Point chest_fwd = to_px(p.p_AM_A + 0.9 * (p.head_A - p.p_AM_A) / sizes_.hmh_ft + 1.0 * p.m1_A);
+      const Point chest = to_px(p.p_AM_A + 0.9 * (p.head_A - p.p_AM_A) / sizes_.head_ft * 1.0);
+      const Point chest_fwd = to_px(p.p_AM_A + 0.9 * (p.head_A - p.p_AM_A) / sizes_.head_ft + 1.0 * p.m1_A);
       list_.segment(feet, head, px(2.4), kCrewColor);
       list_.segment(chest, chest_fwd, px(2.0), kCrewColor);
       list_.dot(head, std::max(px(3.5), 0.35 * px_per_ft), kCrewColor);

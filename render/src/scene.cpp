@@ -9,10 +9,12 @@
 #include <fmt/format.h>
 
 #include "tres/common/error.hpp"
+#include "tres/model/constants.hpp"
+#include "tres/model/frames.hpp"
 
 namespace tres::render {
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = model::kDegToRad;
 constexpr std::array<std::string_view, 18> kColumns = {"T",    "THAV", "THAB", "THAR", "AMA1", "AMA2",
                                                         "AMA3", "ARA1", "ARA2", "ARA3", "QM0",  "QM1",
                                                         "QM2",  "QM3",  "QR0",  "QR1",  "QR2",  "QR3"};
@@ -20,13 +22,15 @@ constexpr std::array<std::string_view, 18> kColumns = {"T",    "THAV", "THAB", "
 
 BodySizes BodySizes::from(const Scenario& scenario) {
   BodySizes b;
-  b.hmh_ft = scenario.parameter("HMH", b.hmh_ft);
-  b.hmf_ft = scenario.parameter("HMF", b.hmf_ft);
-  b.rl_ft = scenario.parameter("RL", b.rl_ft);
-  b.xlr_ft = scenario.parameter("XLR", b.xlr_ft);
-  b.gamm_deg = scenario.parameter("GAMM", b.gamm_deg);
-  b.xlm1_ft = scenario.parameter("XLM1", b.xlm1_ft);
-  b.xlm2_ft = scenario.parameter("XLM2", b.xlm2_ft);
+  b.head_ft = scenario.parameter("HMH", b.head_ft);
+  b.feet_ft = scenario.parameter("HMF", b.feet_ft);
+  b.crew_radius_ft = scenario.parameter("CREW_RADIUS", b.crew_radius_ft);
+  b.rocket_length_ft = scenario.parameter("RL", b.rocket_length_ft);
+  b.rocket_tie_ft = scenario.parameter("XLR", b.rocket_tie_ft);
+  b.structure_ft = scenario.parameter("HTSTR", b.structure_ft);
+  b.rail_aft_rad = scenario.parameter("GAMM", 7.0) * kDeg;  // the file's unit is deg
+  b.harness_m1_ft = scenario.parameter("XLM1", b.harness_m1_ft);
+  b.harness_m2_ft = scenario.parameter("XLM2", b.harness_m2_ft);
   b.tl_ft = scenario.parameter("TL", b.tl_ft);
   b.ljtmax_lbf = scenario.parameter("LJTMAX", b.ljtmax_lbf);
   return b;
@@ -48,22 +52,19 @@ ScenePose SceneTrack::at_row(std::size_t r) const {
   const auto v = [&](std::string_view name) { return history_.column(name)[r]; };
   ScenePose p;
   p.t_s = v("T");
-  const Eigen::Matrix3d R_EA = (Eigen::AngleAxisd(-v("THAB") * kDeg, Eigen::Vector3d::UnitY()) *
-                                Eigen::AngleAxisd(v("THAV") * kDeg, Eigen::Vector3d::UnitZ()) *
-                                Eigen::AngleAxisd(v("THAR") * kDeg, Eigen::Vector3d::UnitX()))
-                                   .toRotationMatrix();
+  const Eigen::Matrix3d R_EA = model::q_EA_from_angles(v("THAB") * kDeg, v("THAV") * kDeg, v("THAR") * kDeg).toRotationMatrix();
   const Eigen::Quaterniond q_EM(v("QM0"), v("QM1"), v("QM2"), v("QM3"));
   const Eigen::Quaterniond q_ER(v("QR0"), v("QR1"), v("QR2"), v("QR3"));
   const Eigen::Matrix3d R_AM = R_EA.transpose() * q_EM.normalized().toRotationMatrix();
   const Eigen::Matrix3d R_AR = R_EA.transpose() * q_ER.normalized().toRotationMatrix();
   p.p_AM_A = {v("AMA1"), v("AMA2"), v("AMA3")};
-  p.head_A = p.p_AM_A + sizes_.hmh_ft * R_AM.col(1);
-  p.feet_A = p.p_AM_A - sizes_.hmf_ft * R_AM.col(1);
+  p.head_A = model::head_point(p.p_AM_A, R_AM.col(1), sizes_);
+  p.feet_A = model::feet_point(p.p_AM_A, R_AM.col(1), sizes_);
   p.m1_A = R_AM.col(0);
   p.p_AR_A = {v("ARA1"), v("ARA2"), v("ARA3")};
   // The tie point (tail end) is XLR behind the CG; the nose the rest of the length ahead.
-  p.tail_A = p.p_AR_A - sizes_.xlr_ft * R_AR.col(0);
-  p.nose_A = p.p_AR_A + (sizes_.rl_ft - sizes_.xlr_ft) * R_AR.col(0);
+  p.tail_A = model::tie_point(p.p_AR_A, R_AR.col(0), sizes_);
+  p.nose_A = model::nose_point(p.p_AR_A, R_AR.col(0), sizes_);
   return p;
 }
 
@@ -87,9 +88,7 @@ Eigen::Vector3f rgb3(float r, float g, float b) { return {r, g, b}; }
 }  // namespace
 
 Eigen::Quaterniond aircraft_attitude(double thav_deg, double thab_deg, double thar_deg) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(-thab_deg * kDeg, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(thav_deg * kDeg, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(thar_deg * kDeg, Eigen::Vector3d::UnitX()));
+  return model::q_EA_from_angles(thab_deg * kDeg, thav_deg * kDeg, thar_deg * kDeg);
 }
 
 std::span<const std::string_view> StateTrack::required_columns() {
@@ -227,33 +226,22 @@ const SceneLine* Scene::find_line(std::string_view name) const noexcept {
 
 std::span<const std::string_view> SceneSetup::camera_names() { return kCameras; }
 
-Eigen::Vector3d rail_direction_A(double gamm_deg) {
-  // GAMM aft of the up axis a2, in the aircraft's plane of symmetry (x forward, so aft is -x).
-  return {-std::sin(gamm_deg * kDeg), std::cos(gamm_deg * kDeg), 0.0};
-}
-
 Eigen::Vector3d tie_point_A(const SceneState& s, const BodySizes& sizes) {
-  return s.p_AR_A - sizes.xlr_ft * s.R_AR().col(0);
+  return model::tie_point(s.p_AR_A, s.R_AR().col(0), sizes);
 }
 
 Eigen::Vector3d harness_A(const SceneState& s, const BodySizes& sizes) {
-  const Eigen::Matrix3d R_AM = s.R_AM();
-  return s.p_AM_A + sizes.xlm1_ft * R_AM.col(0) + sizes.xlm2_ft * R_AM.col(1);
+  return model::harness_point(s.p_AM_A, s.R_AM(), sizes);
 }
 
-Scene build_scene(const SceneState& state, const SceneSetup& setup) {
-  const BodySizes& z = setup.sizes;
-  const Eigen::Matrix3d R_EA = state.q_EA.toRotationMatrix();
-  const Eigen::Matrix3d R_AM = state.R_AM();
-  const Eigen::Matrix3d R_AR = state.R_AR();
-  Scene scene;
-  scene.t_s = state.t_s;
+namespace {
 
-  // World axes W: the aircraft's for the aircraft-relative cameras; for chase, E axes with the
-  // origin at the crewman's CG (keeps the numbers sent to float small 10,000 ft up).
+// The camera and the world axes W: the aircraft's for the aircraft-relative cameras; for chase, E
+// axes with the origin at the crewman's CG (keeps the numbers sent to float small 10,000 ft up).
+// Returns T_WA, aircraft axes to W.
+Eigen::Affine3d place_camera(Scene& scene, const SceneState& state, const std::string& c, const Eigen::Matrix3d& R_EA) {
   Eigen::Affine3d T_WA = Eigen::Affine3d::Identity();
   SceneCamera& cam = scene.camera;
-  const std::string& c = setup.camera;
   if (c == "chase") {
     scene.world = Scene::World::kEarth;
     T_WA.linear() = R_EA;
@@ -302,18 +290,21 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
       throw InputError("", "camera", fmt::format("'{}' is not one of follow, aircraft, chase, side, rear, top", c));
     }
   }
-  // "follow" starts from the aircraft camera; the story (story.hpp) moves it with the crewman.
-  scene.T_WA = T_WA;
+  return T_WA;
+}
 
-  // Bodies. The rocket and the crewman models are scaled to the run's sizes: the rocket so
-  // that its tie point lands XLR behind the CG and its length is RL; the crewman so that he
-  // spans HMF below to HMH above his CG.
-  const double a_r = z.rl_ft / (setup.rocket_model_nose_ft - setup.rocket_model_tail_ft);
+// Bodies. The rocket and the crewman models are scaled to the run's sizes: the rocket so that its
+// tie point lands XLR behind the CG and its length is RL; the crewman so that he spans HMF below
+// to HMH above his CG. The flame while the rocket burns.
+void add_bodies(Scene& scene, const SceneState& state, const SceneSetup& setup, const Eigen::Affine3d& T_WA,
+                const Eigen::Matrix3d& R_AM, const Eigen::Matrix3d& R_AR) {
+  const BodySizes& z = setup.sizes;
+  const double a_r = z.rocket_length_ft / (setup.rocket_model_nose_ft - setup.rocket_model_tail_ft);
   const Eigen::Affine3d T_R_model =
-      Eigen::Translation3d(-z.xlr_ft - a_r * setup.rocket_model_tie_ft, 0.0, 0.0) * Eigen::Scaling(a_r);
-  const double a_m = (z.hmh_ft + z.hmf_ft) / (setup.crewman_model_head_ft - setup.crewman_model_feet_ft);
+      Eigen::Translation3d(model::tie_point_R(z).x() - a_r * setup.rocket_model_tie_ft, 0.0, 0.0) * Eigen::Scaling(a_r);
+  const double a_m = (z.head_ft + z.feet_ft) / (setup.crewman_model_head_ft - setup.crewman_model_feet_ft);
   const Eigen::Affine3d T_M_model =
-      Eigen::Translation3d(0.0, z.hmh_ft - a_m * setup.crewman_model_head_ft, 0.0) * Eigen::Scaling(a_m);
+      Eigen::Translation3d(0.0, model::head_M(z).y() - a_m * setup.crewman_model_head_ft, 0.0) * Eigen::Scaling(a_m);
   const Eigen::Affine3d T_AR = Eigen::Translation3d(state.p_AR_A) * Eigen::Affine3d(R_AR);
   const Eigen::Affine3d T_AM = Eigen::Translation3d(state.p_AM_A) * Eigen::Affine3d(R_AM);
   for (const ScenePart& p : setup.parts) {
@@ -331,17 +322,21 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
   if (state.thrust_lbf > 0.0) {
     const double f = std::clamp(state.thrust_lbf / z.ljtmax_lbf, 0.0, 1.0);
     const double length = 0.8 + 3.5 * f, radius = 0.28 * (0.6 + 0.4 * f);
-    const Eigen::Vector3d tail_R(-z.xlr_ft, 0.0, 0.0);
+    const Eigen::Vector3d tail_R = model::tie_point_R(z);
     const Eigen::Affine3d outer = Eigen::Translation3d(tail_R) * Eigen::Scaling(length, radius, radius);
     const Eigen::Affine3d inner = Eigen::Translation3d(tail_R) * Eigen::Scaling(0.55 * length, 0.6 * radius, 0.6 * radius);
     scene.objects.push_back({"flame", "cone", T_WA * T_AR * inner, rgb3(1.0F, 0.85F, 0.25F), 1.0F, true});
     scene.objects.push_back({"flame", "cone", T_WA * T_AR * outer, rgb3(1.0F, 0.38F, 0.05F), 0.55F, true});
   }
+}
 
-  // Lines: the seat-back rail, and the towline from the tie point to the harness while the
-  // line is attached. A deployed line whose chord is shorter than TL hangs slack: drawn as a
-  // parabola below the chord (toward the ground) with the sag that gives it length TL.
-  const Eigen::Vector3d u_A = rail_direction_A(z.gamm_deg);
+// Lines: the seat-back rail, and the towline from the tie point to the harness while the line is
+// attached. A deployed line whose chord is shorter than TL hangs slack: drawn as a parabola below
+// the chord (toward the ground) with the sag that gives it length TL.
+void add_lines(Scene& scene, const SceneState& state, const SceneSetup& setup, const Eigen::Affine3d& T_WA,
+               const Eigen::Matrix3d& R_EA) {
+  const BodySizes& z = setup.sizes;
+  const Eigen::Vector3d u_A = model::rail_axis_A(z);
   scene.lines.push_back({"rail", {T_WA * Eigen::Vector3d::Zero(), T_WA * (setup.rail_length_ft * u_A)}, 4.0,
                          rgb3(0.30F, 0.06F, 0.03F), {}});
   if (state.line <= 1) {
@@ -373,8 +368,11 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
     }
     scene.lines.push_back(std::move(line));
   }
+}
 
-  // HUD.
+// The HUD: title, time and phase, GEES and thrust, camera, verdict and warnings.
+void add_hud(Scene& scene, const SceneState& state, const SceneSetup& setup) {
+  const std::string& c = setup.camera;
   if (!setup.title.empty()) scene.hud.push_back(setup.title);
   scene.hud.push_back(fmt::format("t = {:.3f} s    phase: {}", state.t_s, phase_name(state.line, state.crew)));
   scene.hud.push_back(fmt::format("GEES {:.1f} g    THRUST {:.0f} lbf", state.gees, state.thrust_lbf));
@@ -383,6 +381,21 @@ Scene build_scene(const SceneState& state, const SceneSetup& setup) {
   for (const auto& w : setup.warnings) {
     for (auto& line : hud_verdict_lines("WARNING: " + w)) scene.hud.push_back(std::move(line));
   }
+}
+
+}  // namespace
+
+Scene build_scene(const SceneState& state, const SceneSetup& setup) {
+  const Eigen::Matrix3d R_EA = state.q_EA.toRotationMatrix();
+  const Eigen::Matrix3d R_AM = state.R_AM();
+  const Eigen::Matrix3d R_AR = state.R_AR();
+  Scene scene;
+  scene.t_s = state.t_s;
+  // "follow" starts from the aircraft camera; the story (story.hpp) moves it with the crewman.
+  scene.T_WA = place_camera(scene, state, setup.camera, R_EA);
+  add_bodies(scene, state, setup, scene.T_WA, R_AM, R_AR);
+  add_lines(scene, state, setup, scene.T_WA, R_EA);
+  add_hud(scene, state, setup);
   return scene;
 }
 

@@ -4,6 +4,8 @@
 #include <map>
 #include <tuple>
 
+#include "tres/model/body.hpp"
+
 namespace tres::render {
 namespace {
 
@@ -93,7 +95,7 @@ Eigen::AlignedBox3d model_bounds_ft(const assets::Model& model) {
 }
 
 Eigen::AlignedBox3d fallback_aircraft_box() {
-  return {Eigen::Vector3d(-24.85, -7.25, -25.0), Eigen::Vector3d(14.0, 6.5, 25.0)};
+  return model::fallback_aircraft_box_A();
 }
 
 }  // namespace tres::render

@@ -288,7 +288,7 @@ Story make_story(const RunData& run, const StateTrack& track, const BodySizes& s
     if (const assets::MeshPart* part = aircraft->find(s.key->part)) {
       const SceneState& st = *at_key;
       const Eigen::Vector3d up_A = st.R_AM().col(1);
-      s.key_point_A = nearest_point(*part, st.p_AM_A - sizes.hmf_ft * up_A, st.p_AM_A + sizes.hmh_ft * up_A);
+      s.key_point_A = nearest_point(*part, model::feet_point(st.p_AM_A, up_A, sizes), model::head_point(st.p_AM_A, up_A, sizes));
     }
   }
 

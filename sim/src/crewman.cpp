@@ -5,19 +5,27 @@
 
 namespace tres::sim {
 
-Vec3 rail_axis_A(const Parameters& p) { return {-std::sin(p.GAMM), std::cos(p.GAMM), 0.0}; }
-
-Mat3 R_AM_seated(const Parameters& p) {
-  Mat3 R;
-  R.col(0) = Vec3(std::cos(p.GAMM), std::sin(p.GAMM), 0.0);
-  R.col(1) = rail_axis_A(p);
-  R.col(2) = Vec3(0.0, 0.0, 1.0);
-  return R;
+model::BodySizes body_sizes(const Parameters& p) {
+  model::BodySizes b;
+  b.head_ft = p.HMH;
+  b.feet_ft = p.HMF;
+  b.crew_radius_ft = p.CREW_RADIUS;
+  b.harness_m1_ft = p.XLM1;
+  b.harness_m2_ft = p.XLM2;
+  b.rocket_length_ft = p.RL;
+  b.rocket_tie_ft = p.XLR;
+  b.structure_ft = p.HTSTR;
+  b.rail_aft_rad = p.GAMM;
+  return b;
 }
 
+Vec3 rail_axis_A(const Parameters& p) { return model::rail_axis_A(p.GAMM); }
+
+Mat3 R_AM_seated(const Parameters& p) { return model::R_AM_seated(p.GAMM); }
+
 Vec3 seated_harness_A(const Parameters& p) {
-  const Mat3 R = R_AM_seated(p);
-  return p.XLM1 * R.col(0) + p.XLM2 * R.col(1);
+  // The harness point (XLM1, XLM2, 0) in M axes turned into A, summed column by column.
+  return model::harness_point(Vec3::Zero(), R_AM_seated(p), body_sizes(p));
 }
 
 double emergence_travel_ft(const Parameters& p) { return p.HMF + p.HTSTR / std::cos(p.GAMM); }

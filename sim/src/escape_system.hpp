@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "tres/model/body.hpp"
 #include "tres/sim/aircraft.hpp"
 #include "tres/sim/crewman.hpp"
 #include "tres/sim/free_body.hpp"
@@ -85,12 +86,29 @@ class EscapeSystem {
   [[nodiscard]] double emergence_travel() const noexcept { return s_emerge_; }
 
  private:
+  // The steps of evaluate(), in its order (escape_system.cpp).
+  struct CrewFrame;
+  struct LineForces;
+  struct AeroLoads;
+  Quat aircraft_kinematics(double t, const State& y, const Phase& ph, const Vec3& launch_E, Snapshot& o) const;
+  BodyView rocket_kinematics(double t, const State& y, const Phase& ph, const Vec3& launch_E, double half_line_mass,
+                             Snapshot& o) const;
+  CrewFrame crew_kinematics(const State& y, const Phase& ph, const Quat& q_EA, const Vec3& launch_E,
+                            double half_line_mass, Snapshot& o) const;
+  LineForces line_forces(const Phase& ph, bool attached, Snapshot& o) const;
+  AeroLoads aero_loads(const CrewFrame& c, Snapshot& o) const;
+  void rocket_motion(const BodyView& R, const LineForces& line, const AeroLoads& aero, Snapshot& o) const;
+  void crew_motion(const Phase& ph, const CrewFrame& c, const LineForces& line, const AeroLoads& aero,
+                   Snapshot& o) const;
+
   Parameters p_;
   AircraftMotion ac_;
+  model::BodySizes sizes_;  // the body points' sizes (tres/model/body.hpp)
   Vec3 u_A_;           // rail axis
   Mat3 R_AM0_;         // seated attitude
   Quat q_AM0_;
   Vec3 harness_M_;     // harness point in M axes
+  Vec3 tie_R_;         // tie point in R axes
   Vec3 rocket_areas_, crew_areas_, J_R_, J_M_;
   double s_emerge_;
 };

@@ -454,7 +454,7 @@ class Runner {
     const AttitudeAngles ang = angles_from_R_EA(A.R_EA);
     const Vec3 w_R_E = s.R_ER * s.w_R_B;
     const Vec3 specific_M = s.R_EM.transpose() * (s.a_M_E - Vec3(0.0, -kG0_ft_s2, 0.0)) / kG0_ft_s2;
-    auto put3 = [&](int c, const Vec3& v, double scale = 1.0) {
+    auto put3 = [&](Column c, const Vec3& v, double scale = 1.0) {
       for (int i = 0; i < 3; ++i) r[static_cast<std::size_t>(c + i)] = v(i) * scale;
     };
     r[T] = t;

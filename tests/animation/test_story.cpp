@@ -243,8 +243,8 @@ TEST(Story, FollowCameraShowsTheCrewmanAtLeast48PxTall) {
   Scene scene = build_scene(s, box.setup);
   tell_story(scene, s, story, {s.t_s, 16.0, true, 3.0}, "follow");
   const Eigen::Vector3d up_A = s.R_AM().col(1);
-  const Eigen::Vector3d head = scene.camera.to_pixel(scene.T_WA * (s.p_AM_A + sizes.hmh_ft * up_A), 960, 540);
-  const Eigen::Vector3d feet = scene.camera.to_pixel(scene.T_WA * (s.p_AM_A - sizes.hmf_ft * up_A), 960, 540);
+  const Eigen::Vector3d head = scene.camera.to_pixel(scene.T_WA * tres::model::head_point(s.p_AM_A, up_A, sizes), 960, 540);
+  const Eigen::Vector3d feet = scene.camera.to_pixel(scene.T_WA * tres::model::feet_point(s.p_AM_A, up_A, sizes), 960, 540);
   const double extent = std::hypot(head.x() - feet.x(), head.y() - feet.y());
   std::printf("crewman on screen at the nearest approach (%.3f s): %.1f px\n", story.key->t_s, extent);
   EXPECT_GE(extent, 48.0);

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "tres/model/body.hpp"
+
 namespace tres::judge {
 
 /// One instant of a run, everything relative to the aircraft, in aircraft axes A (ft), except
@@ -26,31 +28,23 @@ struct PoseSample {
   double gees_g = 0.0;                                ///< GEES, g
 };
 
-/// The bodies' sizes that the judgement needs (docs/model.md §9 names in comments).
-struct BodySizes {
-  double head_ft = 2.5;          ///< HMH, CG to head along m2
-  double feet_ft = 3.5;          ///< HMF, CG to feet along -m2
-  double crew_radius_ft = 0.75;  ///< CREW_RADIUS
-  double harness_m1_ft = 0.0;    ///< XLM1
-  double harness_m2_ft = 1.5;    ///< XLM2
-  double rocket_length_ft = 2.36;  ///< RL, centred on the CG
-  double rocket_radius_ft = 0.2;   ///< fixed by docs/model.md §10
-  double rocket_tie_ft = 1.2;      ///< XLR, tie point aft of the rocket CG
+/// The bodies' sizes (tres/model/body.hpp: HMH, HMF, CREW_RADIUS, XLM1, XLM2, RL, XLR, HTSTR, GAMM;
+/// the judge's capsule for the rocket is RL long, centred on its CG) and the two margins of the
+/// judgement (docs/model.md §9 names in comments).
+struct BodySizes : model::BodySizes {
   double box_margin_ft = 10.0;     ///< BOX_MARGIN
   double clear_margin_ft = 0.0;    ///< CLEAR_MARGIN
-  double structure_ft = 0.5;       ///< HTSTR, fuselage structure above the seated CG
-  double rail_aft_rad = 0.12217304763960307;  ///< GAMM, the rail aft of the aircraft's up axis (7 deg)
 };
 
-/// The line's end points in A axes (docs/model.md §5): the rocket's tie point XLR behind its CG
-/// along r1, and the harness XLM1 forward of and XLM2 above the crewman's CG.
+/// The line's end points in A axes (docs/model.md §5): the rocket's tie point and the harness of
+/// tres/model/body.hpp, placed by the bodies' attitudes q_AR and q_AM.
 [[nodiscard]] inline Eigen::Vector3d tie_point_A(const Eigen::Vector3d& p_AR_A, const Eigen::Quaterniond& q_AR,
                                                  const BodySizes& sizes) {
-  return p_AR_A - sizes.rocket_tie_ft * (q_AR * Eigen::Vector3d::UnitX());
+  return model::tie_point(p_AR_A, q_AR * Eigen::Vector3d::UnitX(), sizes);
 }
 [[nodiscard]] inline Eigen::Vector3d harness_point_A(const Eigen::Vector3d& p_AM_A, const Eigen::Quaterniond& q_AM,
                                                      const BodySizes& sizes) {
-  return p_AM_A + q_AM * Eigen::Vector3d(sizes.harness_m1_ft, sizes.harness_m2_ft, 0.0);
+  return model::harness_point(p_AM_A, q_AM, sizes);
 }
 
 /// Until when a strike decides the run (docs/model.md §10 "Window"; JUDGE_HORIZON).

@@ -13,23 +13,18 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "tres/model/body.hpp"
 #include "tres/render/draw_list.hpp"
 #include "tres/render/run_data.hpp"
 #include "tres/render/silhouette.hpp"
 
 namespace tres::render {
 
-/// Body sizes from scenario.resolved.yaml (docs/model.md §9 defaults when absent).
-struct BodySizes {
-  double hmh_ft = 2.5;   ///< crewman CG to head
-  double hmf_ft = 3.5;   ///< crewman CG to feet
-  double rl_ft = 2.36;   ///< rocket length
-  double xlr_ft = 1.2;   ///< rocket CG to tie point (aft)
-  double gamm_deg = 7.0; ///< seat-back rail aft of vertical
-  double xlm1_ft = 0.0;  ///< harness forward of the crewman CG
-  double xlm2_ft = 1.5;  ///< harness above the crewman CG
-  double tl_ft = 10.0;   ///< towline length (a deployed line shorter than this chord sags)
-  double ljtmax_lbf = 2000.0;  ///< maximum thrust (sizes the flame)
+/// The bodies' sizes (tres/model/body.hpp) and the two more numbers the pictures need, from
+/// scenario.resolved.yaml (docs/model.md §9 defaults when absent).
+struct BodySizes : model::BodySizes {
+  double tl_ft = 10.0;         ///< TL, towline length (a deployed line shorter than this chord sags)
+  double ljtmax_lbf = 2000.0;  ///< LJTMAX, maximum thrust (sizes the flame)
   [[nodiscard]] static BodySizes from(const Scenario& scenario);
 };
 
@@ -77,7 +72,7 @@ struct SceneState {
   [[nodiscard]] Eigen::Matrix3d R_AR() const { return q_EA.toRotationMatrix().transpose() * q_ER.toRotationMatrix(); }
 };
 
-/// R_EA = Ry(-THAB) Rz(THAV) Rx(THAR), angles in degrees (docs/file-format.md).
+/// R_EA = Ry(-THAB) Rz(THAV) Rx(THAR), angles in degrees (docs/file-format.md): model::q_EA_from_angles.
 [[nodiscard]] Eigen::Quaterniond aircraft_attitude(double thav_deg, double thab_deg, double thar_deg);
 
 /// Samples a history at rows or at any instant. Discrete columns (LINE, CREW) and S hold the
@@ -252,9 +247,8 @@ struct SceneSetup {
 /// its "; " clauses (a clause longer than that gets a line of its own), the later lines indented.
 [[nodiscard]] std::vector<std::string> hud_verdict_lines(std::string_view verdict, std::size_t max_chars = 60);
 
-/// u_A: the seat-back rail's direction, GAMM aft of the aircraft's up axis.
-[[nodiscard]] Eigen::Vector3d rail_direction_A(double gamm_deg);
-/// The rocket's tie point CG - XLR r1 and the harness CG + XLM1 m1 + XLM2 m2, A axes, ft.
+/// The rocket's tie point CG - XLR r1 and the harness CG + XLM1 m1 + XLM2 m2 (tres/model/body.hpp),
+/// A axes, ft.
 [[nodiscard]] Eigen::Vector3d tie_point_A(const SceneState& s, const BodySizes& sizes);
 [[nodiscard]] Eigen::Vector3d harness_A(const SceneState& s, const BodySizes& sizes);
 

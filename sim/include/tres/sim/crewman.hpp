@@ -1,15 +1,21 @@
 #pragma once
 // The crewman (docs/model.md §6): seat-back rail geometry, exposure, emergence, rail friction.
+#include "tres/model/body.hpp"
+#include "tres/model/history_schema.hpp"
 #include "tres/sim/parameters.hpp"
 #include "tres/sim/rotation.hpp"
 
 namespace tres::sim {
 
-enum class CrewMode { seated = 0, rail = 1, free = 2 };
+/// Where the crewman is: the history's CREW code (tres/model/history_schema.hpp).
+using CrewMode = model::CrewCode;
 
-/// Rail direction u_A = (-sin GAMM, cos GAMM, 0).
+/// The bodies' sizes from the parameters (HMH, HMF, CREW_RADIUS, XLM1, XLM2, RL, XLR, HTSTR, GAMM).
+[[nodiscard]] model::BodySizes body_sizes(const Parameters& p);
+
+/// Rail direction u_A = (-sin GAMM, cos GAMM, 0) (model::rail_axis_A).
 [[nodiscard]] Vec3 rail_axis_A(const Parameters& p);
-/// Seated attitude R_AM: m1 = (cos GAMM, sin GAMM, 0), m2 = u_A, m3 = (0, 0, 1).
+/// Seated attitude R_AM: m1 = (cos GAMM, sin GAMM, 0), m2 = u_A, m3 = (0, 0, 1) (model::R_AM_seated).
 [[nodiscard]] Mat3 R_AM_seated(const Parameters& p);
 /// Harness point of the seated crewman relative to the aircraft reference point, A axes.
 [[nodiscard]] Vec3 seated_harness_A(const Parameters& p);

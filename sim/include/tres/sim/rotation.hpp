@@ -1,7 +1,10 @@
 #pragma once
 // Rotations and attitude angles (docs/model.md §2). R_XY turns Y-axis components into X-axis ones.
+// The frames and R_EA from the angles are stated once, in tres/model/frames.hpp.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+#include "tres/model/frames.hpp"
 
 namespace tres::sim {
 
@@ -10,12 +13,12 @@ using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
 
 /// Right-handed rotations about E's axes 1 (north), 2 (up), 3 (east).
-[[nodiscard]] Mat3 rot1(double a);
-[[nodiscard]] Mat3 rot2(double a);
-[[nodiscard]] Mat3 rot3(double a);
+using model::rot1;
+using model::rot2;
+using model::rot3;
 
 /// R_EA = Ry(-psi) Rz(theta) Rx(phi): heading psi east of north, pitch theta, bank phi (right wing down).
-[[nodiscard]] Mat3 R_EA_from_angles(double heading_rad, double pitch_rad, double bank_rad);
+using model::R_EA_from_angles;
 
 struct AttitudeAngles {
   double heading_rad, pitch_rad, bank_rad;  ///< THAB, THAV, THAR

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "tres/model/body.hpp"
 #include "tres/sim/aircraft.hpp"
 #include "tres/sim/history.hpp"
 #include "tres/sim/parameters.hpp"
@@ -25,7 +26,7 @@ struct RunOptions {
   Recording recording = Recording::history;
   /// The aircraft's bounding box in A axes (ft) for the box_exit event (docs/model.md §7). By
   /// default the extent of the docs/aircraft.md layout; tres run passes the loaded model's bounds.
-  Eigen::AlignedBox3d aircraft_box_A{Eigen::Vector3d(-24.85, -7.25, -25.0), Eigen::Vector3d(14.0, 6.5, 25.0)};
+  Eigen::AlignedBox3d aircraft_box_A = model::fallback_aircraft_box_A();
   long max_events = 20000;     ///< guard against chattering stick-slip
   long max_steps = 5'000'000;  ///< bounded work
 };

@@ -1,0 +1,1 @@
+tres_test_dir(model LIBS tres::model tres::sim)
