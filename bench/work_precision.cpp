@@ -74,7 +74,7 @@ double track_error(const History& h, const History& ref) {
     const auto it = at.find(row[T]);
     if (it == at.end()) continue;
     const HistoryRow& r = *it->second;
-    for (const int c : {PM1, PR1}) {
+    for (const Column c : {PM1, PR1}) {
       const double d = std::hypot(row[c] - r[c], row[c + 1] - r[c + 1], row[c + 2] - r[c + 2]);
       worst = std::max(worst, d);
     }
