@@ -4,6 +4,7 @@
 
 #include "tres/assets/model.hpp"
 #include "tres/sim/constants.hpp"
+#include "tres/sim/crewman.hpp"
 #include "tres/sim/rotation.hpp"
 
 namespace tres::pipeline {
@@ -15,17 +16,9 @@ Judge::Judge(const assets::Model& aircraft) : surfaces_(std::make_shared<judge::
 
 judge::BodySizes body_sizes(const sim::Parameters& p) {
   judge::BodySizes b;
-  b.head_ft = p.HMH;
-  b.feet_ft = p.HMF;
-  b.crew_radius_ft = p.CREW_RADIUS;
-  b.harness_m1_ft = p.XLM1;
-  b.harness_m2_ft = p.XLM2;
-  b.rocket_length_ft = p.RL;
-  b.rocket_tie_ft = p.XLR;
+  static_cast<model::BodySizes&>(b) = sim::body_sizes(p);  // the bodies as the simulation has them
   b.box_margin_ft = p.BOX_MARGIN;
   b.clear_margin_ft = p.CLEAR_MARGIN;
-  b.structure_ft = p.HTSTR;
-  b.rail_aft_rad = p.GAMM;
   return b;
 }
 
@@ -191,7 +184,7 @@ Json outcome_json(const Outcome& o, const sim::Scenario& s, const sim::RunResult
 Outcome judge_run(const Judge& judge, const sim::Scenario& s, const sim::RunResult& r) {
   Outcome o;
   const judge::Track track = track_from_history(r.history, r);
-  const judge::BodySizes sizes = body_sizes(s.params);
+  const judge::BodySizes sizes = pipeline::body_sizes(s.params);
   const judge::Rules rules = judge_rules(s.params);
   o.extracted = r.extracted;
   o.clearance = judge::judge_clearance(judge.surfaces(), track, sizes, rules);
