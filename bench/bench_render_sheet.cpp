@@ -17,8 +17,8 @@ namespace {
 std::filesystem::path run_dir() {
   static const std::filesystem::path dir = [] {
     const char* env = std::getenv("TRES_BENCH_RUN_DIR");
-    const std::filesystem::path d = env != nullptr ? std::filesystem::path(env)
-                                                   : std::filesystem::temp_directory_path() / "tres_bench_sheet_run";
+    const std::filesystem::path d =
+        env != nullptr ? std::filesystem::path(env) : std::filesystem::temp_directory_path() / "tres_bench_sheet_run";
     tres::render::write_synthetic_run(d, {.changed_tharv = true});
     return d;
   }();

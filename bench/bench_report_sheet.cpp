@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <string>
 
-#include "tres/report/report.hpp"
 #include "tres/pipeline/run_and_judge.hpp"
+#include "tres/report/report.hpp"
 #include "tres/sim/run_directory.hpp"
 #include "tres/sim/scenario.hpp"
 

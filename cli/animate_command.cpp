@@ -51,9 +51,10 @@ void add_animate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("RUN_DIR", args->run_dir, "Run directory written by tres run")->required();
   cmd->add_option("-o,--out", args->out_dir, "Output folder (created)")->required();
   cmd->add_option("--fps", args->options.fps, "Video frames per second")->capture_default_str();
-  auto* slowmo = cmd->add_option("--slowmo", args->options.slowmo,
-                                 "A constant pace: one simulated second lasts SLOWMO seconds of video (default: the review "
-                                 "pace, 4x to the box exit + 0.5 s then 1x, 16x around the strike or nearest approach, held 1 s)");
+  auto* slowmo =
+      cmd->add_option("--slowmo", args->options.slowmo,
+                      "A constant pace: one simulated second lasts SLOWMO seconds of video (default: the review "
+                      "pace, 4x to the box exit + 0.5 s then 1x, 16x around the strike or nearest approach, held 1 s)");
   cmd->add_option("--size", args->size, "Frame size WIDTHxHEIGHT, both even")->capture_default_str();
   cmd->add_option("--camera", args->options.camera,
                   "follow (his path relative to the aircraft, the aircraft in view) | aircraft (fixed aft and above) | "

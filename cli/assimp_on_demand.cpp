@@ -26,10 +26,10 @@ namespace {
 
 // The entry points as the Itanium C++ ABI calls them: a member function takes `this` first.
 struct AssimpApi {
-  void (*importer_construct)(void* self) = nullptr;                                          // Importer::Importer()
-  void (*importer_destroy)(void* self) = nullptr;                                            // Importer::~Importer()
-  const void* (*read_file)(void* self, const char* file, unsigned flags) = nullptr;          // Importer::ReadFile
-  const char* (*error_string)(const void* self) = nullptr;                                   // Importer::GetErrorString
+  void (*importer_construct)(void* self) = nullptr;                                  // Importer::Importer()
+  void (*importer_destroy)(void* self) = nullptr;                                    // Importer::~Importer()
+  const void* (*read_file)(void* self, const char* file, unsigned flags) = nullptr;  // Importer::ReadFile
+  const char* (*error_string)(const void* self) = nullptr;                           // Importer::GetErrorString
   int (*material_color)(const void* material, const char* key, unsigned type, unsigned index, void* out) = nullptr;
 };
 
@@ -70,10 +70,11 @@ const AssimpApi& assimp() {
 extern "C" {
 void tres_assimp_importer_construct(void* self) __asm__("_ZN6Assimp8ImporterC1Ev");
 void tres_assimp_importer_destroy(void* self) __asm__("_ZN6Assimp8ImporterD1Ev");
-const void* tres_assimp_read_file(void* self, const char* file, unsigned flags) __asm__("_ZN6Assimp8Importer8ReadFileEPKcj");
+const void* tres_assimp_read_file(void* self, const char* file,
+                                  unsigned flags) __asm__("_ZN6Assimp8Importer8ReadFileEPKcj");
 const char* tres_assimp_error_string(const void* self) __asm__("_ZNK6Assimp8Importer14GetErrorStringEv");
-int tres_assimp_material_color(const void* material, const char* key, unsigned type, unsigned index, void* out) __asm__(
-    "aiGetMaterialColor");
+int tres_assimp_material_color(const void* material, const char* key, unsigned type, unsigned index,
+                               void* out) __asm__("aiGetMaterialColor");
 
 void tres_assimp_importer_construct(void* self) { assimp().importer_construct(self); }
 void tres_assimp_importer_destroy(void* self) { assimp().importer_destroy(self); }

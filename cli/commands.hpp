@@ -6,8 +6,8 @@
 #include <CLI/CLI.hpp>
 
 namespace tres::cli {
-void add_run_commands(CLI::App& app, int& exit_code);   // run, validate, params
-void add_plot_command(CLI::App& app, int& exit_code);   // plot sheet | conditions | sequence
+void add_run_commands(CLI::App& app, int& exit_code);     // run, validate, params
+void add_plot_command(CLI::App& app, int& exit_code);     // plot sheet | conditions | sequence
 void add_animate_command(CLI::App& app, int& exit_code);  // animate
 void add_report_command(CLI::App& app, int& exit_code);   // report
 void add_compare_command(CLI::App& app, int& exit_code);  // compare (exit 1 = differences)

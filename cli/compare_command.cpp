@@ -31,7 +31,8 @@ struct CompareArgs {
 void parse_tolerance(const std::string& text, compare::Tolerances& out) {
   const auto eq = text.find('=');
   const auto bad = [&](const std::string& why) {
-    return InputError("--tolerance", "", fmt::format("'{}': {}, expected NAME=ABS[,REL] (e.g. PM1=1e-4,1e-6)", text, why));
+    return InputError("--tolerance", "",
+                      fmt::format("'{}': {}, expected NAME=ABS[,REL] (e.g. PM1=1e-4,1e-6)", text, why));
   };
   if (eq == std::string::npos || eq == 0) throw bad("no NAME=");
   const std::string name = text.substr(0, eq), rest = text.substr(eq + 1);
@@ -66,8 +67,8 @@ void check_runs_under(const std::filesystem::path& root, bool accept_damaged) {
   };
   if (!fs::is_directory(root, ec)) return;  // compare says what is wrong with it
   check(root);
-  for (fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
-       it.increment(ec)) {
+  for (fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, ec), end;
+       !ec && it != end; it.increment(ec)) {
     if (it->is_directory(ec)) check(it->path());
   }
 }
@@ -82,8 +83,10 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("BASE", args->base, "The reference tree");
   cmd->add_option("NEW", args->next, "The tree to compare with it");
   cmd->add_option("-o,--out", args->out, "DIFF_DIR: index.html, report.json and the figures' base/new/diff PNGs");
-  cmd->add_option("--threshold", args->threshold, "Perceptual: YIQ distance (0-1) above which a pixel differs")->capture_default_str();
-  cmd->add_option("--limits", args->limits, "JSON file of perceptual pass/fail limits per figure kind (docs/compare.md)");
+  cmd->add_option("--threshold", args->threshold, "Perceptual: YIQ distance (0-1) above which a pixel differs")
+      ->capture_default_str();
+  cmd->add_option("--limits", args->limits,
+                  "JSON file of perceptual pass/fail limits per figure kind (docs/compare.md)");
   cmd->add_option("--tolerance", args->tolerances,
                   "NAME=ABS[,REL]: tolerance of a CSV column or a JSON path/key (repeatable)");
   cmd->add_option("--ssim-window", args->ssim_window, "Side of the SSIM window, pixels")->capture_default_str();

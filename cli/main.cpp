@@ -1,9 +1,9 @@
 // tres: the tractor-rocket escape simulator's command line.
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <string>
-#include <exception>
 
 #include <fmt/core.h>
 
@@ -25,9 +25,10 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) write() then fails with EFBIG, which names the file and
   // exits 4, instead of the signal killing tres without a word.
   std::signal(SIGXFSZ, SIG_IGN);
-  CLI::App app{"tres: six-degree-of-freedom simulation of a tractor-rocket escape system,\n"
-               "its judgement, and the report's figures.",
-               "tres"};
+  CLI::App app{
+      "tres: six-degree-of-freedom simulation of a tractor-rocket escape system,\n"
+      "its judgement, and the report's figures.",
+      "tres"};
   app.set_version_flag("--version", std::string(tres::version()));
   app.require_subcommand(1);
   app.fallthrough();

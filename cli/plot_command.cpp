@@ -68,7 +68,8 @@ void write_figure(render::FigureMaker& maker, render::Figure fig, const std::vec
                   const std::string& out, double dpi) {
   for (const auto& w : fig.warnings) fmt::print(stderr, "warning: {}\n", w);
   maker.stamp_warning(fig, stamped);
-  image::write_png(out, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kNone, .dpi = dpi});
+  image::write_png(out, fig.image, fig.metadata,
+                   {.compression_level = 1, .filter = image::PngFilter::kNone, .dpi = dpi});
   fmt::print("{}\n", out);
 }
 
@@ -76,7 +77,8 @@ void write_figure(render::FigureMaker& maker, render::Figure fig, const std::vec
 std::unique_ptr<assets::Model> try_load_aircraft() {
   const auto file = assets::assets_dir() / "models" / "aircraft.gltf";
   if (!std::filesystem::exists(file)) {
-    fmt::print(stderr, "warning: {} not found: the views are drawn without the aircraft's silhouettes\n", file.string());
+    fmt::print(stderr, "warning: {} not found: the views are drawn without the aircraft's silhouettes\n",
+               file.string());
     return nullptr;
   }
   return std::make_unique<assets::Model>(aircraft_model());  // the binary copy when there is one

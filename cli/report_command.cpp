@@ -37,21 +37,24 @@ void add_report_command(CLI::App& app, int& exit_code) {
                 "One 3-D animation per run (review layout and pace, 960x540, 30 fps MP4) and its poster (the default; "
                 "--no-animations skips them)");
   cmd->add_flag("--force", args->force, "Redo everything, ignoring what is up to date");
-  cmd->add_option("--conditions", args->conditions, "Folder of the flight conditions (default: report/conditions of the source tree)");
-  auto* sweeps = cmd->add_flag("--sweeps", args->sweeps,
-                               "Add the appendix: the sweeps listed in the sweeps folder's appendix.txt, their figures and findings");
+  cmd->add_option("--conditions", args->conditions,
+                  "Folder of the flight conditions (default: report/conditions of the source tree)");
+  auto* sweeps = cmd->add_flag(
+      "--sweeps", args->sweeps,
+      "Add the appendix: the sweeps listed in the sweeps folder's appendix.txt, their figures and findings");
   cmd->add_option("--sweeps-dir", args->sweeps_dir,
                   "Folder of the appendix's sweep files and appendix.txt (default: report/sweeps of the source tree)")
       ->needs(sweeps);
   cmd->add_option("--figure-threads", args->figure_threads, "Threads drawing sheets, one GL context each (default 1)")
       ->check(CLI::Range(1, 64))
       ->group("");  // for measurement (docs/performance.md); the output does not depend on it
-  cmd->footer("Only what changed is redone (each run's resolved scenario and the tres version, each figure's runs\n"
-              "and the stack fingerprint, each sweep's file, base scenario and tres version are hashed into\n"
-              "OUT/manifest.json with each item's file hashes: a damaged or edited output is redone, saying why).\n"
-              "Every file is written atomically; an interrupted report (or sweep) is completed\n"
-              "by the next one. Progress on a terminal; a summary line always.\n"
-              "The flight conditions are representative reconstructions, not the report's test data.");
+  cmd->footer(
+      "Only what changed is redone (each run's resolved scenario and the tres version, each figure's runs\n"
+      "and the stack fingerprint, each sweep's file, base scenario and tres version are hashed into\n"
+      "OUT/manifest.json with each item's file hashes: a damaged or edited output is redone, saying why).\n"
+      "Every file is written atomically; an interrupted report (or sweep) is completed\n"
+      "by the next one. Progress on a terminal; a summary line always.\n"
+      "The flight conditions are representative reconstructions, not the report's test data.");
   cmd->callback([args, &exit_code] {
     report::ReportOptions options;
     options.out = args->out;

@@ -14,7 +14,8 @@ std::vector<std::string> check_run_for_use(const std::filesystem::path& dir, boo
   if (!accept_damaged) {
     std::string text;
     for (const auto& p : c.problems) text += fmt::format("{}{}/{}", text.empty() ? "" : "\n", dir.string(), p);
-    throw InputError(text + "\n(the run directory is damaged: run it again, or give --accept-damaged to draw it anyway)");
+    throw InputError(text +
+                     "\n(the run directory is damaged: run it again, or give --accept-damaged to draw it anyway)");
   }
   std::vector<std::string> out;
   for (const auto& p : c.problems) out.push_back(fmt::format("DAMAGED, drawn anyway: {}/{}", dir.string(), p));

@@ -29,7 +29,8 @@ struct RunArgs {
 
 void run(const RunArgs& a) {
   const sim::Scenario s = load_scenario_with_sets(a.scenario, a.sets);
-  if (!(a.rtol > 0.0 && a.rtol < 1e-2)) throw InputError("--rtol", "", fmt::format("{} is out of range; expected 0 < rtol < 0.01", a.rtol));
+  if (!(a.rtol > 0.0 && a.rtol < 1e-2))
+    throw InputError("--rtol", "", fmt::format("{} is out of range; expected 0 < rtol < 0.01", a.rtol));
   sim::RunOptions options;
   options.rtol = a.rtol;
   const pipeline::Judge judge(aircraft_model());
@@ -51,7 +52,8 @@ void validate(const std::vector<std::string>& files, const std::vector<std::stri
 }
 
 void params() {
-  fmt::print("{:<17} {:>9} {:<11} {}\n", "name", "default", "unit", "meaning ([choice]: filled in where the report is silent)");
+  fmt::print("{:<17} {:>9} {:<11} {}\n", "name", "default", "unit",
+             "meaning ([choice]: filled in where the report is silent)");
   const sim::Parameters d;
   for (const auto& info : sim::parameter_table()) {
     const double v = d.*(info.field) / sim::bare_scale(info.unit);
@@ -59,7 +61,8 @@ void params() {
                info.choice ? " [choice]" : "");
   }
   for (const auto& info : sim::named_parameter_table())
-    fmt::print("{:<17} {:>9} {:<11} {}{}\n", info.name, info.default_text, info.unit, info.meaning, info.choice ? " [choice]" : "");
+    fmt::print("{:<17} {:>9} {:<11} {}{}\n", info.name, info.default_text, info.unit, info.meaning,
+               info.choice ? " [choice]" : "");
 }
 
 }  // namespace
@@ -69,21 +72,33 @@ void add_run_commands(CLI::App& app, int& exit_code) {
   auto* run_cmd = app.add_subcommand("run", "Simulate one scenario and judge it into a run directory");
   run_cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   run_cmd->add_option("-o,--out", args->out, "Run directory to write (history.csv, summary.json, ...)")->required();
-  run_cmd->add_option("--set", args->sets, "Override a parameter or aircraft field: NAME=VALUE (repeatable), e.g. THARV=63deg");
-  run_cmd->add_option("--rtol", args->rtol, "Integrator relative tolerance (default 1e-8: every event time within 1e-7 s, apogee the least accurate)");
+  run_cmd->add_option("--set", args->sets,
+                      "Override a parameter or aircraft field: NAME=VALUE (repeatable), e.g. THARV=63deg");
+  run_cmd->add_option(
+      "--rtol", args->rtol,
+      "Integrator relative tolerance (default 1e-8: every event time within 1e-7 s, apogee the least accurate)");
   run_cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   run_cmd->footer("Writes DIR atomically: a temporary folder renamed into place when complete.");
-  run_cmd->callback([args, &exit_code] { run(*args); exit_code = kExitOk; });
+  run_cmd->callback([args, &exit_code] {
+    run(*args);
+    exit_code = kExitOk;
+  });
 
   auto files = std::make_shared<std::vector<std::string>>();
   auto vsets = std::make_shared<std::vector<std::string>>();
   auto* val = app.add_subcommand("validate", "Check scenario files without running them");
   val->add_option("scenarios", *files, "Scenario files")->required();
   val->add_option("--set", *vsets, "Override as for `tres run`");
-  val->callback([files, vsets, &exit_code] { validate(*files, *vsets); exit_code = kExitOk; });
+  val->callback([files, vsets, &exit_code] {
+    validate(*files, *vsets);
+    exit_code = kExitOk;
+  });
 
   auto* par = app.add_subcommand("params", "List the model's parameters with defaults, units and meanings");
-  par->callback([&exit_code] { params(); exit_code = kExitOk; });
+  par->callback([&exit_code] {
+    params();
+    exit_code = kExitOk;
+  });
 }
 
 }  // namespace tres::cli

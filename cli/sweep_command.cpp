@@ -45,7 +45,8 @@ std::string duration_text(double s) {
 
 void add_sweep_commands(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SweepArgs>();
-  auto* sweep = app.add_subcommand("sweep", "Envelope sweeps, Monte Carlo and sensitivity: run a sweep file (docs/sweeps.md)");
+  auto* sweep =
+      app.add_subcommand("sweep", "Envelope sweeps, Monte Carlo and sensitivity: run a sweep file (docs/sweeps.md)");
   sweep->add_option("SWEEP", args->file,
                     "Sweep file (YAML): base scenario and grid, latin_hypercube, monte_carlo or one_at_a_time");
   sweep->add_option("-o,--out", args->out, "Results folder (a rerun into it resumes)");
@@ -66,7 +67,8 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
 
   sweep->callback([args, merge, &exit_code] {
     if (merge->parsed()) return;
-    if (args->file.empty()) throw InputError("sweep", "SWEEP", "missing: the sweep file (or `tres sweep merge DIR... --out DIR`)");
+    if (args->file.empty())
+      throw InputError("sweep", "SWEEP", "missing: the sweep file (or `tres sweep merge DIR... --out DIR`)");
     if (args->out.empty()) throw InputError("sweep", "--out", "missing: the results folder");
     const sweep::Shard shard = sweep::parse_shard(args->shard);
     const sweep::Sweep sw = sweep::load_sweep(args->file);
@@ -79,7 +81,8 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
     if (tty) {
       o.progress = [](const sweep::Progress& p) {
         const double rate = p.elapsed_s > 0 ? static_cast<double>(p.done - p.resumed) / p.elapsed_s : 0.0;
-        const double left = rate > 0 ? static_cast<double>(p.total - p.done) / rate : std::numeric_limits<double>::quiet_NaN();
+        const double left =
+            rate > 0 ? static_cast<double>(p.total - p.done) / rate : std::numeric_limits<double>::quiet_NaN();
         fmt::print(stderr, "\r{}/{} runs{}, {:.1f} runs/s, {} left   ", p.done, p.total,
                    p.resumed ? fmt::format(" ({} resumed)", p.resumed) : "", rate, duration_text(left));
         std::fflush(stderr);
@@ -89,7 +92,8 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
     for (const auto& why : rep.redone) fmt::print(stderr, "note: {}/{}\n", args->out, why);
     if (tty) fmt::print(stderr, "\n");
     fmt::print("{}: {} runs ({} resumed, {} run now) in {:.1f} s\n",
-               (std::filesystem::path(args->out) / "results.csv").string(), rep.runs, rep.resumed, rep.computed, rep.elapsed_s);
+               (std::filesystem::path(args->out) / "results.csv").string(), rep.runs, rep.resumed, rep.computed,
+               rep.elapsed_s);
     exit_code = rep.complete ? kExitOk : kExitInternal;
   });
 
@@ -107,11 +111,13 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
     ps->add_option("-o,--out", args->plot_out, "Output PNG file")->required();
     ps->add_option("--x", args->x, "Map: variable along x (default: the sweep file's plot: x, else the first)");
     ps->add_option("--y", args->y, "Map: variable along y (default: plot: y, else the second)");
-    ps->add_option("--panels", args->panels, "Map: one panel per value of this variable (default: plot: panels, else the third)");
+    ps->add_option("--panels", args->panels,
+                   "Map: one panel per value of this variable (default: plot: panels, else the third)");
     ps->add_option("--dpi", args->dpi, "Resolution; the page is 8.5 in wide (200 dpi: 1700 px)");
     ps->callback([args, &exit_code] {
       const std::filesystem::path out(args->plot_out);
-      if (out.extension() != ".png") throw InputError("--out", "", fmt::format("'{}' must end in .png", args->plot_out));
+      if (out.extension() != ".png")
+        throw InputError("--out", "", fmt::format("'{}' must end in .png", args->plot_out));
       if (!out.parent_path().empty() && !std::filesystem::is_directory(out.parent_path()))
         throw InputError("--out", "", fmt::format("folder '{}' does not exist", out.parent_path().string()));
       render::SweepPlotOptions o;
@@ -122,7 +128,8 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
       const render::SweepData data = render::read_sweep_results(args->plot_dir);
       render::FigureMaker maker;
       const render::Figure fig = render::sweep_figure(maker, data, o);
-      image::write_png(out, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = args->dpi});
+      image::write_png(out, fig.image, fig.metadata,
+                       {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = args->dpi});
       fmt::print("{}\n", out.string());
       exit_code = kExitOk;
     });

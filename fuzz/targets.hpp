@@ -18,6 +18,7 @@
 // No input is skipped: a table_csv: or base: that is a device or a pipe (/dev/zero,
 // /dev/stdin) is refused as not a regular file, and YAML aliases are expanded within a budget
 // by every reader (docs/reliability.md).
+#include <unistd.h>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -26,7 +27,6 @@
 #include <string>
 #include <string_view>
 #include <system_error>
-#include <unistd.h>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -60,7 +60,8 @@ output:
   dt: 0.005 s
 )";
 
-inline constexpr std::string_view kTableCsv = "T, DVA1, DVA2, DVA3, WA1, WA2, WA3\n0, 0, 0, 0, 0, 0, 0\n0.5, 1 g, 0, 0, 10, 0, 0\n";
+inline constexpr std::string_view kTableCsv =
+    "T, DVA1, DVA2, DVA3, WA1, WA2, WA3\n0, 0, 0, 0, 0, 0, 0\n0.5, 1 g, 0, 0, 10, 0, 0\n";
 
 inline void write_file(const std::filesystem::path& file, std::string_view text) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
@@ -87,8 +88,7 @@ inline void scenario(std::string_view data) {
     (void)s.motion();
     // What tres run writes into summary.json: JSON's dump refuses invalid UTF-8 (type_error 316).
     (void)nlohmann::json{{"title", s.title}, {"meta", s.meta}}.dump();
-  } catch (const InputError&) {
-  }
+  } catch (const InputError&) {}
 }
 
 inline void sweep(std::string_view data) {
@@ -97,21 +97,24 @@ inline void sweep(std::string_view data) {
     (void)sweep::results_header(sw);
     (void)sweep::sweep_json(sw, sweep::Shard{}).dump();  // as tres sweep writes sweep.json
     if (sw.runs > 0) (void)sweep::run_values(sw, sw.runs - 1);
-  } catch (const InputError&) {
-  }
+  } catch (const InputError&) {}
 }
 
 inline void history(std::string_view data) {
   const std::filesystem::path run = work_dir() / "run";
   std::filesystem::create_directories(run);
-  static constexpr const char* kParts[] = {"history.csv", "summary.json", "scenario.resolved.yaml", "history.units.json"};
+  static constexpr const char* kParts[] = {"history.csv", "summary.json", "scenario.resolved.yaml",
+                                           "history.units.json"};
   std::size_t part = 0;
   std::size_t pos = 0;
   for (; part < std::size(kParts); ++part) {
     const std::size_t sep = data.find(kSeparator, pos);
     const std::string_view text = data.substr(pos, sep == std::string_view::npos ? std::string_view::npos : sep - pos);
     write_file(run / kParts[part], text);
-    if (sep == std::string_view::npos) { ++part; break; }
+    if (sep == std::string_view::npos) {
+      ++part;
+      break;
+    }
     pos = sep + kSeparator.size();
     if (pos < data.size() && data[pos] == '\n') ++pos;
   }
@@ -124,8 +127,7 @@ inline void history(std::string_view data) {
     (void)r.condition();
     (void)r.title();
     if (r.history.has("T")) (void)r.history.column("T");
-  } catch (const InputError&) {
-  }
+  } catch (const InputError&) {}
 }
 
 }  // namespace tres::fuzz

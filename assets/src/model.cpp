@@ -131,7 +131,8 @@ Model load_model(const std::filesystem::path& file) {
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure |
                          aiProcess_SortByPType | aiProcess_FindInvalidData;
   const aiScene* scene = importer.ReadFile(name, flags);
-  if (scene == nullptr) throw InputError(name, "", std::string("assimp could not read it: ") + importer.GetErrorString());
+  if (scene == nullptr)
+    throw InputError(name, "", std::string("assimp could not read it: ") + importer.GetErrorString());
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr) {
     throw InputError(name, "", "the model is incomplete (no node tree)");
   }

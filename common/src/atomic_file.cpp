@@ -91,8 +91,10 @@ void StagedDirectory::commit() {
     if (ec) throw EnvironmentError(final_.string(), "cannot replace the existing output", ec.message());
     fs::rename(staging_, final_, ec);
     std::error_code ignored;
-    if (ec) fs::rename(old, final_, ignored);  // put the old one back
-    else fs::remove_all(old, ignored);
+    if (ec)
+      fs::rename(old, final_, ignored);  // put the old one back
+    else
+      fs::remove_all(old, ignored);
   } else {
     fs::rename(staging_, final_, ec);
   }

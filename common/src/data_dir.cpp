@@ -48,9 +48,9 @@ fs::path executable_path() {
 fs::path data_dir(std::string_view env_var, std::string_view holding) {
   const fs::path exe = executable_path();
   if (exe.empty()) {
-    throw EnvironmentError("/proc/self/exe", "finding tres's data (share/tres) beside the executable",
-                           fmt::format("the executable's path cannot be read; set {} to the folder holding {}", env_var,
-                                       holding));
+    throw EnvironmentError(
+        "/proc/self/exe", "finding tres's data (share/tres) beside the executable",
+        fmt::format("the executable's path cannot be read; set {} to the folder holding {}", env_var, holding));
   }
   const fs::path bin = exe.parent_path();
   // 2. The installed layout (and the build tree's bin/, which has the same neighbour).

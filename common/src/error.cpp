@@ -39,7 +39,5 @@ EnvironmentError::EnvironmentError(const std::string& path, const std::string& d
 EnvironmentError::EnvironmentError(const std::string& path, const std::string& doing, const std::string& reason)
     : std::runtime_error(fmt::format("{}: {}: {}", path, doing, reason)), path_(path), doing_(doing), reason_(reason) {}
 
-std::string location(const std::string& file, int line) {
-  return line > 0 ? fmt::format("{}:{}", file, line) : file;
-}
+std::string location(const std::string& file, int line) { return line > 0 ? fmt::format("{}:{}", file, line) : file; }
 }  // namespace tres

@@ -19,17 +19,32 @@ bool is_utf8(std::string_view text) noexcept {
   const auto* const end = p + text.size();
   while (p < end) {
     const unsigned char b0 = *p;
-    if (b0 < 0x80) { ++p; continue; }
+    if (b0 < 0x80) {
+      ++p;
+      continue;
+    }
     int n = 0;  // continuation bytes
     unsigned char lo = 0x80, hi = 0xBF;
-    if (b0 >= 0xC2 && b0 <= 0xDF) n = 1;
-    else if (b0 == 0xE0) { n = 2; lo = 0xA0; }
-    else if (b0 == 0xED) { n = 2; hi = 0x9F; }
-    else if (b0 >= 0xE1 && b0 <= 0xEF) n = 2;
-    else if (b0 == 0xF0) { n = 3; lo = 0x90; }
-    else if (b0 >= 0xF1 && b0 <= 0xF3) n = 3;
-    else if (b0 == 0xF4) { n = 3; hi = 0x8F; }
-    else return false;  // 80..C1 (a continuation or an overlong lead), F5..FF
+    if (b0 >= 0xC2 && b0 <= 0xDF)
+      n = 1;
+    else if (b0 == 0xE0) {
+      n = 2;
+      lo = 0xA0;
+    } else if (b0 == 0xED) {
+      n = 2;
+      hi = 0x9F;
+    } else if (b0 >= 0xE1 && b0 <= 0xEF)
+      n = 2;
+    else if (b0 == 0xF0) {
+      n = 3;
+      lo = 0x90;
+    } else if (b0 >= 0xF1 && b0 <= 0xF3)
+      n = 3;
+    else if (b0 == 0xF4) {
+      n = 3;
+      hi = 0x8F;
+    } else
+      return false;  // 80..C1 (a continuation or an overlong lead), F5..FF
     if (end - p <= n) return false;
     if (p[1] < lo || p[1] > hi) return false;
     for (int i = 2; i <= n; ++i)
@@ -41,8 +56,11 @@ bool is_utf8(std::string_view text) noexcept {
 
 void check_input_text(std::string_view text, const std::string& file, std::string_view what) {
   if (text.size() > kMaxInputFileBytes)
-    throw InputError(location(file, 1), "", fmt::format("the file is {} bytes; expected at most 16 MiB (README \"Limits\")", text.size()));
-  if (!is_utf8(text)) throw InputError(location(file, 1), "", fmt::format("the file is not valid UTF-8 text; expected {} in UTF-8", what));
+    throw InputError(location(file, 1), "",
+                     fmt::format("the file is {} bytes; expected at most 16 MiB (README \"Limits\")", text.size()));
+  if (!is_utf8(text))
+    throw InputError(location(file, 1), "",
+                     fmt::format("the file is not valid UTF-8 text; expected {} in UTF-8", what));
 }
 
 std::string input_file_problem(const fs::path& file, FileKinds kinds) {
@@ -51,7 +69,8 @@ std::string input_file_problem(const fs::path& file, FileKinds kinds) {
   if (st.type() == fs::file_type::not_found) return "not found";
   if (ec || !fs::status_known(st)) return "cannot be read: " + ec.message();  // e.g. a name too long
   if (fs::is_directory(st)) return "is a folder";
-  if (kinds == FileKinds::regular_only && !fs::is_regular_file(st)) return "is not a regular file (a device, a pipe or a socket)";
+  if (kinds == FileKinds::regular_only && !fs::is_regular_file(st))
+    return "is not a regular file (a device, a pipe or a socket)";
   return {};
 }
 

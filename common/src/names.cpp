@@ -22,9 +22,13 @@ std::string nearest_name(std::string_view word, std::span<const std::string_view
   std::string best;
   std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (auto c : candidates) {
-    if ((word.size() > c.size() ? word.size() - c.size() : c.size() - word.size()) >= best_d) continue;  // distance >= length difference
+    if ((word.size() > c.size() ? word.size() - c.size() : c.size() - word.size()) >= best_d)
+      continue;  // distance >= length difference
     const std::size_t d = distance(word, c);
-    if (d < best_d) { best_d = d; best = std::string(c); }
+    if (d < best_d) {
+      best_d = d;
+      best = std::string(c);
+    }
   }
   return best;
 }

@@ -24,9 +24,13 @@ std::vector<std::string> split_csv(const std::string& line) {
   std::string cur;
   bool quoted = false;
   for (const char ch : line) {
-    if (ch == '"') quoted = !quoted;
-    else if (ch == ',' && !quoted) { out.push_back(cur); cur.clear(); }
-    else cur += ch;
+    if (ch == '"')
+      quoted = !quoted;
+    else if (ch == ',' && !quoted) {
+      out.push_back(cur);
+      cur.clear();
+    } else
+      cur += ch;
   }
   out.push_back(cur);
   return out;
@@ -165,7 +169,8 @@ SweepData read_sweep_results(const fs::path& dir) {
     if (line.empty()) continue;
     const auto f = split_csv(line);
     const std::string where = location(cf.string(), line_no);
-    if (f.size() != head.size()) throw InputError(where, "", fmt::format("{} fields; the header has {}", f.size(), head.size()));
+    if (f.size() != head.size())
+      throw InputError(where, "", fmt::format("{} fields; the header has {}", f.size(), head.size()));
     SweepRow r;
     r.run = static_cast<std::int64_t>(number(f[c_run], where, "run"));
     for (std::size_t v = 0; v < c_vars.size(); ++v) {
@@ -182,7 +187,9 @@ SweepData read_sweep_results(const fs::path& dir) {
     r.dri = number(f[c_dri], where, "dri");
     r.emergence_s = number(f[c_em], where, "emergence_s");
     const auto num = [&](std::size_t c) { return c == kAbsent ? kNaN : number(f[c], where, head[c]); };
-    const auto flag = [&](std::size_t c) { return c == kAbsent ? std::nullopt : optional_boolean(f[c], where, head[c]); };
+    const auto flag = [&](std::size_t c) {
+      return c == kAbsent ? std::nullopt : optional_boolean(f[c], where, head[c]);
+    };
     r.egress_s = num(c_egress);
     r.miss_ft = num(c_miss);
     if (c_miss_part != kAbsent) r.miss_part = f[c_miss_part];

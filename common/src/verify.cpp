@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <xxhash.h>
+#include <nlohmann/json.hpp>
 
 #include "tres/common/error.hpp"
 
@@ -35,9 +35,11 @@ constexpr std::string_view kSelfKey = "\"self_hash\": \"";
 /// Where the 16 hex digits of the self hash start, or npos unless the key occurs exactly once.
 std::size_t self_hash_at(std::string_view text) {
   const std::size_t at = text.find(kSelfKey);
-  if (at == std::string_view::npos || text.find(kSelfKey, at + 1) != std::string_view::npos) return std::string_view::npos;
+  if (at == std::string_view::npos || text.find(kSelfKey, at + 1) != std::string_view::npos)
+    return std::string_view::npos;
   const std::size_t digits = at + kSelfKey.size();
-  if (digits + kZeroHash.size() + 1 > text.size() || text[digits + kZeroHash.size()] != '"') return std::string_view::npos;
+  if (digits + kZeroHash.size() + 1 > text.size() || text[digits + kZeroHash.size()] != '"')
+    return std::string_view::npos;
   return digits;
 }
 }  // namespace
@@ -117,7 +119,9 @@ RunCheck check_run_directory(const fs::path& dir) {
     zeroed.replace(at, kZeroHash.size(), kZeroHash);
     const std::string actual = xxh3_hex(zeroed);
     c.hashes["summary.json"] = stated;
-    if (actual != stated) damaged(fmt::format("summary.json: its content does not match its self_hash ({} vs {}): damaged or edited", actual, stated));
+    if (actual != stated)
+      damaged(fmt::format("summary.json: its content does not match its self_hash ({} vs {}): damaged or edited",
+                          actual, stated));
   }
   if (!j.contains("files") || !j["files"].is_object() || j["files"].empty()) {
     damaged("summary.json: no list of files: damaged or edited");
@@ -125,7 +129,8 @@ RunCheck check_run_directory(const fs::path& dir) {
   }
   for (const auto& [name, rec] : j["files"].items()) {
     if (name.empty() || name.find('/') != std::string::npos || name == "." || name == ".." || !rec.is_object() ||
-        !rec.contains("bytes") || !rec["bytes"].is_number_unsigned() || !rec.contains("hash") || !rec["hash"].is_string()) {
+        !rec.contains("bytes") || !rec["bytes"].is_number_unsigned() || !rec.contains("hash") ||
+        !rec["hash"].is_string()) {
       damaged(fmt::format("summary.json: files: entry '{}' is malformed: damaged or edited", name));
       continue;
     }
@@ -140,13 +145,15 @@ RunCheck check_run_directory(const fs::path& dir) {
     const auto stated_bytes = rec["bytes"].get<std::uint64_t>();
     if (found.bytes == 0 && stated_bytes != 0) {
       damaged(fmt::format("{}: empty, summary.json says {} bytes: emptied", name, stated_bytes));
-    } else if (found.rows && rec.contains("rows") && rec["rows"].is_number_unsigned() && *found.rows != rec["rows"].get<std::uint64_t>()) {
-      damaged(fmt::format("{}: {} rows, summary.json says {}: truncated or edited", name, *found.rows, rec["rows"].get<std::uint64_t>()));
+    } else if (found.rows && rec.contains("rows") && rec["rows"].is_number_unsigned() &&
+               *found.rows != rec["rows"].get<std::uint64_t>()) {
+      damaged(fmt::format("{}: {} rows, summary.json says {}: truncated or edited", name, *found.rows,
+                          rec["rows"].get<std::uint64_t>()));
     } else if (found.bytes != stated_bytes) {
       damaged(fmt::format("{}: {} bytes, summary.json says {}: truncated or edited", name, found.bytes, stated_bytes));
     } else if (found.hash != rec["hash"].get<std::string>()) {
-      damaged(fmt::format("{}: content does not match its hash in summary.json ({} vs {}): damaged or edited", name, found.hash,
-                          rec["hash"].get<std::string>()));
+      damaged(fmt::format("{}: content does not match its hash in summary.json ({} vs {}): damaged or edited", name,
+                          found.hash, rec["hash"].get<std::string>()));
     }
   }
   return c;

@@ -68,8 +68,7 @@ Json typed_scalar(const YAML::Node& n, const std::string& s) {
       if (s.find_first_of(".eE") == std::string::npos && std::abs(d) < 9e15) return static_cast<long long>(d);
       return d;
     }
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   return s;
 }
 
@@ -81,9 +80,12 @@ class Walker {
 
   Json walk(const YAML::Node& n, int depth) {
     if (--left_.values < 0)
-      c_.fail(n, field_, fmt::format("more than {} values (YAML aliases expanding?); expected a small mapping", bounds_.max_values));
+      c_.fail(
+          n, field_,
+          fmt::format("more than {} values (YAML aliases expanding?); expected a small mapping", bounds_.max_values));
     if (depth > bounds_.max_depth)
-      c_.fail(n, field_, fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", bounds_.max_depth));
+      c_.fail(n, field_,
+              fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", bounds_.max_depth));
     if (n.IsMap()) {
       Json j = Json::object();
       for (const auto& kv : n) {
@@ -106,7 +108,9 @@ class Walker {
  private:
   void spend_text(const YAML::Node& n, std::size_t bytes) {
     if (bytes > left_.bytes)
-      c_.fail(n, field_, fmt::format("more than {} of text (YAML aliases expanding?); expected a small mapping", mib(bounds_.max_bytes)));
+      c_.fail(n, field_,
+              fmt::format("more than {} of text (YAML aliases expanding?); expected a small mapping",
+                          mib(bounds_.max_bytes)));
     left_.bytes -= bytes;
   }
   static std::string mib(std::size_t bytes) {
@@ -128,8 +132,8 @@ Json yaml_to_json(const YamlContext& c, const YAML::Node& n, const std::string& 
   return Walker<Json>(c, field, scalars, bounds).walk(n, 0);
 }
 
-template nlohmann::json yaml_to_json<nlohmann::json>(const YamlContext&, const YAML::Node&, const std::string&, YamlScalars,
-                                                     const YamlJsonBounds&);
+template nlohmann::json yaml_to_json<nlohmann::json>(const YamlContext&, const YAML::Node&, const std::string&,
+                                                     YamlScalars, const YamlJsonBounds&);
 template nlohmann::ordered_json yaml_to_json<nlohmann::ordered_json>(const YamlContext&, const YAML::Node&,
                                                                      const std::string&, YamlScalars,
                                                                      const YamlJsonBounds&);

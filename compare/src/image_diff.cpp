@@ -23,11 +23,15 @@ double yiq_delta2(const std::uint8_t* a, const std::uint8_t* b) noexcept {
   double r2 = b[0], g2 = b[1], b2 = b[2];
   if (a[3] < 255) {
     const double al = a[3] / 255.0;
-    r1 = blend_white(r1, al); g1 = blend_white(g1, al); b1 = blend_white(b1, al);
+    r1 = blend_white(r1, al);
+    g1 = blend_white(g1, al);
+    b1 = blend_white(b1, al);
   }
   if (b[3] < 255) {
     const double al = b[3] / 255.0;
-    r2 = blend_white(r2, al); g2 = blend_white(g2, al); b2 = blend_white(b2, al);
+    r2 = blend_white(r2, al);
+    g2 = blend_white(g2, al);
+    b2 = blend_white(b2, al);
   }
   const double dr = r1 - r2, dg = g1 - g2, db = b1 - b2;
   const double y = dr * 0.29889531 + dg * 0.58662247 + db * 0.11448223;
@@ -145,14 +149,16 @@ SsimResult min_ssim(const Image& a, const Image& b, int window) {
   // row whose RGBA differs but whose luma does not is counted too; its windows are then found
   // to hold no differing luma and skipped below, so the result is the same.)
   std::vector<std::uint8_t> row_diff(static_cast<std::size_t>(h));
-  for (int y = 0; y < h; ++y) row_diff[static_cast<std::size_t>(y)] = std::memcmp(a.at(0, y), b.at(0, y), 4 * W) != 0 ? 1 : 0;
+  for (int y = 0; y < h; ++y)
+    row_diff[static_cast<std::size_t>(y)] = std::memcmp(a.at(0, y), b.at(0, y), 4 * W) != 0 ? 1 : 0;
   // Luma only for the rows of the bands that hold a differing row: a page with a few changed
   // pixels converts a few rows, not 2 x 3.7 Mpx. The planes are left uninitialised elsewhere
   // (never read there), so their untouched pages cost nothing.
   std::vector<std::uint8_t> needed(static_cast<std::size_t>(h), 0);
   for (int y = 0; y < h; ++y) {
     if (row_diff[static_cast<std::size_t>(y)] == 0) continue;
-    for (int k = std::max(0, y - wy + 1); k <= std::min(h - 1, y + wy - 1); ++k) needed[static_cast<std::size_t>(k)] = 1;
+    for (int k = std::max(0, y - wy + 1); k <= std::min(h - 1, y + wy - 1); ++k)
+      needed[static_cast<std::size_t>(k)] = 1;
   }
   const std::unique_ptr<std::uint8_t[]> la(new std::uint8_t[W * static_cast<std::size_t>(h)]);
   const std::unique_ptr<std::uint8_t[]> lb(new std::uint8_t[W * static_cast<std::size_t>(h)]);
@@ -191,9 +197,12 @@ SsimResult min_ssim(const Image& a, const Image& b, int window) {
       continue;
     }
     if (!sums_valid) {
-      std::fill(sx.begin(), sx.end(), 0); std::fill(sy.begin(), sy.end(), 0);
-      std::fill(sxx.begin(), sxx.end(), 0); std::fill(syy.begin(), syy.end(), 0);
-      std::fill(sxy.begin(), sxy.end(), 0); std::fill(sd.begin(), sd.end(), 0);
+      std::fill(sx.begin(), sx.end(), 0);
+      std::fill(sy.begin(), sy.end(), 0);
+      std::fill(sxx.begin(), sxx.end(), 0);
+      std::fill(syy.begin(), syy.end(), 0);
+      std::fill(sxy.begin(), sxy.end(), 0);
+      std::fill(sd.begin(), sd.end(), 0);
       for (int y = top; y < top + wy; ++y) add_row(y, 1);
       sums_valid = true;
     } else {
@@ -203,10 +212,20 @@ SsimResult min_ssim(const Image& a, const Image& b, int window) {
     std::int64_t hx = 0, hy = 0, hxx = 0, hyy = 0, hxy = 0, hd = 0;
     for (int x = 0; x < w; ++x) {
       const auto ux = static_cast<std::size_t>(x);
-      hx += sx[ux]; hy += sy[ux]; hxx += sxx[ux]; hyy += syy[ux]; hxy += sxy[ux]; hd += sd[ux];
+      hx += sx[ux];
+      hy += sy[ux];
+      hxx += sxx[ux];
+      hyy += syy[ux];
+      hxy += sxy[ux];
+      hd += sd[ux];
       if (x >= wx) {
         const auto ox = static_cast<std::size_t>(x - wx);
-        hx -= sx[ox]; hy -= sy[ox]; hxx -= sxx[ox]; hyy -= syy[ox]; hxy -= sxy[ox]; hd -= sd[ox];
+        hx -= sx[ox];
+        hy -= sy[ox];
+        hxx -= sxx[ox];
+        hyy -= syy[ox];
+        hxy -= sxy[ox];
+        hd -= sd[ox];
       }
       if (x < wx - 1 || hd == 0) continue;
       const double mx = static_cast<double>(hx) * inv_n, my = static_cast<double>(hy) * inv_n;
@@ -287,7 +306,10 @@ image::Image diff_image(const Image& base, std::span<const std::uint8_t> mask, c
   std::uint8_t* q = out.rgba.data();
   for (std::size_t k = 0; k < n; ++k, p += 4, q += 4) {
     if (mask[k] != 0) {
-      q[0] = 255; q[1] = 0; q[2] = 0; q[3] = 255;
+      q[0] = 255;
+      q[1] = 0;
+      q[2] = 0;
+      q[3] = 255;
       continue;
     }
     if (load32(p) == 0xFFFFFFFFU) {  // opaque white, most of a page: stays white (255 below)
@@ -308,11 +330,20 @@ image::Image diff_image(const Image& base, std::span<const std::uint8_t> mask, c
     auto put = [&](int x, int y) {
       if (x < 0 || y < 0 || x >= base.width || y >= base.height) return;
       std::uint8_t* px = out.at(x, y);
-      px[0] = 255; px[1] = 140; px[2] = 0; px[3] = 255;
+      px[0] = 255;
+      px[1] = 140;
+      px[2] = 0;
+      px[3] = 255;
     };
     for (int t = 0; t < 2; ++t) {
-      for (int x = x0; x <= x1; ++x) { put(x, y0 + t); put(x, y1 - t); }
-      for (int y = y0; y <= y1; ++y) { put(x0 + t, y); put(x1 - t, y); }
+      for (int x = x0; x <= x1; ++x) {
+        put(x, y0 + t);
+        put(x, y1 - t);
+      }
+      for (int y = y0; y <= y1; ++y) {
+        put(x0 + t, y);
+        put(x1 - t, y);
+      }
     }
   }
   return out;
@@ -351,8 +382,14 @@ image::IndexedImage diff_image_indexed(const Image& base, std::span<const std::u
       q[static_cast<std::size_t>(y) * static_cast<std::size_t>(base.width) + static_cast<std::size_t>(x)] = kOrange;
     };
     for (int t = 0; t < 2; ++t) {
-      for (int x = x0; x <= x1; ++x) { put(x, y0 + t); put(x, y1 - t); }
-      for (int y = y0; y <= y1; ++y) { put(x0 + t, y); put(x1 - t, y); }
+      for (int x = x0; x <= x1; ++x) {
+        put(x, y0 + t);
+        put(x, y1 - t);
+      }
+      for (int y = y0; y <= y1; ++y) {
+        put(x0 + t, y);
+        put(x1 - t, y);
+      }
     }
   }
   return out;

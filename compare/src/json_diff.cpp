@@ -55,7 +55,8 @@ void walk(const json& a, const json& b, const std::string& path, const std::stri
     const std::size_t n = std::min(a.size(), b.size());
     for (std::size_t i = 0; i < n; ++i) walk(a[i], b[i], path + "[" + std::to_string(i) + "]", key, o, out);
     if (a.size() != b.size()) {
-      out.push_back({path, "length", std::to_string(a.size()) + " elements", std::to_string(b.size()) + " elements", 0.0, true});
+      out.push_back(
+          {path, "length", std::to_string(a.size()) + " elements", std::to_string(b.size()) + " elements", 0.0, true});
     }
     return;
   }

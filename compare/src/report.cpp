@@ -11,19 +11,25 @@ namespace {
 
 std::string mark(Status s) {
   switch (s) {
-    case Status::kChanged: return "CHANGED";
-    case Status::kAdded: return "ADDED";
-    case Status::kRemoved: return "REMOVED";
-    case Status::kWithinLimits: return "within";
-    case Status::kSkipped: return "skipped";
-    case Status::kSame: return "same";
+    case Status::kChanged:
+      return "CHANGED";
+    case Status::kAdded:
+      return "ADDED";
+    case Status::kRemoved:
+      return "REMOVED";
+    case Status::kWithinLimits:
+      return "within";
+    case Status::kSkipped:
+      return "skipped";
+    case Status::kSame:
+      return "same";
   }
   return "?";
 }
 
 std::string totals(const CompareResult& r) {
-  return fmt::format("{} files: {} same, {} changed, {} within limits, {} added, {} removed, {} skipped", r.files.size(),
-                     r.count(Status::kSame), r.count(Status::kChanged), r.count(Status::kWithinLimits),
+  return fmt::format("{} files: {} same, {} changed, {} within limits, {} added, {} removed, {} skipped",
+                     r.files.size(), r.count(Status::kSame), r.count(Status::kChanged), r.count(Status::kWithinLimits),
                      r.count(Status::kAdded), r.count(Status::kRemoved), r.count(Status::kSkipped));
 }
 
@@ -37,11 +43,11 @@ section{border-top:2px solid #ddd;margin-top:1.5em;padding-top:.5em}pre{backgrou
 
 }  // namespace
 
-
 json report_json(const CompareResult& r) {
   json files = json::array();
   for (const auto& f : r.files) {
-    json j = {{"path", f.path}, {"type", f.type}, {"status", to_string(f.status)}, {"level", f.level}, {"reason", f.reason}};
+    json j = {
+        {"path", f.path}, {"type", f.type}, {"status", to_string(f.status)}, {"level", f.level}, {"reason", f.reason}};
     if (!f.details.is_null()) j["details"] = f.details;
     if (!f.base_image.empty()) j["images"] = {{"base", f.base_image}, {"new", f.new_image}, {"diff", f.diff_image}};
     files.push_back(std::move(j));
@@ -52,9 +58,13 @@ json report_json(const CompareResult& r) {
           {"new", r.next.string()},
           {"verdict", r.has_changes() ? "changed" : "unchanged"},
           {"counts",
-           {{"files", r.files.size()}, {"same", r.count(Status::kSame)}, {"changed", r.count(Status::kChanged)},
-            {"within_limits", r.count(Status::kWithinLimits)}, {"added", r.count(Status::kAdded)},
-            {"removed", r.count(Status::kRemoved)}, {"skipped", r.count(Status::kSkipped)}}},
+           {{"files", r.files.size()},
+            {"same", r.count(Status::kSame)},
+            {"changed", r.count(Status::kChanged)},
+            {"within_limits", r.count(Status::kWithinLimits)},
+            {"added", r.count(Status::kAdded)},
+            {"removed", r.count(Status::kRemoved)},
+            {"skipped", r.count(Status::kSkipped)}}},
           {"perceptual_fallbacks", r.perceptual_fallbacks},
           {"files", files}};
 }
@@ -67,20 +77,23 @@ std::string report_html(const CompareResult& r) {
   h += "</style></head><body>\n";
   h += fmt::format("<h1>tres compare: <span class=\"{}\">{}</span></h1>\n", r.has_changes() ? "changed" : "same",
                    r.has_changes() ? "changes found" : "no change beyond limits");
-  h += fmt::format("<p>Base <code>{}</code>, new <code>{}</code>. {}.</p>\n", e(r.base.string()), e(r.next.string()), e(totals(r)));
+  h += fmt::format("<p>Base <code>{}</code>, new <code>{}</code>. {}.</p>\n", e(r.base.string()), e(r.next.string()),
+                   e(totals(r)));
   if (r.perceptual_fallbacks > 0) {
-    h += fmt::format("<p class=\"within_limits\">{} figures were compared at the perceptual level because their stack "
-                     "fingerprints differ (another Mesa, FreeType or font): pixels may differ without a change.</p>\n",
-                     r.perceptual_fallbacks);
+    h += fmt::format(
+        "<p class=\"within_limits\">{} figures were compared at the perceptual level because their stack "
+        "fingerprints differ (another Mesa, FreeType or font): pixels may differ without a change.</p>\n",
+        r.perceptual_fallbacks);
   }
   h += "<table><tr><th>file</th><th>status</th><th>level</th><th>what</th></tr>\n";
   int n = 0;
   for (const auto& f : r.files) {
     if (f.status == Status::kSame) continue;
     ++n;
-    const std::string anchor = f.base_image.empty() && f.details.is_null() ? e(f.path) : fmt::format("<a href=\"#f{}\">{}</a>", n, e(f.path));
-    h += fmt::format("<tr><td>{}</td><td class=\"{}\">{}</td><td>{}</td><td>{}</td></tr>\n", anchor, to_string(f.status),
-                     to_string(f.status), e(f.level), e(f.reason));
+    const std::string anchor =
+        f.base_image.empty() && f.details.is_null() ? e(f.path) : fmt::format("<a href=\"#f{}\">{}</a>", n, e(f.path));
+    h += fmt::format("<tr><td>{}</td><td class=\"{}\">{}</td><td>{}</td><td>{}</td></tr>\n", anchor,
+                     to_string(f.status), to_string(f.status), e(f.level), e(f.reason));
   }
   h += "</table>\n";
   if (n == 0) h += "<p>Every file is the same.</p>\n";
@@ -93,34 +106,44 @@ std::string report_html(const CompareResult& r) {
                      to_string(f.status), to_string(f.status), e(f.reason));
     if (!f.base_image.empty()) {
       h += "<div class=\"fig\">";
-      h += fmt::format("<figure><figcaption>base</figcaption><a href=\"{0}\"><img src=\"{0}\" alt=\"base\"></a></figure>", e(f.base_image));
-      h += fmt::format("<figure><figcaption>new</figcaption><a href=\"{0}\"><img src=\"{0}\" alt=\"new\"></a></figure>", e(f.new_image));
+      h += fmt::format(
+          "<figure><figcaption>base</figcaption><a href=\"{0}\"><img src=\"{0}\" alt=\"base\"></a></figure>",
+          e(f.base_image));
+      h += fmt::format("<figure><figcaption>new</figcaption><a href=\"{0}\"><img src=\"{0}\" alt=\"new\"></a></figure>",
+                       e(f.new_image));
       if (!f.diff_image.empty()) {
-        h += fmt::format("<figure><figcaption>diff (red: differing pixels; orange box: largest cluster)</figcaption>"
-                         "<a href=\"{0}\"><img src=\"{0}\" alt=\"diff\"></a></figure>", e(f.diff_image));
+        h += fmt::format(
+            "<figure><figcaption>diff (red: differing pixels; orange box: largest cluster)</figcaption>"
+            "<a href=\"{0}\"><img src=\"{0}\" alt=\"diff\"></a></figure>",
+            e(f.diff_image));
       }
       h += "</div>\n";
     }
     if (f.type == "csv" && f.details.contains("columns")) {
-      h += "<table><tr><th>column</th><th>largest |new &minus; base|</th><th>base</th><th>new</th><th>T</th><th>row</th>"
-           "<th>rows beyond</th><th>tolerance abs, rel</th></tr>\n";
+      h +=
+          "<table><tr><th>column</th><th>largest |new &minus; base|</th><th>base</th><th>new</th><th>T</th><th>row</th>"
+          "<th>rows beyond</th><th>tolerance abs, rel</th></tr>\n";
       for (const auto& c : f.details["columns"]) {
-        h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"{}\">{}</td><td>{}, {}</td></tr>\n",
-                         e(c["column"].get<std::string>()), e(c["max_abs_diff"].dump()), e(c["base"].dump()), e(c["new"].dump()),
-                         e(c["t"].dump()), c["row"].dump(), c["rows_beyond"].get<std::int64_t>() > 0 ? "changed" : "within_limits",
-                         c["rows_beyond"].dump(), c["abs_tolerance"].dump(), c["rel_tolerance"].dump());
+        h += fmt::format(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"{}\">{}</td><td>{}, "
+            "{}</td></tr>\n",
+            e(c["column"].get<std::string>()), e(c["max_abs_diff"].dump()), e(c["base"].dump()), e(c["new"].dump()),
+            e(c["t"].dump()), c["row"].dump(), c["rows_beyond"].get<std::int64_t>() > 0 ? "changed" : "within_limits",
+            c["rows_beyond"].dump(), c["abs_tolerance"].dump(), c["rel_tolerance"].dump());
       }
       h += "</table>\n";
     } else if (f.type == "json" && f.details.contains("differences")) {
       h += "<table><tr><th>path</th><th>what</th><th>base</th><th>new</th><th>beyond tolerance</th></tr>\n";
       for (const auto& x : f.details["differences"]) {
-        h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", e(x["path"].get<std::string>()),
-                         e(x["what"].get<std::string>()), e(x["base"].get<std::string>()), e(x["new"].get<std::string>()),
+        h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                         e(x["path"].get<std::string>()), e(x["what"].get<std::string>()),
+                         e(x["base"].get<std::string>()), e(x["new"].get<std::string>()),
                          x["beyond_tolerance"].get<bool>() ? "yes" : "no");
       }
       h += "</table>\n";
     }
-    if (!f.details.is_null()) h += "<details><summary>measured</summary><pre>" + e(f.details.dump(2)) + "</pre></details>\n";
+    if (!f.details.is_null())
+      h += "<details><summary>measured</summary><pre>" + e(f.details.dump(2)) + "</pre></details>\n";
     h += "</section>\n";
   }
   h += "</body></html>\n";
@@ -134,7 +157,8 @@ std::string summary_text(const CompareResult& r, const std::string& diff_dir) {
     s += fmt::format("  {:<8} {}  {}{}\n", mark(f.status), f.path, f.level.empty() ? "" : f.level + ": ", f.reason);
   }
   if (r.perceptual_fallbacks > 0) {
-    s += fmt::format("note: {} figures compared at the perceptual level: their stack fingerprints differ\n", r.perceptual_fallbacks);
+    s += fmt::format("note: {} figures compared at the perceptual level: their stack fingerprints differ\n",
+                     r.perceptual_fallbacks);
   }
   s += fmt::format("tres compare: {}: {}\n", r.has_changes() ? "CHANGES" : "no change beyond limits", totals(r));
   if (!diff_dir.empty()) s += fmt::format("report: {0}/index.html, {0}/report.json\n", diff_dir);

@@ -74,13 +74,13 @@ Tolerance default_column_tolerance(std::string_view c) {
   constexpr double kRel = 1e-9;
   if (c == "T") return {1e-9, 0.0};
   if (is_discrete(c)) return {0.0, 0.0};
-  if (is_angle(c)) return {1e-6, 0.0};                                   // deg
-  if (starts_with_any(c, {"QR", "QM"})) return {1e-9, 0.0};                // unit quaternions
-  if (starts_with_any(c, {"DP"})) return {1e-6, kRel};                     // ft/s
+  if (is_angle(c)) return {1e-6, 0.0};                       // deg
+  if (starts_with_any(c, {"QR", "QM"})) return {1e-9, 0.0};  // unit quaternions
+  if (starts_with_any(c, {"DP"})) return {1e-6, kRel};       // ft/s
   if (starts_with_any(c, {"PA", "PR", "PM", "AMA", "ARA"}) || c == "TL" || c == "S") return {1e-6, kRel};  // ft
-  if (starts_with_any(c, {"WA", "WR", "WM"})) return {1e-6, kRel};         // deg/s
-  if (starts_with_any(c, {"GMM"}) || c == "GEES") return {1e-6, kRel};     // g
-  if (c == "TENSION" || c == "THRUST") return {1e-6, kRel};                // lbf
+  if (starts_with_any(c, {"WA", "WR", "WM"})) return {1e-6, kRel};                                         // deg/s
+  if (starts_with_any(c, {"GMM"}) || c == "GEES") return {1e-6, kRel};                                     // g
+  if (c == "TENSION" || c == "THRUST") return {1e-6, kRel};                                                // lbf
   return {1e-9, kRel};
 }
 
@@ -111,7 +111,8 @@ Table parse_csv(std::string_view text, const std::string& name) {
     return true;
   };
   std::string_view line;
-  if (!next_line(line) || line.empty()) throw InputError(location(name, 1), "", "no header line: expected comma-separated column names");
+  if (!next_line(line) || line.empty())
+    throw InputError(location(name, 1), "", "no header line: expected comma-separated column names");
   for (std::size_t a = 0;;) {
     const std::size_t b = line.find(',', a);
     t.columns.emplace_back(line.substr(a, b == std::string_view::npos ? std::string_view::npos : b - a));
@@ -178,10 +179,12 @@ TableDiff diff_tables(const Table& base, const Table& next, const Tolerances& ov
     d.new_t_end = TN.back();
     const Tolerance tt = column_tolerance("T", overrides);
     if (std::abs(d.new_t_end - d.base_t_end) > tt.abs + tt.rel * std::abs(d.base_t_end)) {
-      d.problems.push_back(fmt::format("the new table ends at T = {} s, the base at T = {} s", d.new_t_end, d.base_t_end));
+      d.problems.push_back(
+          fmt::format("the new table ends at T = {} s, the base at T = {} s", d.new_t_end, d.base_t_end));
     }
     if (std::abs(TN.front() - TB.front()) > tt.abs + tt.rel * std::abs(TB.front())) {
-      d.problems.push_back(fmt::format("the new table starts at T = {} s, the base at T = {} s", TN.front(), TB.front()));
+      d.problems.push_back(
+          fmt::format("the new table starts at T = {} s, the base at T = {} s", TN.front(), TB.front()));
     }
   }
   for (std::size_t c = 0; c < base.columns.size(); ++c) {

@@ -2,8 +2,8 @@
 #include <array>
 #include <cmath>
 #include <exception>
-#include <future>
 #include <fstream>
+#include <future>
 #include <set>
 #include <sstream>
 
@@ -46,7 +46,8 @@ bool is_temporary(const fs::path& rel) {
 std::set<std::string> list_tree(const fs::path& root, const char* which, const fs::path& exclude) {
   std::error_code ec;
   if (!fs::is_directory(root, ec)) {
-    throw InputError(which, "", fmt::format("'{}' is not a directory (expected an output tree to compare)", root.string()));
+    throw InputError(which, "",
+                     fmt::format("'{}' is not a directory (expected an output tree to compare)", root.string()));
   }
   const fs::path canon_exclude = exclude.empty() ? fs::path() : fs::weakly_canonical(exclude, ec);
   std::set<std::string> files;
@@ -99,7 +100,8 @@ std::string human_box(const Box& b) { return fmt::format("x {}-{}, y {}-{}", b.x
 
 class TreeComparer {
  public:
-  TreeComparer(fs::path base, fs::path next, const CompareOptions& o) : base_(std::move(base)), next_(std::move(next)), o_(o) {}
+  TreeComparer(fs::path base, fs::path next, const CompareOptions& o)
+      : base_(std::move(base)), next_(std::move(next)), o_(o) {}
 
   void png(FileResult& r, CompareResult& result, int index) {
     // The two decodes (most of a page's comparison) run at once on two threads.
@@ -129,7 +131,9 @@ class TreeComparer {
     d["base_fingerprint_key"] = fingerprint_key(fa);
     d["new_fingerprint_key"] = fingerprint_key(fb);
     if (!exact) {
-      d["why_perceptual"] = o_.force_perceptual ? "--perceptual" : (fa.empty() || fb.empty()) ? "a PNG without a stack fingerprint" : "the stack fingerprints differ";
+      d["why_perceptual"] = o_.force_perceptual          ? "--perceptual"
+                            : (fa.empty() || fb.empty()) ? "a PNG without a stack fingerprint"
+                                                         : "the stack fingerprints differ";
       if (!o_.force_perceptual) ++result.perceptual_fallbacks;
     }
     json meta_diffs = json::array();
@@ -148,11 +152,13 @@ class TreeComparer {
     std::vector<std::uint8_t> mask;
     const PixelDiff p = diff_pixels(a.image, b.image,
                                     {.level = exact ? PixelLevel::kExact : PixelLevel::kPerceptual,
-                                     .threshold = o_.threshold, .ssim_window = o_.ssim_window},
+                                     .threshold = o_.threshold,
+                                     .ssim_window = o_.ssim_window},
                                     &mask);
     if (p.size_mismatch) {
       r.status = Status::kChanged;
-      r.reason = fmt::format("size changed: {}x{} -> {}x{}", a.image.width, a.image.height, b.image.width, b.image.height);
+      r.reason =
+          fmt::format("size changed: {}x{} -> {}x{}", a.image.width, a.image.height, b.image.width, b.image.height);
       d["size_mismatch"] = true;
       write_assets(r, index, nullptr, Box{});
       return;
@@ -167,10 +173,11 @@ class TreeComparer {
     d["min_ssim"] = p.min_ssim;
     d["min_ssim_window"] = {{"x", p.ssim_x}, {"y", p.ssim_y}, {"size", o_.ssim_window}};
     const bool identical = p.identical;
-    const std::string counts = p.differing > 0
-        ? fmt::format("{} px differ ({:.4f} %), {}, largest cluster {} px, min SSIM {:.3f}", p.differing,
-                      100.0 * p.fraction, human_box(p.bbox), p.largest_cluster, p.min_ssim)
-        : fmt::format("no pixel beyond the threshold (largest YIQ distance {:.3f}), min SSIM {:.3f}", p.max_yiq, p.min_ssim);
+    const std::string counts =
+        p.differing > 0 ? fmt::format("{} px differ ({:.4f} %), {}, largest cluster {} px, min SSIM {:.3f}",
+                                      p.differing, 100.0 * p.fraction, human_box(p.bbox), p.largest_cluster, p.min_ssim)
+                        : fmt::format("no pixel beyond the threshold (largest YIQ distance {:.3f}), min SSIM {:.3f}",
+                                      p.max_yiq, p.min_ssim);
     if (identical) {
       r.status = Status::kSame;
       r.reason = "identical pixels";
@@ -189,7 +196,8 @@ class TreeComparer {
       if (lim.min_ssim && p.min_ssim < *lim.min_ssim) {
         failed.push_back(fmt::format("min SSIM {:.4f} < {}", p.min_ssim, *lim.min_ssim));
       }
-      d["limits"] = {{"max_diff_fraction", lim.max_diff_fraction}, {"max_cluster_px", lim.max_cluster_px},
+      d["limits"] = {{"max_diff_fraction", lim.max_diff_fraction},
+                     {"max_cluster_px", lim.max_cluster_px},
                      {"min_ssim", lim.min_ssim ? json(*lim.min_ssim) : json(nullptr)}};
       d["limits_failed"] = failed;
       r.status = failed.empty() ? Status::kWithinLimits : Status::kChanged;
@@ -222,11 +230,18 @@ class TreeComparer {
     for (const auto& c : t.columns) {
       if (c.row < 0) continue;  // no difference at all
       ++nonzero;
-      cols.push_back({{"column", c.column}, {"abs_tolerance", c.tolerance.abs}, {"rel_tolerance", c.tolerance.rel},
-                      {"max_abs_diff", num(c.max_abs)}, {"base", num(c.base_value)}, {"new", num(c.new_value)},
-                      {"t", num(c.t)}, {"row", c.row}, {"rows_beyond", c.beyond}});
+      cols.push_back({{"column", c.column},
+                      {"abs_tolerance", c.tolerance.abs},
+                      {"rel_tolerance", c.tolerance.rel},
+                      {"max_abs_diff", num(c.max_abs)},
+                      {"base", num(c.base_value)},
+                      {"new", num(c.new_value)},
+                      {"t", num(c.t)},
+                      {"row", c.row},
+                      {"rows_beyond", c.beyond}});
       if (c.beyond > 0) ++beyond_columns;
-      const double allowed = c.tolerance.abs + c.tolerance.rel * (std::isfinite(c.base_value) ? std::abs(c.base_value) : 0.0);
+      const double allowed =
+          c.tolerance.abs + c.tolerance.rel * (std::isfinite(c.base_value) ? std::abs(c.base_value) : 0.0);
       const double ratio = allowed > 0.0 ? c.max_abs / allowed : (c.max_abs > 0.0 ? HUGE_VAL : 0.0);
       if (ratio > worst_ratio) {
         worst_ratio = ratio;
@@ -235,16 +250,19 @@ class TreeComparer {
     }
     d["columns"] = cols;
     const auto where = [&](const ColumnDiff& c) {
-      const std::string at = std::isnan(c.t) ? fmt::format("row {}", c.row) : fmt::format("T = {} s (row {})", c.t, c.row);
+      const std::string at =
+          std::isnan(c.t) ? fmt::format("row {}", c.row) : fmt::format("T = {} s (row {})", c.t, c.row);
       return std::isinf(c.max_abs) ? fmt::format("{}: a value against an empty cell at {}", c.column, at)
                                    : fmt::format("{}: {:.6g} at {}", c.column, c.max_abs, at);
     };
     if (t.changed()) {
       r.status = Status::kChanged;
       std::vector<std::string> parts;
-      if (beyond_columns > 0 && worst != nullptr) parts.push_back(fmt::format("{} columns beyond tolerance, largest {}", beyond_columns, where(*worst)));
+      if (beyond_columns > 0 && worst != nullptr)
+        parts.push_back(fmt::format("{} columns beyond tolerance, largest {}", beyond_columns, where(*worst)));
       if (!t.added_columns.empty()) parts.push_back(fmt::format("columns added: {}", fmt::join(t.added_columns, " ")));
-      if (!t.removed_columns.empty()) parts.push_back(fmt::format("columns removed: {}", fmt::join(t.removed_columns, " ")));
+      if (!t.removed_columns.empty())
+        parts.push_back(fmt::format("columns removed: {}", fmt::join(t.removed_columns, " ")));
       for (const auto& pr : t.problems) parts.push_back(pr);
       r.reason = fmt::format("{}", fmt::join(parts, "; "));
     } else if (nonzero > 0 && worst != nullptr) {
@@ -273,8 +291,12 @@ class TreeComparer {
     int beyond = 0;
     const JsonDifference* first = nullptr;
     for (const auto& x : jd.differences) {
-      diffs.push_back({{"path", x.path}, {"what", x.what}, {"base", x.base}, {"new", x.next},
-                       {"abs_diff", x.abs_diff}, {"beyond_tolerance", x.beyond}});
+      diffs.push_back({{"path", x.path},
+                       {"what", x.what},
+                       {"base", x.base},
+                       {"new", x.next},
+                       {"abs_diff", x.abs_diff},
+                       {"beyond_tolerance", x.beyond}});
       if (x.beyond) {
         ++beyond;
         if (first == nullptr) first = &x;
@@ -283,8 +305,9 @@ class TreeComparer {
     r.details["differences"] = diffs;
     if (beyond > 0 && first != nullptr) {
       r.status = Status::kChanged;
-      r.reason = fmt::format("{} fields differ, first {}: {} -> {}", beyond, first->path.empty() ? "(root)" : first->path,
-                             first->base.empty() ? "(absent)" : first->base, first->next.empty() ? "(absent)" : first->next);
+      r.reason =
+          fmt::format("{} fields differ, first {}: {} -> {}", beyond, first->path.empty() ? "(root)" : first->path,
+                      first->base.empty() ? "(absent)" : first->base, first->next.empty() ? "(absent)" : first->next);
     } else if (!jd.differences.empty()) {
       r.status = Status::kWithinLimits;
       r.reason = fmt::format("{} numbers differ within tolerance", jd.differences.size());
@@ -335,22 +358,32 @@ class TreeComparer {
 
 const char* to_string(FigureKind kind) noexcept {
   switch (kind) {
-    case FigureKind::kResultSheet: return "result_sheet";
-    case FigureKind::kConditionsPage: return "conditions_page";
-    case FigureKind::kAnimationFrame: return "animation_frame";
-    case FigureKind::kOther: return "other";
+    case FigureKind::kResultSheet:
+      return "result_sheet";
+    case FigureKind::kConditionsPage:
+      return "conditions_page";
+    case FigureKind::kAnimationFrame:
+      return "animation_frame";
+    case FigureKind::kOther:
+      return "other";
   }
   return "other";
 }
 
 const char* to_string(Status status) noexcept {
   switch (status) {
-    case Status::kSame: return "same";
-    case Status::kWithinLimits: return "within_limits";
-    case Status::kChanged: return "changed";
-    case Status::kAdded: return "added";
-    case Status::kRemoved: return "removed";
-    case Status::kSkipped: return "skipped";
+    case Status::kSame:
+      return "same";
+    case Status::kWithinLimits:
+      return "within_limits";
+    case Status::kChanged:
+      return "changed";
+    case Status::kAdded:
+      return "added";
+    case Status::kRemoved:
+      return "removed";
+    case Status::kSkipped:
+      return "skipped";
   }
   return "changed";
 }
@@ -381,11 +414,17 @@ Limits read_limits(const fs::path& file) {
   Limits l = default_limits();
   for (const auto& [kind_name, entry] : doc.items()) {
     FigureKind kind{};
-    if (kind_name == "result_sheet") kind = FigureKind::kResultSheet;
-    else if (kind_name == "conditions_page") kind = FigureKind::kConditionsPage;
-    else if (kind_name == "animation_frame") kind = FigureKind::kAnimationFrame;
-    else if (kind_name == "other") kind = FigureKind::kOther;
-    else throw InputError(file.string(), kind_name, "unknown figure kind, expected result_sheet, conditions_page, animation_frame or other");
+    if (kind_name == "result_sheet")
+      kind = FigureKind::kResultSheet;
+    else if (kind_name == "conditions_page")
+      kind = FigureKind::kConditionsPage;
+    else if (kind_name == "animation_frame")
+      kind = FigureKind::kAnimationFrame;
+    else if (kind_name == "other")
+      kind = FigureKind::kOther;
+    else
+      throw InputError(file.string(), kind_name,
+                       "unknown figure kind, expected result_sheet, conditions_page, animation_frame or other");
     if (!entry.is_object()) throw InputError(file.string(), kind_name, "expected an object of limits");
     FigureLimits& fl = l.by_kind[kind];
     for (const auto& [key, v] : entry.items()) {
@@ -396,19 +435,24 @@ Limits read_limits(const fs::path& file) {
       }
       if (!v.is_number()) throw InputError(file.string(), field, "expected a number");
       const double x = v.get<double>();
-      if (key == "max_diff_fraction" && x >= 0.0 && x <= 1.0) fl.max_diff_fraction = x;
-      else if (key == "max_cluster_px" && x >= 0.0) fl.max_cluster_px = static_cast<std::int64_t>(x);
-      else if (key == "min_ssim" && x >= -1.0 && x <= 1.0) fl.min_ssim = x;
+      if (key == "max_diff_fraction" && x >= 0.0 && x <= 1.0)
+        fl.max_diff_fraction = x;
+      else if (key == "max_cluster_px" && x >= 0.0)
+        fl.max_cluster_px = static_cast<std::int64_t>(x);
+      else if (key == "min_ssim" && x >= -1.0 && x <= 1.0)
+        fl.min_ssim = x;
       else if (key == "max_diff_fraction" || key == "max_cluster_px" || key == "min_ssim")
         throw InputError(file.string(), field, fmt::format("{} is out of range", x));
-      else throw InputError(file.string(), field, "unknown limit, expected max_diff_fraction, max_cluster_px or min_ssim");
+      else
+        throw InputError(file.string(), field, "unknown limit, expected max_diff_fraction, max_cluster_px or min_ssim");
     }
   }
   return l;
 }
 
 int CompareResult::count(Status s) const noexcept {
-  return static_cast<int>(std::count_if(files.begin(), files.end(), [s](const FileResult& f) { return f.status == s; }));
+  return static_cast<int>(
+      std::count_if(files.begin(), files.end(), [s](const FileResult& f) { return f.status == s; }));
 }
 
 bool CompareResult::has_changes() const noexcept {
@@ -434,7 +478,8 @@ CompareResult compare_trees(const fs::path& base, const fs::path& next, const Co
     FileResult r;
     r.path = rel;
     std::string ext = fs::path(rel).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     const bool video = std::find(kVideoExtensions.begin(), kVideoExtensions.end(), ext) != kVideoExtensions.end();
     r.type = ext == ".png" ? "png" : ext == ".csv" ? "csv" : ext == ".json" ? "json" : video ? "video" : "bytes";
     if (a.count(rel) == 0) {
@@ -464,8 +509,12 @@ CompareResult compare_to_directory(const fs::path& base, const fs::path& next, c
                                    CompareOptions options) {
   // Check the trees before creating anything, so bad input leaves no DIFF_DIR behind.
   std::error_code ec;
-  if (!fs::is_directory(base, ec)) throw InputError("BASE", "", fmt::format("'{}' is not a directory (expected an output tree to compare)", base.string()));
-  if (!fs::is_directory(next, ec)) throw InputError("NEW", "", fmt::format("'{}' is not a directory (expected an output tree to compare)", next.string()));
+  if (!fs::is_directory(base, ec))
+    throw InputError("BASE", "",
+                     fmt::format("'{}' is not a directory (expected an output tree to compare)", base.string()));
+  if (!fs::is_directory(next, ec))
+    throw InputError("NEW", "",
+                     fmt::format("'{}' is not a directory (expected an output tree to compare)", next.string()));
   StagedDirectory staged(diff_dir);
   options.exclude_dir = diff_dir;  // a previous DIFF_DIR inside a tree is not part of it
   options.assets_dir = staged.path() / "figures";

@@ -124,9 +124,9 @@ namespace {
 struct EncodeJob {
   int width = 0, height = 0;
   int color_type = PNG_COLOR_TYPE_RGBA;
-  bool strip_filler = false;            ///< RGBA rows written as RGB (opaque images)
+  bool strip_filler = false;  ///< RGBA rows written as RGB (opaque images)
   std::vector<png_bytep> rows{};
-  std::vector<png_color> palette{};     ///< colour type PALETTE only
+  std::vector<png_color> palette{};  ///< colour type PALETTE only
 };
 
 void check_options(const Metadata& metadata, const PngOptions& options) {
@@ -192,8 +192,8 @@ std::string encode_job(EncodeJob& job, const Metadata& metadata, const PngOption
 std::string encode_png(const Image& image, const Metadata& metadata, const PngOptions& options) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != 4 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
-    throw std::invalid_argument(fmt::format("encode_png: {}x{} image with {} bytes", image.width, image.height,
-                                            image.rgba.size()));
+    throw std::invalid_argument(
+        fmt::format("encode_png: {}x{} image with {} bytes", image.width, image.height, image.rgba.size()));
   }
   check_options(metadata, options);
   // Opaque images are written as RGB (libpng strips the filler byte): a quarter less to filter
@@ -204,9 +204,12 @@ std::string encode_png(const Image& image, const Metadata& metadata, const PngOp
     }
     return true;
   }();
-  EncodeJob job{.width = image.width, .height = image.height,
-                .color_type = opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, .strip_filler = opaque,
-                .rows = {}, .palette = {}};
+  EncodeJob job{.width = image.width,
+                .height = image.height,
+                .color_type = opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
+                .strip_filler = opaque,
+                .rows = {},
+                .palette = {}};
   job.rows.resize(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y) {
     job.rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.at(0, y));  // libpng's API is not const
@@ -215,7 +218,8 @@ std::string encode_png(const Image& image, const Metadata& metadata, const PngOp
 }
 
 std::string encode_png(const IndexedImage& image, const Metadata& metadata, const PngOptions& options) {
-  const auto w = static_cast<std::size_t>(std::max(image.width, 0)), h = static_cast<std::size_t>(std::max(image.height, 0));
+  const auto w = static_cast<std::size_t>(std::max(image.width, 0)),
+             h = static_cast<std::size_t>(std::max(image.height, 0));
   if (w == 0 || h == 0 || image.index.size() != w * h || image.palette_rgb.empty() || image.palette_rgb.size() > 256) {
     throw std::invalid_argument(fmt::format("encode_png: {}x{} indexed image with {} bytes and {} colours", image.width,
                                             image.height, image.index.size(), image.palette_rgb.size()));
@@ -223,8 +227,12 @@ std::string encode_png(const IndexedImage& image, const Metadata& metadata, cons
   const std::uint8_t top = *std::max_element(image.index.begin(), image.index.end());
   if (top >= image.palette_rgb.size()) throw std::invalid_argument("encode_png: a palette index beyond the palette");
   check_options(metadata, options);
-  EncodeJob job{.width = image.width, .height = image.height, .color_type = PNG_COLOR_TYPE_PALETTE, .strip_filler = false,
-                .rows = {}, .palette = {}};
+  EncodeJob job{.width = image.width,
+                .height = image.height,
+                .color_type = PNG_COLOR_TYPE_PALETTE,
+                .strip_filler = false,
+                .rows = {},
+                .palette = {}};
   for (const std::uint32_t c : image.palette_rgb) {
     job.palette.push_back({static_cast<png_byte>(c >> 16), static_cast<png_byte>(c >> 8), static_cast<png_byte>(c)});
   }

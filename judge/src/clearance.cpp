@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <cstdint>
-#include <set>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
+#include <set>
 
 #include "geometry_bvh.hpp"
 #include "tres/common/error.hpp"
@@ -68,9 +68,10 @@ const geometry::PartWalk kTreeWalk{
       return b.nearest_to_segment(p0, p1, cutoff);
     },
     [](const TriangleBvh& b, const Vector3d& p) { return b.nearest_to_point(p); },
-    [](const TriangleBvh& b, const Vector3d& p0, const Vector3d& p1, std::vector<double>& t) { b.crossings(p0, p1, t); },
-    [](const TriangleBvh& b, const Vector3d& o, const Vector3d& d) { return b.ray_parity(o, d); },
-    true};
+    [](const TriangleBvh& b, const Vector3d& p0, const Vector3d& p1, std::vector<double>& t) {
+      b.crossings(p0, p1, t);
+    },
+    [](const TriangleBvh& b, const Vector3d& o, const Vector3d& d) { return b.ray_parity(o, d); }, true};
 
 /// The tree's and the tests' brute-force queries (tests/support) share every line of the logic
 /// below; only the per-part primitive queries, the walk, differ.
@@ -199,8 +200,8 @@ struct AircraftSurfaces::Impl {
   Disc disc;
   Eigen::Vector2d fin_tip = Eigen::Vector2d::Zero();
 
-  [[nodiscard]] Proximity capsule(const Vector3d& p0, const Vector3d& p1, double radius,
-                                  const geometry::PartWalk& walk, PartMask mask) const {
+  [[nodiscard]] Proximity capsule(const Vector3d& p0, const Vector3d& p1, double radius, const geometry::PartWalk& walk,
+                                  PartMask mask) const {
     // Parts in order of their boxes' gap to the segment, so that the nearest is usually found
     // first and the others are pruned by it.
     std::array<std::pair<double, std::size_t>, kJudgedParts.size()> order{};
@@ -255,7 +256,9 @@ AircraftSurfaces::AircraftSurfaces(const assets::Model& aircraft) : impl_(std::m
       // normal and every part that shares it (6,473 points, 1,252 distinct), and Qhull's work
       // grows with the points it repartitions. The hull is the same to the bit (its facets and
       // normals: tests/judge_verdicts/test_hull_points.cpp), for a fifth of the work.
-      if (seen.insert({std::bit_cast<std::uint64_t>(v.x()), std::bit_cast<std::uint64_t>(v.y()), std::bit_cast<std::uint64_t>(v.z())}).second)
+      if (seen.insert({std::bit_cast<std::uint64_t>(v.x()), std::bit_cast<std::uint64_t>(v.y()),
+                       std::bit_cast<std::uint64_t>(v.z())})
+              .second)
         all_vertices.push_back(v);
     }
   }
@@ -280,7 +283,8 @@ AircraftSurfaces::~AircraftSurfaces() = default;
 AircraftSurfaces::AircraftSurfaces(AircraftSurfaces&&) noexcept = default;
 AircraftSurfaces& AircraftSurfaces::operator=(AircraftSurfaces&&) noexcept = default;
 
-Proximity AircraftSurfaces::capsule(const Vector3d& p0_A, const Vector3d& p1_A, double radius_ft, PartMask parts) const {
+Proximity AircraftSurfaces::capsule(const Vector3d& p0_A, const Vector3d& p1_A, double radius_ft,
+                                    PartMask parts) const {
   return impl_->capsule(p0_A, p1_A, radius_ft, kTreeWalk, parts);
 }
 
@@ -290,7 +294,9 @@ Proximity AircraftSurfaces::capsule_with(const geometry::PartWalk& walk, const V
 }
 
 Eigen::AlignedBox3d AircraftSurfaces::bounds_ft() const { return impl_->bounds; }
-Eigen::AlignedBox3d AircraftSurfaces::part_bounds_ft(std::size_t part) const { return impl_->parts.at(part).bvh.bounds(); }
+Eigen::AlignedBox3d AircraftSurfaces::part_bounds_ft(std::size_t part) const {
+  return impl_->parts.at(part).bvh.bounds();
+}
 const ConvexHull& AircraftSurfaces::hull() const { return *impl_->hull; }
 const Disc& AircraftSurfaces::propeller_disc() const { return impl_->disc; }
 Eigen::Vector2d AircraftSurfaces::fin_tip_leading_edge_A() const { return impl_->fin_tip; }
@@ -623,7 +629,8 @@ ClearanceResult judge_clearance(const AircraftSurfaces& aircraft, const Track& t
 
   const Primitive crew{[&](const TrackPath::Pose& p) {
                          const Vector3d m2 = p.q_AM * Vector3d::UnitY();
-                         return std::pair<Vector3d, Vector3d>{model::feet_point(p.p_AM_A, m2, sizes), model::head_point(p.p_AM_A, m2, sizes)};
+                         return std::pair<Vector3d, Vector3d>{model::feet_point(p.p_AM_A, m2, sizes),
+                                                              model::head_point(p.p_AM_A, m2, sizes)};
                        },
                        sizes.crew_radius_ft, &path.crew_rate()};
   const Primitive rocket{[&](const TrackPath::Pose& p) {
@@ -664,11 +671,11 @@ ClearanceResult judge_clearance(const AircraftSurfaces& aircraft, const Track& t
     result.line = sweep(aircraft, path, lw, line, kAllParts);
     bool crossed = false;
     const Disc& disc = aircraft.propeller_disc();
-    const auto outside_fuselage = sweep(aircraft, path, lw, line, kAllParts & ~part_bit(kFuselage),
-                                        [&](const auto& before, const auto& after) {
-                                          crossed = crossed || crosses_disc(disc, before.first, after.first) ||
-                                                    crosses_disc(disc, before.second, after.second);
-                                        });
+    const auto outside_fuselage =
+        sweep(aircraft, path, lw, line, kAllParts & ~part_bit(kFuselage), [&](const auto& before, const auto& after) {
+          crossed = crossed || crosses_disc(disc, before.first, after.first) ||
+                    crosses_disc(disc, before.second, after.second);
+        });
     result.line_fouled = crossed || (outside_fuselage && outside_fuselage->at.distance_ft <= 0.0);
   }
 

@@ -16,8 +16,8 @@ namespace {
 /// A broken track is a bug upstream (the simulation or a history reader), not a user's input.
 void check_samples(std::span<const double> t_s, std::span<const double> g, const char* what) {
   if (t_s.size() != g.size()) {
-    throw InternalError(std::string("force judgement: ") + what + ": " + std::to_string(t_s.size()) +
-                        " times but " + std::to_string(g.size()) + " values");
+    throw InternalError(std::string("force judgement: ") + what + ": " + std::to_string(t_s.size()) + " times but " +
+                        std::to_string(g.size()) + " values");
   }
   for (std::size_t i = 0; i < t_s.size(); ++i) {
     if (!std::isfinite(t_s[i]) || !std::isfinite(g[i])) {
@@ -25,8 +25,7 @@ void check_samples(std::span<const double> t_s, std::span<const double> g, const
                           std::to_string(i));
     }
     if (i > 0 && t_s[i] < t_s[i - 1]) {
-      throw InternalError(std::string("force judgement: ") + what + ": time decreases at index " +
-                          std::to_string(i));
+      throw InternalError(std::string("force judgement: ") + what + ": time decreases at index " + std::to_string(i));
     }
   }
 }
@@ -40,7 +39,10 @@ struct DriOscillator {
   double omega_d = kDriOmega_rad_per_s * std::sqrt(1.0 - kDriZeta * kDriZeta);  // damped, rad/s
 };
 
-struct DriState { double y = 0.0; double v = 0.0; };  // y in g, v = dy/dt in g/s
+struct DriState {
+  double y = 0.0;
+  double v = 0.0;
+};  // y in g, v = dy/dt in g/s
 
 /// One interval with u(τ) = u0 + s τ. The particular solution of the ramp is
 ///   y_p(τ) = u0 − 2σ s / ω² + s τ   (y_p'' = 0, 2σ s + ω² y_p = ω² u);
@@ -56,8 +58,11 @@ struct RampInterval {
   double de0 = 0.0;
 
   RampInterval(const DriOscillator& o, const DriState& start, double u0, double s)
-      : osc(o), offset(u0 - 2.0 * o.sigma * s / (o.omega * o.omega)), slope(s),
-        e0(start.y - offset), de0(start.v - s) {}
+      : osc(o),
+        offset(u0 - 2.0 * o.sigma * s / (o.omega * o.omega)),
+        slope(s),
+        e0(start.y - offset),
+        de0(start.v - s) {}
 
   [[nodiscard]] DriState at(double tau_s) const {
     const double decay = std::exp(-osc.sigma * tau_s);
@@ -157,7 +162,10 @@ DriResult dynamic_response_index(std::span<const double> t_s, std::span<const do
         const bool rising_at_lo = a.v > 0.0;
         for (int it = 0; it < 60; ++it) {
           const double mid = 0.5 * (lo + hi);
-          if ((ramp.at(mid).v > 0.0) == rising_at_lo) lo = mid; else hi = mid;
+          if ((ramp.at(mid).v > 0.0) == rising_at_lo)
+            lo = mid;
+          else
+            hi = mid;
         }
         const double tau_x = 0.5 * (lo + hi);
         consider(ramp.at(tau_x).y, t_s[i - 1] + tau_x);
@@ -242,9 +250,14 @@ PoseAt pose_right(const std::vector<PoseSample>& s, double t) {
   const std::size_t j = std::min(i + 1, s.size() - 1);
   const double h = s[j].t_s - s[i].t_s;
   const double f = (j == i || h <= 0.0) ? 0.0 : std::clamp((t - s[i].t_s) / h, 0.0, 1.0);
-  const auto lerp = [f](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return Eigen::Vector3d(a + f * (b - a)); };
-  return {lerp(s[i].p_AM_A, s[j].p_AM_A), lerp(s[i].p_AR_A, s[j].p_AR_A), lerp(s[i].v_EM_E, s[j].v_EM_E),
-          s[i].q_AM.normalized().slerp(f, s[j].q_AM.normalized()), s[i].q_AR.normalized().slerp(f, s[j].q_AR.normalized()),
+  const auto lerp = [f](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return Eigen::Vector3d(a + f * (b - a));
+  };
+  return {lerp(s[i].p_AM_A, s[j].p_AM_A),
+          lerp(s[i].p_AR_A, s[j].p_AR_A),
+          lerp(s[i].v_EM_E, s[j].v_EM_E),
+          s[i].q_AM.normalized().slerp(f, s[j].q_AM.normalized()),
+          s[i].q_AR.normalized().slerp(f, s[j].q_AR.normalized()),
           s[i].q_EA.normalized().slerp(f, s[j].q_EA.normalized())};
 }
 
@@ -320,8 +333,8 @@ ForceResult judge_forces(const Track& track, const BodySizes& sizes, const Rules
   for (int k = 0; k < 3; ++k) {
     result.time_above_gees_s[k] = time_above(t_s, gees_g, kTimeAboveThresholds_g[k]);
     // |GMM2| > X is GMM2 > X or -GMM2 > X, each exact on the linear signal.
-    result.time_above_gmm2_s[k] = time_above(t_s, gmm_g[1], kTimeAboveThresholds_g[k]) +
-                                  time_above(t_s, neg_gmm2_g, kTimeAboveThresholds_g[k]);
+    result.time_above_gmm2_s[k] =
+        time_above(t_s, gmm_g[1], kTimeAboveThresholds_g[k]) + time_above(t_s, neg_gmm2_g, kTimeAboveThresholds_g[k]);
   }
 
   result.onset[0] = peak_onset_rate(t_s, gees_g, window_s);
@@ -370,7 +383,8 @@ ForceResult judge_forces(const Track& track, const BodySizes& sizes, const Rules
   // aircraft turned between launch and emergence.
   const Eigen::Vector3d u_A(-std::sin(sizes.rail_aft_rad), std::cos(sizes.rail_aft_rad), 0.0);
   if (track.deploy_s && *track.deploy_s <= t_end) {
-    result.misalignment.at_taut_deg = angle_deg(harness_to_tie_A(pose_right(track.samples, *track.deploy_s), sizes), u_A);
+    result.misalignment.at_taut_deg =
+        angle_deg(harness_to_tie_A(pose_right(track.samples, *track.deploy_s), sizes), u_A);
   }
   if (track.emergence_s && *track.emergence_s <= t_end) {
     const PoseAt at_em = pose_right(track.samples, *track.emergence_s);

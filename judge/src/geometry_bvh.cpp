@@ -224,7 +224,8 @@ TriangleBvh::TriangleBvh(std::vector<Triangle> triangles) : tris_(std::move(tria
   build(0, static_cast<std::int32_t>(tris_.size()), centroids, scratch);
 }
 
-std::int32_t TriangleBvh::build(std::int32_t first, std::int32_t count, std::vector<Vector3d>& centroids, BuildScratch& scratch) {
+std::int32_t TriangleBvh::build(std::int32_t first, std::int32_t count, std::vector<Vector3d>& centroids,
+                                BuildScratch& scratch) {
   const auto index = static_cast<std::int32_t>(nodes_.size());
   nodes_.emplace_back();
   Eigen::AlignedBox3d box;

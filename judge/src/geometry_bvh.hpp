@@ -97,7 +97,8 @@ class TriangleBvh {
     std::vector<Triangle> tris;
     std::vector<Eigen::Vector3d> centroids;
   };
-  std::int32_t build(std::int32_t first, std::int32_t count, std::vector<Eigen::Vector3d>& centroids, BuildScratch& scratch);
+  std::int32_t build(std::int32_t first, std::int32_t count, std::vector<Eigen::Vector3d>& centroids,
+                     BuildScratch& scratch);
 
   std::vector<Triangle> tris_;
   std::vector<Node> nodes_;

@@ -42,7 +42,8 @@ class QhullRun {
 }  // namespace
 
 ConvexHull::ConvexHull(std::span<const Eigen::Vector3d> points_A) {
-  if (points_A.size() < 4) throw InternalError("convex hull: needs at least 4 points, got " + std::to_string(points_A.size()));
+  if (points_A.size() < 4)
+    throw InternalError("convex hull: needs at least 4 points, got " + std::to_string(points_A.size()));
   std::vector<coordT> coords;
   coords.reserve(points_A.size() * 3);
   for (const auto& p : points_A) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
@@ -51,8 +52,8 @@ ConvexHull::ConvexHull(std::span<const Eigen::Vector3d> points_A) {
   // 'Qt' triangulates the output; no 'Qx'/'QJ' options: the default merging keeps the facets
   // convex for these well-separated points. Qhull's messages go nowhere (nullptr files).
   char options[] = "qhull Qt";
-  const int exit_code = qh_new_qhull(qh, 3, static_cast<int>(points_A.size()), coords.data(), False, options,
-                                     nullptr, nullptr);
+  const int exit_code =
+      qh_new_qhull(qh, 3, static_cast<int>(points_A.size()), coords.data(), False, options, nullptr, nullptr);
   if (exit_code != 0) throw InternalError("convex hull: Qhull failed with exit code " + std::to_string(exit_code));
   facetT* facet = nullptr;
   FORALLfacets {
@@ -64,7 +65,8 @@ ConvexHull::ConvexHull(std::span<const Eigen::Vector3d> points_A) {
     vertexT* vertex = nullptr;
     vertexT** vertexp = nullptr;
     FOREACHvertex_(facet->vertices) { v.emplace_back(vertex->point[0], vertex->point[1], vertex->point[2]); }
-    if (v.size() != 3) throw InternalError("convex hull: a facet with " + std::to_string(v.size()) + " vertices after triangulation");
+    if (v.size() != 3)
+      throw InternalError("convex hull: a facet with " + std::to_string(v.size()) + " vertices after triangulation");
     f.a = v[0];
     f.b = v[1];
     f.c = v[2];

@@ -11,18 +11,24 @@ std::optional<Column> column_named(std::string_view n) noexcept {
 
 std::string_view meaning(LineCode c) noexcept {
   switch (c) {
-    case LineCode::payout: return "paying out";
-    case LineCode::deployed: return "deployed";
-    case LineCode::released: return "released";
+    case LineCode::payout:
+      return "paying out";
+    case LineCode::deployed:
+      return "deployed";
+    case LineCode::released:
+      return "released";
   }
   return "";
 }
 
 std::string_view meaning(CrewCode c) noexcept {
   switch (c) {
-    case CrewCode::seated: return "seated";
-    case CrewCode::rail: return "on the rail";
-    case CrewCode::free: return "free";
+    case CrewCode::seated:
+      return "seated";
+    case CrewCode::rail:
+      return "on the rail";
+    case CrewCode::free:
+      return "free";
   }
   return "";
 }

@@ -69,7 +69,9 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json opt(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
-Json peak(const judge::Peak& p, const char* value_key, const char* t_key) { return {{value_key, p.value}, {t_key, p.t_s}}; }
+Json peak(const judge::Peak& p, const char* value_key, const char* t_key) {
+  return {{value_key, p.value}, {t_key, p.t_s}};
+}
 Json approach(const std::optional<judge::Approach>& a) {
   if (!a) return nullptr;
   return {{"min_ft", a->at.distance_ft}, {"t_s", a->t_s}};
@@ -99,10 +101,12 @@ std::string outcome_text(const Outcome& o, const sim::RunResult& r) {
   } else {
     text = fmt::format("Extracted at {:.2f} s", *r.events.emergence);
     if (!c.clear && c.strike) {
-      text += fmt::format("; STRIKE {} {:.1f} ft at {:.2f} s", c.strike->at.part, c.strike->at.distance_ft, c.strike->t_s);
+      text +=
+          fmt::format("; STRIKE {} {:.1f} ft at {:.2f} s", c.strike->at.part, c.strike->at.distance_ft, c.strike->t_s);
     }
     text += c.egress_s ? fmt::format("; egress {:.2f} s", *c.egress_s) : std::string("; no egress");
-    if (c.clear && c.miss) text += fmt::format("; miss {:.1f} ft ({} at {:.2f} s)", c.miss->at.distance_ft, c.miss->at.part, c.miss->t_s);
+    if (c.clear && c.miss)
+      text += fmt::format("; miss {:.1f} ft ({} at {:.2f} s)", c.miss->at.distance_ft, c.miss->at.part, c.miss->t_s);
   }
   // The tail clearance speaks for an escape that cleared; after a strike it is only where the
   // tumbling crewman happened to pass the fin's station (summary.json keeps it either way).
@@ -137,27 +141,37 @@ Json outcome_json(const Outcome& o, const sim::Scenario& s, const sim::RunResult
   put_approach(j, "miss", c.miss);
   j["tail_clearance_ft"] = opt(c.tail_clearance_ft);
   Json parts = Json::object();
-  for (std::size_t i = 0; i < judge::kJudgedParts.size(); ++i) parts[std::string(judge::kJudgedParts[i])] = approach(c.parts[i]);
+  for (std::size_t i = 0; i < judge::kJudgedParts.size(); ++i)
+    parts[std::string(judge::kJudgedParts[i])] = approach(c.parts[i]);
   j["parts"] = parts;
   j["envelope_ft"] = opt(c.envelope_ft);
   j["envelope_t_s"] = opt(c.envelope_t_s);
   j["inside_envelope"] = c.envelope_ft ? Json(*c.envelope_ft < 0.0) : Json(nullptr);
-  j["recontact"] = c.recontact ? Json{{"t_s", c.recontact->t_s}, {"min_ft", c.recontact->least.at.distance_ft},
-                                      {"part", c.recontact->least.at.part}, {"late_strike", c.recontact->late_strike}}
+  j["recontact"] = c.recontact ? Json{{"t_s", c.recontact->t_s},
+                                      {"min_ft", c.recontact->least.at.distance_ft},
+                                      {"part", c.recontact->least.at.part},
+                                      {"late_strike", c.recontact->late_strike}}
                                : Json(nullptr);
   put_approach(j, "rocket_clearance", c.rocket);
   put_approach(j, "line_clearance", c.line);
   j["line_fouled"] = c.line_fouled;
-  j["snatch"] = f.snatch ? Json{{"t_s", f.snatch->t_s}, {"peak_g", f.snatch->peak_g}, {"peak_t_s", f.snatch->peak_t_s},
-                                {"peak_tension_lbf", f.snatch->peak_tension_lbf}, {"dv_ft_s", f.snatch->dv_ft_s}}
+  j["snatch"] = f.snatch ? Json{{"t_s", f.snatch->t_s},
+                                {"peak_g", f.snatch->peak_g},
+                                {"peak_t_s", f.snatch->peak_t_s},
+                                {"peak_tension_lbf", f.snatch->peak_tension_lbf},
+                                {"dv_ft_s", f.snatch->dv_ft_s}}
                          : Json(nullptr);
-  j["tow"] = f.tow ? Json{{"from_s", f.tow->from_s}, {"to_s", f.tow->to_s}, {"mean_gmm2_g", f.tow->mean_gmm2_g},
-                          {"max_gmm2_g", f.tow->max_gmm2_g}, {"max_gees", f.tow->max_gees}}
+  j["tow"] = f.tow ? Json{{"from_s", f.tow->from_s},
+                          {"to_s", f.tow->to_s},
+                          {"mean_gmm2_g", f.tow->mean_gmm2_g},
+                          {"max_gmm2_g", f.tow->max_gmm2_g},
+                          {"max_gees", f.tow->max_gees}}
                    : Json(nullptr);
   Json axes;
   for (int i = 0; i < 3; ++i) {
     const auto& e = f.axes[i];
-    axes[fmt::format("gmm{}", i + 1)] = {{"max_g", e.max.value}, {"max_t_s", e.max.t_s}, {"min_g", e.min.value}, {"min_t_s", e.min.t_s}};
+    axes[fmt::format("gmm{}", i + 1)] = {
+        {"max_g", e.max.value}, {"max_t_s", e.max.t_s}, {"min_g", e.min.value}, {"min_t_s", e.min.t_s}};
   }
   j["axes"] = axes;
   j["peak_gees"] = f.gees.value;
@@ -171,7 +185,8 @@ Json outcome_json(const Outcome& o, const sim::Scenario& s, const sim::RunResult
   j["dri"] = f.dri;
   j["dri_t_s"] = f.dri_t_s;
   j["dri_above_18"] = f.dri_above_18;
-  j["dri_rail"] = {{"dri", f.dri_rail.dri}, {"t_s", f.dri_rail.t_s}, {"above_18", f.dri_rail.dri > judge::kDriIndicator}};
+  j["dri_rail"] = {
+      {"dri", f.dri_rail.dri}, {"t_s", f.dri_rail.t_s}, {"above_18", f.dri_rail.dri > judge::kDriIndicator}};
   j["misalignment"] = {{"at_taut_deg", opt(f.misalignment.at_taut_deg)},
                        {"at_emergence_deg", opt(f.misalignment.at_emergence_deg)},
                        {"aircraft_rotation_deg", opt(f.misalignment.aircraft_rotation_deg)}};

@@ -10,13 +10,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <utility>
 
 #include <fmt/format.h>
 
+#include "frame_writer.hpp"
 #include "tres/assets/model.hpp"
 #include "tres/common/error.hpp"
 #include "tres/image/image.hpp"
@@ -26,7 +27,6 @@
 #include "tres/render/schedule.hpp"
 #include "tres/render/sheets.hpp"
 #include "tres/render/story.hpp"
-#include "frame_writer.hpp"
 #include "video_pipe.hpp"
 
 namespace fs = std::filesystem;
@@ -46,13 +46,16 @@ void check_options(const AnimationOptions& o) {
   }
   bool known = false;
   for (const auto name : SceneSetup::camera_names()) known = known || name == o.camera;
-  if (!known) throw InputError("", "camera", fmt::format("'{}' is not one of follow, aircraft, chase, side, rear, top", o.camera));
+  if (!known)
+    throw InputError("", "camera",
+                     fmt::format("'{}' is not one of follow, aircraft, chase, side, rear, top", o.camera));
   if (!std::isfinite(o.t_start_s) || o.t_start_s < 0.0) throw InputError("", "t_start_s", "must be a time >= 0 s");
   if (o.samples < 1 || o.samples > 16) throw InputError("samples", "", "MSAA samples must be 1 to 16");
   if (o.layout != "single" && o.layout != "review") {
     throw InputError("", "layout", fmt::format("'{}' is not one of single, review", o.layout));
   }
-  if (o.pace != "review" && o.pace != "constant") throw InputError("pace", "", fmt::format("'{}' is not review or constant", o.pace));
+  if (o.pace != "review" && o.pace != "constant")
+    throw InputError("pace", "", fmt::format("'{}' is not review or constant", o.pace));
 }
 
 // One encoder: ffmpeg writing to a temporary sibling of `final_path`, renamed on success.
@@ -81,10 +84,14 @@ std::unique_ptr<Encoder> start_encoder(const fs::path& exe, const fs::path& out_
   e->log_path = out_dir / ("." + name + ".ffmpeg.log");
   fs::remove(e->partial_path);
   fs::remove(e->log_path);
-  std::vector<std::string> args = {"-hide_banner", "-loglevel", "error", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgba",
-                                   "-s", fmt::format("{}x{}", o.width, o.height),
-                                   "-r", std::to_string(o.fps), "-i", "-", "-an"};
+  std::vector<std::string> args = {"-hide_banner", "-loglevel",
+                                   "error",        "-y",
+                                   "-f",           "rawvideo",
+                                   "-pix_fmt",     "rgba",
+                                   "-s",           fmt::format("{}x{}", o.width, o.height),
+                                   "-r",           std::to_string(o.fps),
+                                   "-i",           "-",
+                                   "-an"};
   args.insert(args.end(), output_args.begin(), output_args.end());
   args.push_back(e->partial_path.string());
   e->pipe = std::make_unique<FfmpegPipe>(exe, args, e->log_path);
@@ -103,8 +110,8 @@ std::string finish_encoder(Encoder& e) {
       return "";
     }
   }
-  const std::string why = fmt::format("ffmpeg failed writing {} (exit {}): {}", e.final_path.filename().string(), status,
-                                      file_tail(e.log_path));
+  const std::string why = fmt::format("ffmpeg failed writing {} (exit {}): {}", e.final_path.filename().string(),
+                                      status, file_tail(e.log_path));
   fs::remove(e.partial_path, ec);
   return why;
 }
@@ -140,7 +147,8 @@ void remove_old_frames(const fs::path& dir) {
   static const std::regex frame_name(R"(frame-\d{5}\.png)");
   std::vector<fs::path> old;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), frame_name)) old.push_back(entry.path());
+    if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), frame_name))
+      old.push_back(entry.path());
   }
   for (const auto& p : old) fs::remove(p);
 }
@@ -165,23 +173,24 @@ Encoders start_encoders(const fs::path& out_dir, const AnimationOptions& options
   if (!options.write_video && !options.write_gif) return e;
   const auto exe = find_executable(options.ffmpeg);
   if (!exe) {
-    notes.push_back(fmt::format("no video: ffmpeg not found ({} is not on PATH or not executable); install the "
-                                "Debian package ffmpeg",
-                                options.ffmpeg));
+    notes.push_back(
+        fmt::format("no video: ffmpeg not found ({} is not on PATH or not executable); install the "
+                    "Debian package ffmpeg",
+                    options.ffmpeg));
     return e;
   }
   if (options.write_video) {
-    e.mp4 = start_encoder(*exe, out_dir, "animation.mp4",
-                          {"-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
-                           "-f", "mp4"},
-                          options);
+    e.mp4 = start_encoder(
+        *exe, out_dir, "animation.mp4",
+        {"-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"},
+        options);
   }
   if (options.write_gif) {
     // A GIF at full size and rate would be huge: 640 px wide, 20 fps, one palette.
-    e.gif = start_encoder(*exe, out_dir, "animation.gif",
-                          {"-vf", "fps=20,scale=640:-1:flags=lanczos,split[a][b];[a]palettegen[p];[b][p]paletteuse",
-                           "-f", "gif"},
-                          options);
+    e.gif = start_encoder(
+        *exe, out_dir, "animation.gif",
+        {"-vf", "fps=20,scale=640:-1:flags=lanczos,split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"},
+        options);
   }
   return e;
 }
@@ -191,8 +200,11 @@ Encoders start_encoders(const fs::path& out_dir, const AnimationOptions& options
 class FrameProgress {
  public:
   FrameProgress(bool enabled, std::size_t total)
-      : enabled_(enabled), tty_(enabled && ::isatty(STDERR_FILENO) != 0), total_(total),
-        started_(std::chrono::steady_clock::now()), last_report_(started_) {}
+      : enabled_(enabled),
+        tty_(enabled && ::isatty(STDERR_FILENO) != 0),
+        total_(total),
+        started_(std::chrono::steady_clock::now()),
+        last_report_(started_) {}
   void frame_done(std::size_t k) {
     if (!enabled_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -222,8 +234,9 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
   const double t0 = std::max(options.t_start_s, track.t_first());
   const double t1 = options.t_end_s < 0.0 ? track.t_last() : std::min(options.t_end_s, track.t_last());
   if (t1 < t0) {
-    throw InputError("", "t_end_s", fmt::format("the span {:.3f} s to {:.3f} s is empty (the run lasts {:.3f} s to {:.3f} s)",
-                                              options.t_start_s, options.t_end_s, track.t_first(), track.t_last()));
+    throw InputError("", "t_end_s",
+                     fmt::format("the span {:.3f} s to {:.3f} s is empty (the run lasts {:.3f} s to {:.3f} s)",
+                                 options.t_start_s, options.t_end_s, track.t_first(), track.t_last()));
   }
 
   // The scene's constants: the run's sizes and title, the models (one aircraft description
@@ -246,10 +259,10 @@ AnimationResult animate_run(const fs::path& run_dir, const fs::path& out_dir, co
   const Layout layout = options.layout == "review" ? Layout::kReview : Layout::kSingle;
   Story story = make_story(run, track, setup.sizes, &aircraft, t0, t1, layout, options.width, options.height);
   const std::vector<FrameTime> times =
-      options.pace == "constant"
-          ? constant_schedule(t0, t1, options.fps, options.slowmo)
-          : review_schedule(t0, t1, options.fps,
-                            {run.summary.event("box_exit"), story.key ? std::optional<double>(story.key->t_s) : std::nullopt});
+      options.pace == "constant" ? constant_schedule(t0, t1, options.fps, options.slowmo)
+                                 : review_schedule(t0, t1, options.fps,
+                                                   {run.summary.event("box_exit"),
+                                                    story.key ? std::optional<double>(story.key->t_s) : std::nullopt});
   pace_timeline(story, times);
 
   fs::create_directories(out_dir);

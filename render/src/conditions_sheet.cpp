@@ -16,7 +16,7 @@ namespace tres::render {
 namespace {
 
 constexpr std::array<std::string_view, 11> kColumns = {"T",    "PA2",  "DPA1", "DPA2", "DPA3", "THAV",
-                                                        "THAB", "THAR", "WA1",  "WA2",  "WA3"};
+                                                       "THAB", "THAR", "WA1",  "WA2",  "WA3"};
 constexpr double kFtPerSecondPerKnot = 1.6878098571011957;  // 1852 m / 3600 s in ft/s
 
 /// One look per condition: colour and dash, distinct in grey print too.
@@ -41,10 +41,14 @@ using Series = std::array<std::vector<double>, kQuantities>;
 
 /// The sheet's quantities, in panel order (2 columns x 4 rows).
 std::array<Quantity, kQuantities> sheet_quantities() {
-  return {Quantity{"Airspeed", "kt"},        Quantity{"Altitude PA2", "ft"},
-          Quantity{"Pitch THAV", "deg", true}, Quantity{"Heading THAB", "deg", true},
-          Quantity{"Bank THAR", "deg", true},  Quantity{"Roll rate WA1", "deg/s"},
-          Quantity{"Yaw rate WA2 (positive nose left)", "deg/s"}, Quantity{"Pitch rate WA3", "deg/s"}};
+  return {Quantity{"Airspeed", "kt"},
+          Quantity{"Altitude PA2", "ft"},
+          Quantity{"Pitch THAV", "deg", true},
+          Quantity{"Heading THAB", "deg", true},
+          Quantity{"Bank THAR", "deg", true},
+          Quantity{"Roll rate WA1", "deg/s"},
+          Quantity{"Yaw rate WA2 (positive nose left)", "deg/s"},
+          Quantity{"Pitch rate WA3", "deg/s"}};
 }
 
 /// One run's series of every quantity, in sheet_quantities()' order.
@@ -85,7 +89,8 @@ double draw_header(DrawList& list, TextEngine& text, const Page& page, std::span
   const int tsize = static_cast<int>(std::lround(12.0 * style.px_per_pt));
   list.text(text, {left, page.px(70)}, "Aircraft flight conditions (prescribed motion)",
             {.size_px = tsize, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
-  list.text(text, {left, page.px(70) + 1.5 * tsize}, "Representative reconstructions of the spin-test manoeuvres, not the test data",
+  list.text(text, {left, page.px(70) + 1.5 * tsize},
+            "Representative reconstructions of the spin-test manoeuvres, not the test data",
             {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
   double legend_x = left;
   const double legend_y = page.px(70) + 1.5 * tsize + 2.0 * style.tick_font_px;
@@ -94,7 +99,8 @@ double draw_header(DrawList& list, TextEngine& text, const Page& page, std::span
     const double sample = page.px(70);
     const double w = sample + page.px(12) + text.measure(label, style.label_font_px) + page.px(40);
     if (legend_x + w > page.right) legend_x = left;  // (a second legend row is not laid out: few conditions per page)
-    const Point line[2] = {{legend_x, legend_y + 0.5 * style.label_font_px}, {legend_x + sample, legend_y + 0.5 * style.label_font_px}};
+    const Point line[2] = {{legend_x, legend_y + 0.5 * style.label_font_px},
+                           {legend_x + sample, legend_y + 0.5 * style.label_font_px}};
     list.polyline(line, condition_stroke(r, page.k));
     list.text(text, {legend_x + sample + page.px(12), legend_y + 0.5 * style.label_font_px}, label,
               {.size_px = style.label_font_px, .color = style.text_color, .valign = VAlign::kMiddle});
@@ -110,7 +116,8 @@ double draw_caption(DrawList& list, TextEngine& text, const Page& page, const st
   double cy = page.height - page.px(60) - 1.3 * csize * static_cast<double>(caption_lines.size() - 1);
   const double caption_top = cy - csize - page.px(20);
   for (const auto& line : caption_lines) {
-    list.text(text, {0.5 * page.width, cy}, line, {.size_px = csize, .color = page.style.text_color, .halign = HAlign::kCenter});
+    list.text(text, {0.5 * page.width, cy}, line,
+              {.size_px = csize, .color = page.style.text_color, .halign = HAlign::kCenter});
     cy += 1.3 * csize;
   }
   return caption_top;
@@ -127,7 +134,8 @@ void draw_panels(DrawList& list, TextEngine& text, const Page& page, std::span<c
   const Ticks xt = loose_ticks(0.0, t_max, 6);
   for (std::size_t q = 0; q < quantities.size(); ++q) {
     const std::size_t col = q % 2, row = q / 2;
-    const double x0 = page.left + static_cast<double>(col) * (pw + gap_x), y0 = top + static_cast<double>(row) * (ph + gap_y);
+    const double x0 = page.left + static_cast<double>(col) * (pw + gap_x),
+                 y0 = top + static_cast<double>(row) * (ph + gap_y);
     const Rect frame{x0, y0, x0 + pw, y0 + ph};
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& s : series) {
@@ -141,8 +149,11 @@ void draw_panels(DrawList& list, TextEngine& text, const Page& page, std::span<c
     if (!std::isfinite(lo)) lo = hi = 0.0;
     const Ticks yt = loose_ticks(lo, hi, 5);
     const Axes axes(frame, xt.lo, xt.hi, yt.lo, yt.hi);
-    const AxisDecor decor{.title = quantities[q].title, .x_label = row == 3 ? "T (s)" : "", .y_label = quantities[q].unit,
-                          .x_ticks = xt, .y_ticks = yt};
+    const AxisDecor decor{.title = quantities[q].title,
+                          .x_label = row == 3 ? "T (s)" : "",
+                          .y_label = quantities[q].unit,
+                          .x_ticks = xt,
+                          .y_ticks = yt};
     draw_grid(list, axes, decor, page.style);
     for (std::size_t r = runs.size(); r-- > 0;) {
       plot_series(list, axes, runs[r].history.column("T"), series[r][q], condition_stroke(r, page.k));
@@ -186,7 +197,8 @@ Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetO
   const double caption_top = draw_caption(list, text, page, caption);
   draw_panels(list, text, page, runs, series, t_max, legend_y + page.px(140), caption_top);
 
-  fig.image = renderer_->render(list, text.atlas(), {.width_px = page.width, .height_px = page.height, .samples = options.samples});
+  fig.image = renderer_->render(list, text.atlas(),
+                                {.width_px = page.width, .height_px = page.height, .samples = options.samples});
   std::string conditions;
   for (std::size_t i = 0; i < labels.size(); ++i) conditions += (i ? "," : "") + labels[i];
   fig.metadata = {

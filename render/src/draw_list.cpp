@@ -36,7 +36,8 @@ void DrawList::clear() noexcept {
   clear_clip();
 }
 
-void DrawList::push(std::vector<Vertex>& out, Point p, const float shape[4], float half_width, float mode, Color color) {
+void DrawList::push(std::vector<Vertex>& out, Point p, const float shape[4], float half_width, float mode,
+                    Color color) {
   Vertex v{};
   v.x = static_cast<float>(p.x);
   v.y = static_cast<float>(p.y);
@@ -90,7 +91,8 @@ void DrawList::segment(Point a, Point b, double width_px, Color color) {
   const Point a1{a.x - dx * e - nx, a.y - dy * e - ny};
   const Point b0{b.x + dx * e + nx, b.y + dy * e + ny};
   const Point b1{b.x + dx * e - nx, b.y + dy * e - ny};
-  const float shape[4] = {static_cast<float>(a.x), static_cast<float>(a.y), static_cast<float>(b.x), static_cast<float>(b.y)};
+  const float shape[4] = {static_cast<float>(a.x), static_cast<float>(a.y), static_cast<float>(b.x),
+                          static_cast<float>(b.y)};
   const auto hw = static_cast<float>(half);
   push(geometry_, a0, shape, hw, kModeSegment, color);
   push(geometry_, a1, shape, hw, kModeSegment, color);
@@ -151,10 +153,17 @@ Point aligned_origin(const TextLayout& layout, Point anchor, const TextStyle& st
   if (style.halign == HAlign::kRight) x -= layout.advance;
   double y = anchor.y;
   switch (style.valign) {
-    case VAlign::kBaseline: break;
-    case VAlign::kTop: y += layout.ascent; break;
-    case VAlign::kMiddle: y += 0.5 * (layout.ascent - layout.descent); break;
-    case VAlign::kBottom: y -= layout.descent; break;
+    case VAlign::kBaseline:
+      break;
+    case VAlign::kTop:
+      y += layout.ascent;
+      break;
+    case VAlign::kMiddle:
+      y += 0.5 * (layout.ascent - layout.descent);
+      break;
+    case VAlign::kBottom:
+      y -= layout.descent;
+      break;
   }
   return {std::round(x), std::round(y)};
 }

@@ -24,10 +24,12 @@ void FigureMaker::stamp_warning(Figure& fig, std::span<const std::string> lines)
   const int size_px = std::max(12, fig.image.width / 70);
   std::vector<std::string> wrapped;
   for (const auto& l : lines) {
-    for (auto& w : wrap_text(*text_, l, size_px, 0.96 * fig.image.width, FontStyle::kBold)) wrapped.push_back(std::move(w));
+    for (auto& w : wrap_text(*text_, l, size_px, 0.96 * fig.image.width, FontStyle::kBold))
+      wrapped.push_back(std::move(w));
   }
   const double line_px = 1.4 * size_px;
-  const int band = std::min(fig.image.height, static_cast<int>(std::ceil(line_px * (static_cast<double>(wrapped.size()) + 0.6))));
+  const int band =
+      std::min(fig.image.height, static_cast<int>(std::ceil(line_px * (static_cast<double>(wrapped.size()) + 0.6))));
   DrawList list;
   list.fill_rect({0.0, 0.0, static_cast<double>(fig.image.width), static_cast<double>(band)}, rgb(0xB00000));
   for (std::size_t i = 0; i < wrapped.size(); ++i) {
@@ -81,7 +83,8 @@ std::vector<std::string> wrap_text(TextEngine& text, std::string_view utf8, int 
   std::size_t pos = 0;
   while (pos <= utf8.size()) {
     const std::size_t space = utf8.find(' ', pos);
-    const std::string_view word = utf8.substr(pos, space == std::string_view::npos ? std::string_view::npos : space - pos);
+    const std::string_view word =
+        utf8.substr(pos, space == std::string_view::npos ? std::string_view::npos : space - pos);
     const std::string candidate = line.empty() ? std::string(word) : line + " " + std::string(word);
     if (!line.empty() && text.measure(candidate, size_px, style) > max_width_px) {
       lines.push_back(line);

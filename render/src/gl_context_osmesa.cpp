@@ -14,8 +14,8 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 
 #include "tres/common/error.hpp"
 #include "tres/render/gl_context.hpp"
@@ -87,9 +87,17 @@ class OsmesaContext final : public GlContext {
  public:
   OsmesaContext() : api_(osmesa_api()) {
     // Ask for 3.3 core: the shaders are "#version 330 core" so an EGL backend runs them as is.
-    const std::array<int, 11> attribs = {OSMESA_FORMAT, OSMESA_RGBA,        OSMESA_DEPTH_BITS, 0,
-                                         OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                                         OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const std::array<int, 11> attribs = {OSMESA_FORMAT,
+                                         OSMESA_RGBA,
+                                         OSMESA_DEPTH_BITS,
+                                         0,
+                                         OSMESA_PROFILE,
+                                         OSMESA_CORE_PROFILE,
+                                         OSMESA_CONTEXT_MAJOR_VERSION,
+                                         3,
+                                         OSMESA_CONTEXT_MINOR_VERSION,
+                                         3,
+                                         0};
     context_ = api_.CreateContextAttribs(attribs.data(), nullptr);
     if (context_ == nullptr) throw InternalError("OSMesa: cannot create a 3.3 core-profile context");
     // The default framebuffer is never drawn to (we render into FBOs), so 1x1 client memory.

@@ -34,7 +34,7 @@ double scaled(double px200, double dpi) { return px200 * dpi / 200.0; }
 /// Where the header's parts go (launch_layout reserves them, launch_figure fills them).
 struct HeaderRows {
   double title_top = 0.0, note_top = 0.0, legend_top = 0.0, first_frame_top = 0.0;
-  int note_lines = 0;        ///< reserved: 0 without a note, else 2
+  int note_lines = 0;  ///< reserved: 0 without a note, else 2
   double note_line_px = 0.0;
 };
 HeaderRows header_rows(const LaunchFigureData& data, const PlotStyle& style, double dpi) {
@@ -150,12 +150,15 @@ void draw_panel(DrawList& list, TextEngine& text, const LaunchFigureData& data, 
   const Axes axes(f, 0.0, layout.period_s, panel.y_ticks.lo, panel.y_ticks.hi);
   std::string x_label;
   if (last) {
-    x_label = !data.x_label.empty() ? data.x_label
-                                    : fmt::format("ejection instant T\u2080 (s into the manoeuvre; period P = {:g} s)", layout.period_s);
+    x_label = !data.x_label.empty()
+                  ? data.x_label
+                  : fmt::format("ejection instant T\u2080 (s into the manoeuvre; period P = {:g} s)", layout.period_s);
   }
   const AxisDecor decor{.title = !s.label.empty() ? s.label : (!s.run.empty() ? "run " + s.run : ""),
                         .x_label = x_label,
-                        .y_label = "margin (ft)", .x_ticks = layout.x_ticks, .y_ticks = panel.y_ticks,
+                        .y_label = "margin (ft)",
+                        .x_ticks = layout.x_ticks,
+                        .y_ticks = panel.y_ticks,
                         .x_tick_labels = last};
   list.set_clip(f);
   for (const LaunchInterval& iv : launch_success_intervals(s, layout.period_s)) {
@@ -190,8 +193,8 @@ void draw_panel(DrawList& list, TextEngine& text, const LaunchFigureData& data, 
   list.clear_clip();
 
   const Counted c = count(s);
-  const TextStyle ts{.size_px = style.label_font_px, .color = style.text_color, .font = FontStyle::kBold,
-                     .valign = VAlign::kTop};
+  const TextStyle ts{
+      .size_px = style.label_font_px, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop};
   const Point anchor{f.x0 + 0.6 * style.label_font_px, f.y0 + 0.45 * style.label_font_px};
   const std::string n_of_m = fmt::format("{} of {} succeed", c.succeeded, c.judged);
   list.fill_rect(DrawList::text_box(text, anchor, n_of_m, ts).grown(0.25 * style.label_font_px), rgb(0xFFFFFF, 225));

@@ -60,7 +60,8 @@ Ticks loose_ticks(double lo, double hi, int target) {
 Ticks inner_ticks(double lo, double hi, int target) {
   Ticks t = heckbert(lo, hi, target);
   const double first = std::ceil(lo / t.step - 1e-9) * t.step;
-  for (double v = first; v <= hi + 1e-9 * t.step; v += t.step) t.values.push_back(std::abs(v) < 1e-12 * t.step ? 0.0 : v);
+  for (double v = first; v <= hi + 1e-9 * t.step; v += t.step)
+    t.values.push_back(std::abs(v) < 1e-12 * t.step ? 0.0 : v);
   t.lo = lo;
   t.hi = hi;
   return t;
@@ -81,7 +82,8 @@ Axes::Axes(const Rect& frame_px, double x_lo, double x_hi, double y_lo, double y
 Point Axes::to_px(double x, double y) const noexcept {
   const double fx = (x - x_lo_) / (x_hi_ - x_lo_);
   const double fy = (y - y_lo_) / (y_hi_ - y_lo_);
-  return {frame_.x0 + fx * frame_.width(), y_down_ ? frame_.y0 + fy * frame_.height() : frame_.y1 - fy * frame_.height()};
+  return {frame_.x0 + fx * frame_.width(),
+          y_down_ ? frame_.y0 + fy * frame_.height() : frame_.y1 - fy * frame_.height()};
 }
 
 PlotStyle PlotStyle::for_dpi(double dpi) {
@@ -114,8 +116,8 @@ void draw_frame(DrawList& list, TextEngine& text, const Axes& axes, const AxisDe
   const Rect& f = axes.frame();
   list.clear_clip();
   list.rect_outline(f, style.frame_width_px, style.frame_color);
-  const TextStyle tick_style{.size_px = style.tick_font_px, .color = style.text_color, .halign = HAlign::kCenter,
-                             .valign = VAlign::kTop};
+  const TextStyle tick_style{
+      .size_px = style.tick_font_px, .color = style.text_color, .halign = HAlign::kCenter, .valign = VAlign::kTop};
   const double gap = style.tick_length_px * 0.6;
   for (const double x : decor.x_ticks.values) {
     const double px = axes.to_px(x, axes.y_lo()).x;
@@ -132,8 +134,8 @@ void draw_frame(DrawList& list, TextEngine& text, const Axes& axes, const AxisDe
     const Rect box = list.text(text, {f.x0 - gap, py}, format_number(y, decor.y_ticks.decimals), ytick);
     widest = std::max(widest, box.width());
   }
-  const TextStyle label{.size_px = style.label_font_px, .color = style.text_color, .halign = HAlign::kCenter,
-                        .valign = VAlign::kTop};
+  const TextStyle label{
+      .size_px = style.label_font_px, .color = style.text_color, .halign = HAlign::kCenter, .valign = VAlign::kTop};
   if (!decor.x_label.empty()) {
     const double below = decor.x_tick_labels ? gap + style.tick_font_px * 1.25 : gap;
     list.text(text, {0.5 * (f.x0 + f.x1), f.y1 + below}, decor.x_label, label);
@@ -148,8 +150,11 @@ void draw_frame(DrawList& list, TextEngine& text, const Axes& axes, const AxisDe
     y_label_box = list.text(text, {f.x0 - gap - widest, f.y0 - 0.35 * style.label_font_px}, decor.y_label, yl);
   }
   if (!decor.title.empty()) {
-    const TextStyle title{.size_px = style.title_font_px, .color = style.text_color, .font = FontStyle::kBold,
-                          .halign = HAlign::kRight, .valign = VAlign::kBottom};
+    const TextStyle title{.size_px = style.title_font_px,
+                          .color = style.text_color,
+                          .font = FontStyle::kBold,
+                          .halign = HAlign::kRight,
+                          .valign = VAlign::kBottom};
     Point anchor{f.x1, f.y0 - 0.35 * style.label_font_px};
     // A narrow frame: the title goes one line above the y label rather than over it.
     if (DrawList::text_box(text, anchor, decor.title, title).grown(0.3 * style.label_font_px).overlaps(y_label_box)) {
@@ -212,7 +217,9 @@ void draw_event_markers(DrawList& list, TextEngine& text, const Axes& axes,
     }
   }
   const Color color = rgb(0x6A6A6A);
-  const Stroke dashed{.width_px = style.grid_width_px * 1.5, .color = color, .dash = {8.0 * style.grid_width_px, 6.0 * style.grid_width_px}};
+  const Stroke dashed{.width_px = style.grid_width_px * 1.5,
+                      .color = color,
+                      .dash = {8.0 * style.grid_width_px, 6.0 * style.grid_width_px}};
   const int size = std::max(8, style.tick_font_px - 3);
   const TextStyle ts{.size_px = size, .color = color, .valign = VAlign::kTop};
   std::vector<Rect> placed;

@@ -15,9 +15,9 @@
 
 #include <fmt/format.h>
 
+#include "fxaa.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
-#include "fxaa.hpp"
 
 namespace tres::render {
 namespace {
@@ -185,8 +185,9 @@ struct Renderer::Impl {
       const int ix0 = std::max(0, static_cast<int>(std::floor(x0))), ix1 = std::min(w, static_cast<int>(std::ceil(x1)));
       const int iy0 = std::max(0, static_cast<int>(std::floor(y0))), iy1 = std::min(h, static_cast<int>(std::ceil(y1)));
       for (int y = iy0; y < iy1; ++y) {
-        if (ix1 > ix0) std::memset(glyph_mask.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + ix0, 1,
-                                   static_cast<std::size_t>(ix1 - ix0));
+        if (ix1 > ix0)
+          std::memset(glyph_mask.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + ix0, 1,
+                      static_cast<std::size_t>(ix1 - ix0));
       }
     }
   }
@@ -251,8 +252,8 @@ struct Renderer::Impl {
     g.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     const std::uint8_t blank = 0;
     const bool empty = atlas.height <= 0;
-    g.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, empty ? 1 : atlas.width, empty ? 1 : atlas.height, 0, GL_RED, GL_UNSIGNED_BYTE,
-                 empty ? &blank : atlas.coverage.data());
+    g.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, empty ? 1 : atlas.width, empty ? 1 : atlas.height, 0, GL_RED,
+                 GL_UNSIGNED_BYTE, empty ? &blank : atlas.coverage.data());
     atlas_revision = atlas.revision;
     atlas_height = atlas.height;
   }

@@ -25,8 +25,8 @@ namespace tres::render {
 namespace {
 
 constexpr std::array<std::string_view, 25> kColumns = {
-    "T",    "THAV", "THAB", "THAR", "AMA1", "AMA2", "AMA3", "ARA1", "ARA2", "ARA3", "QM0",  "QM1", "QM2",
-    "QM3",  "QR0",  "QR1",  "QR2",  "QR3",  "GMM1", "GMM2", "GMM3", "GEES", "GMMV", "GMMB", "CREW"};
+    "T",   "THAV", "THAB", "THAR", "AMA1", "AMA2", "AMA3", "ARA1", "ARA2", "ARA3", "QM0",  "QM1", "QM2",
+    "QM3", "QR0",  "QR1",  "QR2",  "QR3",  "GMM1", "GMM2", "GMM3", "GEES", "GMMV", "GMMB", "CREW"};
 
 constexpr Color kCrewColor = rgb(0x1F4FB4);
 constexpr Color kRocketColor = rgb(0xC0302A);
@@ -37,9 +37,11 @@ constexpr double kMarkInterval_s = 0.1;  // the report draws the bodies every 0.
 
 constexpr double kFinTipLeadingEdge_ft = -22.5;  // docs/model.md §10, tail clearance: x of the fin tip's leading edge
 constexpr double kFigureHeadroom_ft = 3.0;       // above his highest head or feet point in a grown window
-constexpr std::string_view kDash = "\u2014";      // a null figure
+constexpr std::string_view kDash = "\u2014";     // a null figure
 
-std::string ft(const std::optional<double>& v, int decimals = 2) { return v ? format_number(*v, decimals) : std::string(kDash); }
+std::string ft(const std::optional<double>& v, int decimals = 2) {
+  return v ? format_number(*v, decimals) : std::string(kDash);
+}
 std::string with_unit(const std::optional<double>& v, int decimals, std::string_view unit) {
   return v ? fmt::format("{} {}", format_number(*v, decimals), unit) : std::string(kDash);
 }
@@ -67,10 +69,16 @@ Eigen::Vector2d exit_point(const Eigen::Vector2d& a, const Eigen::Vector2d& b, c
 class SheetPainter {
  public:
   SheetPainter(TextEngine& text, const RunData& run, const assets::Model* aircraft, const SheetOptions& options)
-      : text_(text), run_(run), aircraft_(aircraft), options_(options),
-        style_(PlotStyle::for_dpi(options.dpi)), k_(options.dpi / 200.0),
-        width_(static_cast<int>(std::lround(8.5 * options.dpi))), height_(static_cast<int>(std::lround(11.0 * options.dpi))),
-        track_(run.history, BodySizes::from(run.scenario)), sizes_(BodySizes::from(run.scenario)) {}
+      : text_(text),
+        run_(run),
+        aircraft_(aircraft),
+        options_(options),
+        style_(PlotStyle::for_dpi(options.dpi)),
+        k_(options.dpi / 200.0),
+        width_(static_cast<int>(std::lround(8.5 * options.dpi))),
+        height_(static_cast<int>(std::lround(11.0 * options.dpi))),
+        track_(run.history, BodySizes::from(run.scenario)),
+        sizes_(BodySizes::from(run.scenario)) {}
 
   [[nodiscard]] int width() const { return width_; }
   [[nodiscard]] int height() const { return height_; }
@@ -103,12 +111,16 @@ class SheetPainter {
     params_w = text_.measure(params_head, psize, FontStyle::kBold);
     for (const auto& p : params) params_w = std::max(params_w, static_cast<double>(text_.measure(p, psize)));
     double y = top;
-    list_.text(text_, {right, y}, params_head, {.size_px = psize, .color = style_.text_color, .font = FontStyle::kBold,
-                                                .halign = HAlign::kRight, .valign = VAlign::kTop});
+    list_.text(text_, {right, y}, params_head,
+               {.size_px = psize,
+                .color = style_.text_color,
+                .font = FontStyle::kBold,
+                .halign = HAlign::kRight,
+                .valign = VAlign::kTop});
     for (const auto& p : params) {
       y += 1.3 * psize;
-      list_.text(text_, {right, y}, p, {.size_px = psize, .color = style_.text_color, .halign = HAlign::kRight,
-                                        .valign = VAlign::kTop});
+      list_.text(text_, {right, y}, p,
+                 {.size_px = psize, .color = style_.text_color, .halign = HAlign::kRight, .valign = VAlign::kTop});
     }
     const double params_bottom = y + 1.3 * psize;
     // Title and outcome, left, wrapped short of the parameter block.
@@ -118,14 +130,15 @@ class SheetPainter {
     if (title.empty()) title = "Condition " + run_.condition();
     double ty = top;
     for (const auto& line : wrap_text(text_, title, tsize, title_w, FontStyle::kBold)) {
-      list_.text(text_, {left, ty}, line, {.size_px = tsize, .color = style_.text_color, .font = FontStyle::kBold,
-                                           .valign = VAlign::kTop});
+      list_.text(text_, {left, ty}, line,
+                 {.size_px = tsize, .color = style_.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
       ty += 1.25 * tsize;
     }
     const int osize = style_.label_font_px;
     if (!run_.summary.outcome_text.empty()) {
       for (const auto& line : wrap_text(text_, run_.summary.outcome_text, osize, title_w)) {
-        list_.text(text_, {left, ty + 0.2 * osize}, line, {.size_px = osize, .color = rgb(0x303030), .valign = VAlign::kTop});
+        list_.text(text_, {left, ty + 0.2 * osize}, line,
+                   {.size_px = osize, .color = rgb(0x303030), .valign = VAlign::kTop});
         ty += 1.3 * osize;
       }
     }
@@ -134,13 +147,15 @@ class SheetPainter {
 
   double caption() {
     const int size = static_cast<int>(std::lround(10.0 * style_.px_per_pt));
-    std::string text = "Simulation Results, Three-Dimensional Tractor Rocket Ejection Studies, Condition " + run_.condition();
+    std::string text =
+        "Simulation Results, Three-Dimensional Tractor Rocket Ejection Studies, Condition " + run_.condition();
     if (options_.figure) text = fmt::format("Fig. {} {}", *options_.figure, text);
     const auto lines = wrap_text(text_, text, size, width_ - px(240));
     double y = height_ - px(60) - 1.3 * size * static_cast<double>(lines.size() - 1);
     const double top = y - size;
     for (const auto& line : lines) {
-      list_.text(text_, {0.5 * width_, y}, line, {.size_px = size, .color = style_.text_color, .halign = HAlign::kCenter});
+      list_.text(text_, {0.5 * width_, y}, line,
+                 {.size_px = size, .color = style_.text_color, .halign = HAlign::kCenter});
       y += 1.3 * size;
     }
     return top - px(20);
@@ -154,7 +169,8 @@ class SheetPainter {
   Eigen::AlignedBox3d window_box() {
     Eigen::AlignedBox3d box = fallback_aircraft_box();
     if (aircraft_ != nullptr && !aircraft_->parts.empty()) box = model_bounds_ft(*aircraft_);
-    const double margin = options_.window.mode == ViewWindow::Mode::kMargin ? options_.window.margin_ft : box_margin_ft();
+    const double margin =
+        options_.window.mode == ViewWindow::Mode::kMargin ? options_.window.margin_ft : box_margin_ft();
     box.min().array() -= margin;
     box.max().array() += margin;
     if (options_.window.mode == ViewWindow::Mode::kAuto) {
@@ -218,7 +234,8 @@ class SheetPainter {
     const Rect side{x0, views_top, x0 + s * xr, views_top + s * yr};
     const Rect rear{side.x1 + gap_x, side.y0, side.x1 + gap_x + s * zr, side.y1};
     const Rect top{side.x0, side.y1 + gap_y, side.x1, side.y1 + gap_y + s * zr};
-    const Rect info{rear.x0 - px(40), top.y0, rows.empty() ? right : std::max(rear.x1, right - table_w - table_gap), top.y1};
+    const Rect info{rear.x0 - px(40), top.y0, rows.empty() ? right : std::max(rear.x1, right - table_w - table_gap),
+                    top.y1};
     layout_ = {box, s, side, rear, top, info, {}, grown_until_s_};
     if (!rows.empty()) layout_.table = draw_table({right - table_w, side.y0 - px(30), right, top.y1 + px(60)}, rows);
     ViewPanel panels[3] = {
@@ -247,14 +264,16 @@ class SheetPainter {
       Ticks t;
       t.step = step;
       t.decimals = std::max(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0);
-      for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9; v += step) t.values.push_back(std::abs(v) < 1e-9 ? 0.0 : v);
+      for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9; v += step)
+        t.values.push_back(std::abs(v) < 1e-9 ? 0.0 : v);
       t.lo = lo;
       t.hi = hi;
       return t;
     };
     const Ticks xt = regrid(axes.x_lo(), axes.x_hi());
     const Ticks yt = regrid(axes.y_lo(), axes.y_hi());
-    const AxisDecor decor{.title = panel.title, .x_label = panel.x_label, .y_label = panel.y_label, .x_ticks = xt, .y_ticks = yt};
+    const AxisDecor decor{
+        .title = panel.title, .x_label = panel.x_label, .y_label = panel.y_label, .x_ticks = xt, .y_ticks = yt};
     draw_grid(list_, axes, decor, style_);
     list_.set_clip(axes.frame());
     const auto to_px = [&](const Eigen::Vector3d& p_A) {
@@ -280,7 +299,8 @@ class SheetPainter {
     }
     if (panel.view == View::kSide) {  // the seat-back rail, for orientation
       const Eigen::Vector3d u_A = model::rail_axis_A(sizes_);
-      list_.segment(to_px(model::feet_point(Eigen::Vector3d::Zero(), u_A, sizes_)), to_px((4.0) * u_A), px(2.0), rgb(0x7A6A50));
+      list_.segment(to_px(model::feet_point(Eigen::Vector3d::Zero(), u_A, sizes_)), to_px((4.0) * u_A), px(2.0),
+                    rgb(0x7A6A50));
     }
     // Tracks.
     const std::size_t n = run_.history.rows();
@@ -320,7 +340,9 @@ class SheetPainter {
       // Label: try four spots around the head, keep the first that overlaps nothing.
       const std::string label = format_number(i * kMarkInterval_s, 1);
       const double off = std::max(px(8), 0.5 * px_per_ft);
-      const Point spots[4] = {{head.x + off, head.y - off}, {head.x - off, head.y - off}, {head.x + off, head.y + 2 * off},
+      const Point spots[4] = {{head.x + off, head.y - off},
+                              {head.x - off, head.y - off},
+                              {head.x + off, head.y + 2 * off},
                               {head.x - off, head.y + 2 * off}};
       for (int k = 0; k < 4; ++k) {
         TextStyle ts = tstyle;
@@ -377,7 +399,9 @@ class SheetPainter {
         list_.segment(tail, tip, px(3), color);
         arrow_head(tail, tip, size, color);
         const std::string label = fmt::format("{} s", format_number(t[r], 2));
-        TextStyle ts{.size_px = std::max(8, style_.tick_font_px - 2), .color = color, .font = FontStyle::kBold,
+        TextStyle ts{.size_px = std::max(8, style_.tick_font_px - 2),
+                     .color = color,
+                     .font = FontStyle::kBold,
                      .valign = VAlign::kMiddle};
         // Beside the arrow, inside the frame: left or right of a vertical arrow, above or below
         // a horizontal one; the first spot that overlaps no other label.
@@ -445,10 +469,13 @@ class SheetPainter {
     line(fmt::format("Bodies every {:.1f} s, labelled in s.", kMarkInterval_s));
     line(fmt::format("Views at one scale: 1 in = {:.1f} ft.", options_.dpi / px_per_ft));
     std::string win = fmt::format("Window: aircraft + {:g} ft", box_margin_ft());
-    if (options_.window.mode == ViewWindow::Mode::kMargin) win = fmt::format("Window: aircraft + {:g} ft", options_.window.margin_ft);
+    if (options_.window.mode == ViewWindow::Mode::kMargin)
+      win = fmt::format("Window: aircraft + {:g} ft", options_.window.margin_ft);
     if (grown_until_s_ >= 0.0) {
       std::vector<std::string> why;
-      if (box_exit_s_) why.push_back(fmt::format("leaving the aircraft + {:g} ft box ({} s)", box_margin_ft(), format_number(*box_exit_s_, 2)));
+      if (box_exit_s_)
+        why.push_back(
+            fmt::format("leaving the aircraft + {:g} ft box ({} s)", box_margin_ft(), format_number(*box_exit_s_, 2)));
       if (over_fin_s_) why.push_back(fmt::format("passing over the fin ({} s)", format_number(*over_fin_s_, 2)));
       win += ", raised to show him " + why[0] + (why.size() > 1 ? " and " + why[1] : "");
     }
@@ -509,7 +536,9 @@ class SheetPainter {
       const auto& r = rows[i];
       if (r.heading && i > 0) y += 0.45 * size;
       if (y + line_h > area.y1) break;
-      TextStyle ts{.size_px = size, .color = style_.text_color, .font = r.heading ? FontStyle::kBold : FontStyle::kRegular,
+      TextStyle ts{.size_px = size,
+                   .color = style_.text_color,
+                   .font = r.heading ? FontStyle::kBold : FontStyle::kRegular,
                    .valign = VAlign::kTop};
       if (r.alert) ts.color = rgb(0xB01E1E);
       list_.text(text_, {area.x0, y}, r.label, ts);
@@ -523,8 +552,10 @@ class SheetPainter {
     if (run_.summary.outcome.is_v2()) {  // how to read the distances
       y += 0.4 * size;
       const TextStyle note{.size_px = std::max(8, size - 2), .color = rgb(0x505050), .valign = VAlign::kTop};
-      for (const auto& l : wrap_text(text_, "Distances signed, negative for penetration; \u2014: null (no egress, or the "
-                                            "instant never came).", note.size_px, area.width())) {
+      for (const auto& l : wrap_text(text_,
+                                     "Distances signed, negative for penetration; \u2014: null (no egress, or the "
+                                     "instant never came).",
+                                     note.size_px, area.width())) {
         if (y + line_h > area.y1) break;
         list_.text(text_, {area.x0, y}, l, note);
         y += 1.3 * note.size_px;
@@ -553,7 +584,8 @@ class SheetPainter {
       }
       const Ticks yt = loose_ticks(lo, hi, 6);
       const Axes axes(force, xt.lo, xt.hi, yt.lo, yt.hi);
-      const AxisDecor decor{.title = "Specific force on the crewman, crewman axes", .y_label = "g", .x_ticks = xt, .y_ticks = yt};
+      const AxisDecor decor{
+          .title = "Specific force on the crewman, crewman axes", .y_label = "g", .x_ticks = xt, .y_ticks = yt};
       draw_grid(list_, axes, decor, style_);
       draw_event_markers(list_, text_, axes, events, style_);
       const std::array<LegendEntry, 4> series = {
@@ -563,7 +595,8 @@ class SheetPainter {
           LegendEntry{"GMM3 (right)", {.width_px = px(2.2), .color = rgb(0x2CA02C), .dash = {px(4), px(5)}}},
       };
       const char* cols[4] = {"GEES", "GMM1", "GMM2", "GMM3"};
-      for (int i = 3; i >= 0; --i) plot_series(list_, axes, t, run_.history.column(cols[i]), series[static_cast<std::size_t>(i)].stroke);
+      for (int i = 3; i >= 0; --i)
+        plot_series(list_, axes, t, run_.history.column(cols[i]), series[static_cast<std::size_t>(i)].stroke);
       draw_legend(list_, text_, {force.x1 - px(10), force.y0 + px(10)}, series, style_);
       draw_frame(list_, text_, axes, decor, style_);
     }
@@ -589,13 +622,17 @@ class SheetPainter {
         yt = loose_ticks(lo, hi, 6);
       }
       const Axes axes(direction, xt.lo, xt.hi, yt.lo, yt.hi);
-      const AxisDecor decor{.title = "Direction of the force", .x_label = "T (s after launch)", .y_label = "deg",
-                            .x_ticks = xt, .y_ticks = yt};
+      const AxisDecor decor{.title = "Direction of the force",
+                            .x_label = "T (s after launch)",
+                            .y_label = "deg",
+                            .x_ticks = xt,
+                            .y_ticks = yt};
       draw_grid(list_, axes, decor, style_);
       draw_event_markers(list_, text_, axes, events, style_);
       const std::array<LegendEntry, 2> series = {
           LegendEntry{"GMMV (from the foot-to-head axis)", {.width_px = px(3.0), .color = rgb(0x111111)}},
-          LegendEntry{"GMMB (in the chest-right plane, from chest)", {.width_px = px(2.2), .color = rgb(0x9467BD), .dash = {px(12), px(6)}}},
+          LegendEntry{"GMMB (in the chest-right plane, from chest)",
+                      {.width_px = px(2.2), .color = rgb(0x9467BD), .dash = {px(12), px(6)}}},
       };
       plot_series(list_, axes, t, run_.history.column("GMMB"), series[1].stroke, 180.0);
       plot_series(list_, axes, t, run_.history.column("GMMV"), series[0].stroke);
@@ -628,8 +665,10 @@ std::vector<OutcomeTableRow> outcome_table(const Outcome& o) {
   for (const auto& p : o.parts) rows.push_back({p.part, ft(p.min_ft), at_s(p.t_s)});
   rows.push_back({"envelope (CG to hull)", ft(o.envelope_ft), at_s(o.envelope_t_s)});
   rows.push_back({"Misalignment", "deg", "at s", true});
-  rows.push_back({"line to rail, taut", ft(o.misalignment.at_taut_deg, 1), o.misalignment.at_taut_deg && o.snatch ? at_s(o.snatch->t_s) : ""});
-  rows.push_back({"line to rail, emergence", ft(o.misalignment.at_emergence_deg, 1), o.misalignment.at_emergence_deg ? at_s(o.emergence_s) : ""});
+  rows.push_back({"line to rail, taut", ft(o.misalignment.at_taut_deg, 1),
+                  o.misalignment.at_taut_deg && o.snatch ? at_s(o.snatch->t_s) : ""});
+  rows.push_back({"line to rail, emergence", ft(o.misalignment.at_emergence_deg, 1),
+                  o.misalignment.at_emergence_deg ? at_s(o.emergence_s) : ""});
   rows.push_back({"aircraft rotation", ft(o.misalignment.aircraft_rotation_deg, 1), ""});
   rows.push_back({"Snatch and pull", "", "at s", true});
   const Outcome::Snatch sn = o.snatch.value_or(Outcome::Snatch{});
@@ -638,13 +677,16 @@ std::vector<OutcomeTableRow> outcome_table(const Outcome& o) {
   rows.push_back({"snatch \u0394v to rocket", with_unit(sn.dv_ft_s, 1, "ft/s"), ""});
   const Outcome::Tow tow = o.tow.value_or(Outcome::Tow{});
   rows.push_back({"pull, mean GMM2", with_unit(tow.mean_gmm2_g, 1, "g"),
-                  tow.from_s && tow.to_s ? fmt::format("{}\u2013{}", format_number(*tow.from_s, 2), format_number(*tow.to_s, 2)) : ""});
+                  tow.from_s && tow.to_s
+                      ? fmt::format("{}\u2013{}", format_number(*tow.from_s, 2), format_number(*tow.to_s, 2))
+                      : ""});
   rows.push_back({"Recontact after box exit", "", "at s", true});
   if (o.recontact) {
     const auto& rc = *o.recontact;
-    rows.push_back({"late strike", rc.late_strike ? (*rc.late_strike ? "YES" : "no") : std::string(kDash), at_s(rc.t_s), false,
-                    rc.late_strike.value_or(false)});
-    rows.push_back({"least" + (rc.part.empty() ? std::string() : " (" + rc.part + ")"), with_unit(rc.min_ft, 2, "ft"), ""});
+    rows.push_back({"late strike", rc.late_strike ? (*rc.late_strike ? "YES" : "no") : std::string(kDash), at_s(rc.t_s),
+                    false, rc.late_strike.value_or(false)});
+    rows.push_back(
+        {"least" + (rc.part.empty() ? std::string() : " (" + rc.part + ")"), with_unit(rc.min_ft, 2, "ft"), ""});
   } else {
     rows.push_back({"late strike", o.has("recontact") ? "no (none)" : std::string(kDash), ""});
   }
@@ -653,7 +695,8 @@ std::vector<OutcomeTableRow> outcome_table(const Outcome& o) {
 
 std::span<const std::string_view> result_sheet_columns() { return kColumns; }
 
-ResultSheetLayout FigureMaker::result_sheet_layout(const RunData& run, const assets::Model* aircraft, const SheetOptions& options) {
+ResultSheetLayout FigureMaker::result_sheet_layout(const RunData& run, const assets::Model* aircraft,
+                                                   const SheetOptions& options) {
   run.history.require(kColumns, "the result sheet");
   SheetPainter painter(*text_, run, aircraft, options);
   painter.paint();
@@ -670,8 +713,9 @@ Figure FigureMaker::result_sheet(const RunData& run, const assets::Model* aircra
   if (aircraft == nullptr) fig.warnings.push_back("no aircraft model: the views have no silhouettes");
   SheetPainter painter(*text_, run, aircraft, options);
   painter.paint();
-  fig.image = renderer_->render(painter.list(), text_->atlas(),
-                                {.width_px = painter.width(), .height_px = painter.height(), .samples = options.samples});
+  fig.image =
+      renderer_->render(painter.list(), text_->atlas(),
+                        {.width_px = painter.width(), .height_px = painter.height(), .samples = options.samples});
   fig.metadata = {
       {"Software", fmt::format("tres {}", version())},
       {"Title", fmt::format("Simulation Results, Condition {}", run.condition())},

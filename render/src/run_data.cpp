@@ -61,7 +61,8 @@ std::string scalar_text(const YAML::Node& node, TextBudget& budget, const std::s
     throw InputError(location(budget.file, node.Mark().line >= 0 ? node.Mark().line + 1 : 0), field, what);
   };
   if (--budget.values < 0) fail(fmt::format("more than {} values (YAML aliases expanding?)", kTextMaxValues));
-  if (depth > kTextMaxDepth) fail(fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", kTextMaxDepth));
+  if (depth > kTextMaxDepth)
+    fail(fmt::format("nested more than {} levels deep (a YAML alias referring to itself?)", kTextMaxDepth));
   if (node.IsScalar()) {
     if (node.Scalar().size() > budget.bytes) fail("more than 1 MiB of text (YAML aliases expanding?)");
     budget.bytes -= node.Scalar().size();
@@ -69,7 +70,8 @@ std::string scalar_text(const YAML::Node& node, TextBudget& budget, const std::s
   }
   if (node.IsSequence()) {
     std::string out = "[";
-    for (std::size_t i = 0; i < node.size(); ++i) out += (i ? ", " : "") + scalar_text(node[i], budget, field, depth + 1);
+    for (std::size_t i = 0; i < node.size(); ++i)
+      out += (i ? ", " : "") + scalar_text(node[i], budget, field, depth + 1);
     return out + "]";
   }
   return "{...}";
@@ -82,8 +84,8 @@ std::map<std::string, std::string> json_meta(const nlohmann::json& j) {
   return out;
 }
 
-constexpr std::array<std::string_view, 7> kParts = {"fin",       "tailplane_left", "tailplane_right", "wing_left",
-                                                    "wing_right", "fuselage",      "propeller"};
+constexpr std::array<std::string_view, 7> kParts = {"fin",        "tailplane_left", "tailplane_right", "wing_left",
+                                                    "wing_right", "fuselage",       "propeller"};
 
 // Reading of summary.json's outcome (docs/model.md §10): an absent key or null is nullopt; a value of
 // the wrong type is the file's mistake, named by its key path.
@@ -91,13 +93,15 @@ class OutcomeReader {
  public:
   explicit OutcomeReader(std::string file) : file_(std::move(file)) {}
 
-  [[nodiscard]] std::optional<double> number(const nlohmann::json& j, std::string_view key, const std::string& path) const {
+  [[nodiscard]] std::optional<double> number(const nlohmann::json& j, std::string_view key,
+                                             const std::string& path) const {
     const nlohmann::json* v = find(j, key);
     if (v == nullptr || v->is_null()) return std::nullopt;
     if (!v->is_number()) fail(path, key, "a number or null", *v);
     return v->get<double>();
   }
-  [[nodiscard]] std::optional<bool> boolean(const nlohmann::json& j, std::string_view key, const std::string& path) const {
+  [[nodiscard]] std::optional<bool> boolean(const nlohmann::json& j, std::string_view key,
+                                            const std::string& path) const {
     const nlohmann::json* v = find(j, key);
     if (v == nullptr || v->is_null()) return std::nullopt;
     if (!v->is_boolean()) fail(path, key, "true, false or null", *v);
@@ -110,7 +114,8 @@ class OutcomeReader {
     return v->get<std::string>();
   }
   /// The object at `key`, or nullptr when it is absent or null.
-  [[nodiscard]] const nlohmann::json* object(const nlohmann::json& j, std::string_view key, const std::string& path) const {
+  [[nodiscard]] const nlohmann::json* object(const nlohmann::json& j, std::string_view key,
+                                             const std::string& path) const {
     const nlohmann::json* v = find(j, key);
     if (v == nullptr || v->is_null()) return nullptr;
     if (!v->is_object()) fail(path, key, "an object or null", *v);
@@ -122,7 +127,8 @@ class OutcomeReader {
     const auto it = j.find(key);
     return it == j.end() ? nullptr : &*it;
   }
-  [[noreturn]] void fail(const std::string& path, std::string_view key, std::string_view expected, const nlohmann::json& v) const {
+  [[noreturn]] void fail(const std::string& path, std::string_view key, std::string_view expected,
+                         const nlohmann::json& v) const {
     std::string shown = v.dump();
     if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
     throw InputError(file_, fmt::format("{}.{}", path, key), fmt::format("{} is not {}", shown, expected));
@@ -213,7 +219,9 @@ Summary read_summary(const fs::path& file) {
   if (!j.is_object()) throw InputError(file.string(), "", "expected a JSON object");
   s.present = true;
   s.format_version = read_format_version(j, file.string());
-  const auto text = [&](const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : ""; };
+  const auto text = [&](const char* key) {
+    return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
+  };
   s.tres_version = text("tres_version");
   s.scenario_hash = text("scenario_hash");
   s.title = text("title");
@@ -266,7 +274,8 @@ Scenario read_scenario(const fs::path& file) {
           if (ec == std::errc() && end == t.data() + t.size()) sc.parameters[name] = x;
         }
         if (p["changed"] && p["changed"].as<bool>()) {
-          sc.changed.push_back({name, scalar_text(value, budget, "parameters." + name), p["unit"] ? p["unit"].as<std::string>() : "",
+          sc.changed.push_back({name, scalar_text(value, budget, "parameters." + name),
+                                p["unit"] ? p["unit"].as<std::string>() : "",
                                 scalar_text(p["default"], budget, "parameters." + name + ".default"),
                                 p["meaning"] ? p["meaning"].as<std::string>() : ""});
         }
@@ -303,7 +312,8 @@ void History::require(std::span<const std::string_view> wanted, std::string_view
     }
   }
   if (n > 0) {
-    throw InputError(file.string(), "", fmt::format("missing column{} {} (needed by {})", n > 1 ? "s" : "", missing, purpose));
+    throw InputError(file.string(), "",
+                     fmt::format("missing column{} {} (needed by {})", n > 1 ? "s" : "", missing, purpose));
   }
 }
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 #include "tres/common/error.hpp"
 #include "tres/model/constants.hpp"
@@ -16,8 +16,8 @@ namespace tres::render {
 namespace {
 constexpr double kDeg = model::kDegToRad;
 constexpr std::array<std::string_view, 18> kColumns = {"T",    "THAV", "THAB", "THAR", "AMA1", "AMA2",
-                                                        "AMA3", "ARA1", "ARA2", "ARA3", "QM0",  "QM1",
-                                                        "QM2",  "QM3",  "QR0",  "QR1",  "QR2",  "QR3"};
+                                                       "AMA3", "ARA1", "ARA2", "ARA3", "QM0",  "QM1",
+                                                       "QM2",  "QM3",  "QR0",  "QR1",  "QR2",  "QR3"};
 }  // namespace
 
 BodySizes BodySizes::from(const Scenario& scenario) {
@@ -52,7 +52,8 @@ ScenePose SceneTrack::at_row(std::size_t r) const {
   const auto v = [&](std::string_view name) { return history_.column(name)[r]; };
   ScenePose p;
   p.t_s = v("T");
-  const Eigen::Matrix3d R_EA = model::q_EA_from_angles(v("THAB") * kDeg, v("THAV") * kDeg, v("THAR") * kDeg).toRotationMatrix();
+  const Eigen::Matrix3d R_EA =
+      model::q_EA_from_angles(v("THAB") * kDeg, v("THAV") * kDeg, v("THAR") * kDeg).toRotationMatrix();
   const Eigen::Quaterniond q_EM(v("QM0"), v("QM1"), v("QM2"), v("QM3"));
   const Eigen::Quaterniond q_ER(v("QR0"), v("QR1"), v("QR2"), v("QR3"));
   const Eigen::Matrix3d R_AM = R_EA.transpose() * q_EM.normalized().toRotationMatrix();
@@ -74,8 +75,8 @@ ScenePose SceneTrack::at_row(std::size_t r) const {
 namespace {
 
 constexpr std::array<std::string_view, 24> kStateColumns = {
-    "T",    "PA1",  "PA2",  "PA3",  "THAV", "THAB", "THAR", "AMA1", "AMA2", "AMA3", "ARA1", "ARA2",
-    "ARA3", "THRUST", "GEES", "S",  "LINE", "CREW", "QR0",  "QR1",  "QR2",  "QR3",  "QM0",  "QM1"};
+    "T",    "PA1",    "PA2",  "PA3", "THAV", "THAB", "THAR", "AMA1", "AMA2", "AMA3", "ARA1", "ARA2",
+    "ARA3", "THRUST", "GEES", "S",   "LINE", "CREW", "QR0",  "QR1",  "QR2",  "QR3",  "QM0",  "QM1"};
 constexpr std::array<std::string_view, 2> kMoreStateColumns = {"QM2", "QM3"};
 
 constexpr std::array<std::string_view, 6> kCameras = {"follow", "aircraft", "chase", "side", "rear", "top"};
@@ -203,8 +204,7 @@ Eigen::Matrix4d SceneCamera::projection(double aspect) const {
 }
 
 Eigen::Vector3d SceneCamera::to_pixel(const Eigen::Vector3d& p_W, int width_px, int height_px) const {
-  const Eigen::Vector4d clip =
-      projection(static_cast<double>(width_px) / height_px) * (view() * p_W).homogeneous();
+  const Eigen::Vector4d clip = projection(static_cast<double>(width_px) / height_px) * (view() * p_W).homogeneous();
   const double x_ndc = clip.x() / clip.w(), y_ndc = clip.y() / clip.w();
   // NDC -1..1 spans the whole image; y flips to top-down pixels.
   return {(x_ndc + 1.0) * 0.5 * width_px, (1.0 - y_ndc) * 0.5 * height_px, clip.w()};
@@ -324,7 +324,8 @@ void add_bodies(Scene& scene, const SceneState& state, const SceneSetup& setup, 
     const double length = 0.8 + 3.5 * f, radius = 0.28 * (0.6 + 0.4 * f);
     const Eigen::Vector3d tail_R = model::tie_point_R(z);
     const Eigen::Affine3d outer = Eigen::Translation3d(tail_R) * Eigen::Scaling(length, radius, radius);
-    const Eigen::Affine3d inner = Eigen::Translation3d(tail_R) * Eigen::Scaling(0.55 * length, 0.6 * radius, 0.6 * radius);
+    const Eigen::Affine3d inner =
+        Eigen::Translation3d(tail_R) * Eigen::Scaling(0.55 * length, 0.6 * radius, 0.6 * radius);
     scene.objects.push_back({"flame", "cone", T_WA * T_AR * inner, rgb3(1.0F, 0.85F, 0.25F), 1.0F, true});
     scene.objects.push_back({"flame", "cone", T_WA * T_AR * outer, rgb3(1.0F, 0.38F, 0.05F), 0.55F, true});
   }
@@ -337,8 +338,11 @@ void add_lines(Scene& scene, const SceneState& state, const SceneSetup& setup, c
                const Eigen::Matrix3d& R_EA) {
   const BodySizes& z = setup.sizes;
   const Eigen::Vector3d u_A = model::rail_axis_A(z);
-  scene.lines.push_back({"rail", {T_WA * Eigen::Vector3d::Zero(), T_WA * (setup.rail_length_ft * u_A)}, 4.0,
-                         rgb3(0.30F, 0.06F, 0.03F), {}});
+  scene.lines.push_back({"rail",
+                         {T_WA * Eigen::Vector3d::Zero(), T_WA * (setup.rail_length_ft * u_A)},
+                         4.0,
+                         rgb3(0.30F, 0.06F, 0.03F),
+                         {}});
   if (state.line <= 1) {
     const Eigen::Vector3d a = tie_point_A(state, z), b = harness_A(state, z);
     SceneLine line{"towline", {T_WA * a, T_WA * b}, 2.5, rgb3(0.02F, 0.02F, 0.03F), {}};
@@ -407,7 +411,8 @@ std::string hud_verdict(const Outcome& outcome) {
 
 std::vector<std::string> hud_verdict_lines(std::string_view verdict, std::size_t max_chars) {
   const auto chars = [](std::string_view s) {
-    return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char ch) { return (static_cast<unsigned char>(ch) & 0xC0) != 0x80; }));
+    return static_cast<std::size_t>(
+        std::count_if(s.begin(), s.end(), [](char ch) { return (static_cast<unsigned char>(ch) & 0xC0) != 0x80; }));
   };
   constexpr std::string_view kIndent = "    ";
   std::vector<std::string> lines;

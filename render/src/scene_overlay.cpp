@@ -17,7 +17,9 @@ std::uint8_t encode(double linear) {
 }
 
 Color mix(Color a, Color b, double w) {
-  const auto m = [w](std::uint8_t x, std::uint8_t y) { return static_cast<std::uint8_t>(std::lround(x + w * (y - x))); };
+  const auto m = [w](std::uint8_t x, std::uint8_t y) {
+    return static_cast<std::uint8_t>(std::lround(x + w * (y - x)));
+  };
   return {m(a.r, b.r), m(a.g, b.g), m(a.b, b.b), 255};
 }
 
@@ -25,7 +27,8 @@ void ring(DrawList& list, Point c, double r, double width, Color color) {
   constexpr int kSegments = 32;
   for (int k = 0; k < kSegments; ++k) {
     const double a0 = 2.0 * std::numbers::pi * k / kSegments, a1 = 2.0 * std::numbers::pi * (k + 1) / kSegments;
-    list.segment({c.x + r * std::cos(a0), c.y + r * std::sin(a0)}, {c.x + r * std::cos(a1), c.y + r * std::sin(a1)}, width, color);
+    list.segment({c.x + r * std::cos(a0), c.y + r * std::sin(a0)}, {c.x + r * std::cos(a1), c.y + r * std::sin(a1)},
+                 width, color);
   }
 }
 
@@ -44,8 +47,11 @@ PlotStyle inset_style(int height_px) {
 
 void draw_inset(DrawList& list, TextEngine& text, const SceneInset& in, const PlotStyle& style) {
   const Axes axes(in.frame_px, in.x_lo, in.x_hi, in.y_lo, in.y_hi, in.y_down);
-  const AxisDecor decor{.title = in.title, .x_label = in.x_label, .y_label = in.y_label,
-                        .x_ticks = inner_ticks(in.x_lo, in.x_hi, 4), .y_ticks = inner_ticks(in.y_lo, in.y_hi, 4)};
+  const AxisDecor decor{.title = in.title,
+                        .x_label = in.x_label,
+                        .y_label = in.y_label,
+                        .x_ticks = inner_ticks(in.x_lo, in.x_hi, 4),
+                        .y_ticks = inner_ticks(in.y_lo, in.y_hi, 4)};
   list.fill_rect(in.frame_px, rgb(0xFFFFFF));
   draw_grid(list, axes, decor, style);
   list.set_clip(in.frame_px);
@@ -57,7 +63,8 @@ void draw_inset(DrawList& list, TextEngine& text, const SceneInset& in, const Pl
       const bool is_prop = part.name.find("propeller") != std::string::npos;
       const Color c = part.name == in.tinted_part ? overlay_color(in.tint) : (is_prop ? prop : fill);
       for (const auto& t : part.triangles) list.fill_triangle(px(t[0]), px(t[1]), px(t[2]), c);
-      for (const auto& e : part.outline) list.segment(px(e[0]), px(e[1]), std::max(1.0, 0.8 * style.px_per_pt), outline);
+      for (const auto& e : part.outline)
+        list.segment(px(e[0]), px(e[1]), std::max(1.0, 0.8 * style.px_per_pt), outline);
     }
   }
   for (const auto& s : in.series) {
@@ -99,7 +106,8 @@ void draw_timeline(DrawList& list, TextEngine& text, const SceneTimeline& tl, co
     const double width = text.measure(m.label, size, FontStyle::kRegular);
     const double left = x - 0.5 * width;
     if (left > last_above + 4.0 * scale) {
-      list.text(text, {x, bar.y0 - 0.024 * h}, m.label, {size, c, FontStyle::kRegular, HAlign::kCenter, VAlign::kBottom});
+      list.text(text, {x, bar.y0 - 0.024 * h}, m.label,
+                {size, c, FontStyle::kRegular, HAlign::kCenter, VAlign::kBottom});
       last_above = left + width;
     } else if (left > last_below + 4.0 * scale) {
       list.text(text, {x, bar.y1 + 0.022 * h}, m.label, {size, c, FontStyle::kRegular, HAlign::kCenter, VAlign::kTop});

@@ -10,9 +10,9 @@
 
 #include <fmt/format.h>
 
+#include "scene_overlay.hpp"
 #include "tres/common/error.hpp"
 #include "tres/render/draw_list.hpp"
-#include "scene_overlay.hpp"
 
 namespace tres::render {
 namespace {
@@ -119,13 +119,13 @@ namespace {
 
 /// The 3-D view's rectangle and projection, shared by the steps of SceneRenderer::render_into.
 struct ViewXform {
-  Rect view;              // the 3-D view's rectangle, px (the whole image unless the scene leaves room for insets)
-  double w = 0, h = 0;    // its size, px
+  Rect view;            // the 3-D view's rectangle, px (the whole image unless the scene leaves room for insets)
+  double w = 0, h = 0;  // its size, px
   double aspect = 1;
-  Eigen::Isometry3d V;    // world to camera
-  Eigen::Matrix4d P;      // camera to clip
+  Eigen::Isometry3d V;  // world to camera
+  Eigen::Matrix4d P;    // camera to clip
   bool perspective = true;
-  double scale = 1;       // line widths and marker sizes are given at 720 px image height
+  double scale = 1;  // line widths and marker sizes are given at 720 px image height
 };
 
 ViewXform view_xform(const Scene& scene, int W, int H) {
@@ -164,7 +164,8 @@ void push_sky_and_ground(std::vector<MeshVertex>& background, const Scene& scene
       const Eigen::Vector3f far_ground(0.50F, 0.52F, 0.45F), near_ground(0.22F, 0.30F, 0.16F);
       const Eigen::Vector3f zenith(0.24F, 0.42F, 0.75F);
       const auto k = static_cast<float>(std::sqrt(std::abs(e)));
-      return to_color(sky ? Eigen::Vector3f(haze + k * (zenith - haze)) : Eigen::Vector3f(far_ground + k * (near_ground - far_ground)));
+      return to_color(sky ? Eigen::Vector3f(haze + k * (zenith - haze))
+                          : Eigen::Vector3f(far_ground + k * (near_ground - far_ground)));
     };
     for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
       for (const auto& q : {poly[0], poly[i], poly[i + 1]}) {
@@ -186,7 +187,8 @@ void push_objects(std::vector<MeshVertex>& opaque, std::vector<MeshVertex>& tran
   constexpr double kAmbient = 0.38, kDiffuse = 0.62;
   for (const SceneObject& o : scene.objects) {
     const assets::MeshPart* mesh = library.find(o.model, o.part);
-    if (mesh == nullptr) throw InternalError(fmt::format("scene renderer: no mesh {}/{} in the library", o.model, o.part));
+    if (mesh == nullptr)
+      throw InternalError(fmt::format("scene renderer: no mesh {}/{} in the library", o.model, o.part));
     const Eigen::Affine3d MV = x.V * o.model_to_W;
     std::vector<MeshVertex>& out = o.alpha < 1.0F ? translucent : opaque;
     for (const auto& tri : mesh->triangles) {
@@ -230,12 +232,14 @@ void push_lines(std::vector<MeshVertex>& triangles, const Scene& scene, const Vi
       if (d.norm() < 1e-9) d = Eigen::Vector2d(1.0, 0.0);
       d.normalize();
       const Eigen::Vector2d n(-d.y(), d.x());
-      const auto corner = [&](const Eigen::Vector4d& c, const Eigen::Vector2d& s, const Eigen::Vector2d& off, Color col) {
+      const auto corner = [&](const Eigen::Vector4d& c, const Eigen::Vector2d& s, const Eigen::Vector2d& off,
+                              Color col) {
         const Eigen::Vector2d q = s + off;
         return vertex({q.x() / (0.5 * w) * c.w(), q.y() / (0.5 * h) * c.w(), c.z(), c.w()}, col);
       };
       const Color col0 = point_color(i), col1 = point_color(i + 1);
-      const MeshVertex v00 = corner(c0, s0, -half * d + half * n, col0), v01 = corner(c0, s0, -half * d - half * n, col0);
+      const MeshVertex v00 = corner(c0, s0, -half * d + half * n, col0),
+                       v01 = corner(c0, s0, -half * d - half * n, col0);
       const MeshVertex v10 = corner(c1, s1, half * d + half * n, col1), v11 = corner(c1, s1, half * d - half * n, col1);
       for (const MeshVertex& v : {v00, v01, v11, v00, v11, v10}) triangles.push_back(v);
     }
@@ -255,7 +259,8 @@ void push_markers(std::vector<MeshVertex>& triangles, const Scene& scene, const 
     const auto corner = [&](double dx, double dy) {
       return vertex({c.x() + dx / (0.5 * w) * c.w(), c.y() + dy / (0.5 * h) * c.w(), c.z(), c.w()}, col);
     };
-    const MeshVertex a = corner(-half, -half), b = corner(half, -half), cc = corner(half, half), d = corner(-half, half);
+    const MeshVertex a = corner(-half, -half), b = corner(half, -half), cc = corner(half, half),
+                     d = corner(-half, half);
     for (const MeshVertex& v : {a, b, cc, a, cc, d}) triangles.push_back(v);
   }
 }
@@ -313,10 +318,10 @@ void SceneRenderer::render_into(image::Image& frame, const Scene& scene, const F
   triangles_.clear();
   translucent_.clear();
 
-  push_sky_and_ground(background_, scene, x);                    // 1.
-  push_objects(triangles_, translucent_, scene, library_, x);    // 2.
-  push_lines(triangles_, scene, x);                              // 3.
-  push_markers(triangles_, scene, x);                            // 3b.
+  push_sky_and_ground(background_, scene, x);                  // 1.
+  push_objects(triangles_, translucent_, scene, library_, x);  // 2.
+  push_lines(triangles_, scene, x);                            // 3.
+  push_markers(triangles_, scene, x);                          // 3b.
   // Translucent parts last, over everything opaque.
   triangles_.insert(triangles_.end(), translucent_.begin(), translucent_.end());
   fit_into_view({&background_, &triangles_}, x, W, H);

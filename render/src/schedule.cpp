@@ -68,7 +68,8 @@ double video_time_of(const std::vector<FrameTime>& frames, double t_s) {
   return frames.empty() ? 0.0 : frames.back().video_s;
 }
 
-std::vector<FrameTime> review_schedule(double t0_s, double t1_s, int fps, const ScheduleMarks& marks, const ReviewPace& pace) {
+std::vector<FrameTime> review_schedule(double t0_s, double t1_s, int fps, const ScheduleMarks& marks,
+                                       const ReviewPace& pace) {
   if (!(t1_s > t0_s)) return {{t0_s, pace.slowmo, false, 0.0}};
   // Breakpoints in simulated time: the end of the slow part, the key window's edges.
   const double slow_end = marks.box_exit_s ? *marks.box_exit_s + pace.after_exit_s : t1_s;

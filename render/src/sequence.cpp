@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <array>
-#include <utility>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -33,13 +33,16 @@ const Eigen::Vector3f kInk(0.03F, 0.03F, 0.04F);
 
 void check_options(const SequenceOptions& o) {
   if (o.width_px < 16 || o.height_px < 16 || o.width_px > 7680 || o.height_px > 4320) {
-    throw InputError("", "size", fmt::format("{}x{}: width and height must be from 16x16 to 7680x4320", o.width_px, o.height_px));
+    throw InputError("", "size",
+                     fmt::format("{}x{}: width and height must be from 16x16 to 7680x4320", o.width_px, o.height_px));
   }
   if (!(o.interval_s >= 0.001) || o.interval_s > 10.0) {
-    throw InputError("interval", "", fmt::format("{} s is not an exposure interval from 0.001 s to 10 s", o.interval_s));
+    throw InputError("interval", "",
+                     fmt::format("{} s is not an exposure interval from 0.001 s to 10 s", o.interval_s));
   }
   if (o.samples < 1 || o.samples > 16) throw InputError("samples", "", "MSAA samples must be 1 to 16");
-  if (!(o.first_alpha > 0.0 && o.first_alpha <= 1.0) || !(o.launch_aircraft_alpha > 0.0 && o.launch_aircraft_alpha <= 1.0)) {
+  if (!(o.first_alpha > 0.0 && o.first_alpha <= 1.0) ||
+      !(o.launch_aircraft_alpha > 0.0 && o.launch_aircraft_alpha <= 1.0)) {
     throw InputError("alpha", "", "exposure weights must be above 0 and at most 1");
   }
 }
@@ -82,8 +85,8 @@ struct Bounds2 {
 };
 
 // The screen-plane bounds (u along `right`, v along `up`) of objects and lines, ft.
-Bounds2 plane_bounds(const std::vector<SceneObject>& objects, const std::vector<SceneLine>& lines, const MeshLibrary& library,
-                     const Eigen::Vector3d& right, const Eigen::Vector3d& up) {
+Bounds2 plane_bounds(const std::vector<SceneObject>& objects, const std::vector<SceneLine>& lines,
+                     const MeshLibrary& library, const Eigen::Vector3d& right, const Eigen::Vector3d& up) {
   Bounds2 b;
   for (const SceneObject& o : objects) {
     const assets::MeshPart* mesh = library.find(o.model, o.part);
@@ -131,7 +134,9 @@ double exposure_alpha(std::size_t k, std::size_t n, double first_alpha) {
   return first_alpha + (1.0 - first_alpha) * static_cast<double>(k) / static_cast<double>(n - 1);
 }
 
-SequenceModels SequenceModels::load() { return {assets::load_aircraft(), assets::load_rocket(), assets::load_crewman()}; }
+SequenceModels SequenceModels::load() {
+  return {assets::load_aircraft(), assets::load_rocket(), assets::load_crewman()};
+}
 
 namespace {
 
@@ -198,7 +203,8 @@ struct Framing {
   double top = 0.0, bottom = 0.0, side = 0.0, s = 0.0, depth = 0.0;
   int label_size = 0;
 };
-Framing frame_camera(Scene& scene, SequenceLayout& layout, const MeshLibrary& library, const ViewAxes& view, int w, int h) {
+Framing frame_camera(Scene& scene, SequenceLayout& layout, const MeshLibrary& library, const ViewAxes& view, int w,
+                     int h) {
   const Eigen::Vector3d& back = view.back;
   const Eigen::Vector3d& up = view.up;
   const Eigen::Vector3d& right = view.right;
@@ -234,8 +240,8 @@ Framing frame_camera(Scene& scene, SequenceLayout& layout, const MeshLibrary& li
 }
 
 /// Step 6: time labels beside the crewman exposures.
-void place_time_labels(Scene& scene, SequenceLayout& layout, FigureMaker& maker, const Exposures& ex, const ViewAxes& view,
-                       const Framing& f, int w, int h) {
+void place_time_labels(Scene& scene, SequenceLayout& layout, FigureMaker& maker, const Exposures& ex,
+                       const ViewAxes& view, const Framing& f, int w, int h) {
   const Eigen::Vector3d& up = view.up;
   const Eigen::Vector3d& right = view.right;
   const std::size_t n = layout.times_s.size();
@@ -248,7 +254,8 @@ void place_time_labels(Scene& scene, SequenceLayout& layout, FigureMaker& maker,
   // label. The last exposure's label is placed first, so that it is never the one left out.
   layout.labelled.assign(n, false);
   const auto px_rect = [&](const Bounds2& b) {
-    const Eigen::Vector3d a = cam.to_pixel(b.u0 * right + b.v1 * up, w, h), c = cam.to_pixel(b.u1 * right + b.v0 * up, w, h);
+    const Eigen::Vector3d a = cam.to_pixel(b.u0 * right + b.v1 * up, w, h),
+                          c = cam.to_pixel(b.u1 * right + b.v0 * up, w, h);
     return Rect{a.x(), a.y(), c.x(), c.y()};
   };
   std::vector<Rect> blocked;
@@ -265,10 +272,11 @@ void place_time_labels(Scene& scene, SequenceLayout& layout, FigureMaker& maker,
     if (ex.crewman[k].empty()) continue;
     const Rect c = px_rect(ex.crewman[k]);
     const double cx = 0.5 * (c.x0 + c.x1), cy = 0.5 * (c.y0 + c.y1) - 0.5 * text_h;
-    const std::array<std::pair<Point, SceneLabel::Align>, 4> places = {{{{cx, c.y1 + gap}, SceneLabel::Align::kCenter},
-                                                                        {{c.x1 + gap, cy}, SceneLabel::Align::kLeft},
-                                                                        {{c.x0 - gap, cy}, SceneLabel::Align::kRight},
-                                                                        {{cx, c.y0 - gap - text_h}, SceneLabel::Align::kCenter}}};
+    const std::array<std::pair<Point, SceneLabel::Align>, 4> places = {
+        {{{cx, c.y1 + gap}, SceneLabel::Align::kCenter},
+         {{c.x1 + gap, cy}, SceneLabel::Align::kLeft},
+         {{c.x0 - gap, cy}, SceneLabel::Align::kRight},
+         {{cx, c.y0 - gap - text_h}, SceneLabel::Align::kCenter}}};
     SceneLabel label{time_label(layout.times_s[k]), 0.0, 0.0, SceneLabel::Align::kCenter, label_size, ink, k + 1 == n};
     const auto box_at = [&](std::size_t i) {
       const HAlign ha = places[i].second == SceneLabel::Align::kLeft    ? HAlign::kLeft
@@ -281,7 +289,8 @@ void place_time_labels(Scene& scene, SequenceLayout& layout, FigureMaker& maker,
       const Rect room = box.grown(0.15 * label_size);
       if (box.x0 < 0.0 || box.x1 > w || box.y0 < top - 0.03 * h || box.y1 > h) return false;
       const auto hits = [&](const Rect& r) { return r.overlaps(room); };
-      return std::none_of(placed.begin(), placed.end(), hits) && (!mind_bodies || std::none_of(blocked.begin(), blocked.end(), hits));
+      return std::none_of(placed.begin(), placed.end(), hits) &&
+             (!mind_bodies || std::none_of(blocked.begin(), blocked.end(), hits));
     };
     std::size_t chosen = places.size();
     for (std::size_t i = 0; i < places.size() && chosen == places.size(); ++i) {
@@ -306,17 +315,21 @@ void add_scale_bar(Scene& scene, SequenceLayout& layout, const ViewAxes& view, c
   const Eigen::Vector3f ink = kInk;
   // A pixel (x down-right, y down) back to W, just behind the eye.
   const auto at_pixel = [&](double x, double y) {
-    return Eigen::Vector3d(cam.target_W + (x - 0.5 * w) / s * view.right - (y - 0.5 * h) / s * view.up + (depth - 2.0) * view.back);
+    return Eigen::Vector3d(cam.target_W + (x - 0.5 * w) / s * view.right - (y - 0.5 * h) / s * view.up +
+                           (depth - 2.0) * view.back);
   };
   // 7. The scale bar, bottom left: a round length near a sixth of the width, with end ticks.
   layout.scale_bar_ft = nice_length(w / s / 6.0);
   const double bar_px = layout.scale_bar_ft * s;
   const double x0 = side, y0 = h - 0.035 * h, tick = 0.4 * label_size;
-  scene.lines.push_back({"scale",
-                         {at_pixel(x0, y0 - tick), at_pixel(x0, y0), at_pixel(x0 + bar_px, y0), at_pixel(x0 + bar_px, y0 - tick)},
-                         2.0, ink, {}});
-  scene.labels.push_back({fmt::format("{:g} ft", layout.scale_bar_ft), x0 + bar_px + 0.5 * label_size, y0 - 1.0 * label_size,
-                          SceneLabel::Align::kLeft, label_size, ink, false});
+  scene.lines.push_back(
+      {"scale",
+       {at_pixel(x0, y0 - tick), at_pixel(x0, y0), at_pixel(x0 + bar_px, y0), at_pixel(x0 + bar_px, y0 - tick)},
+       2.0,
+       ink,
+       {}});
+  scene.labels.push_back({fmt::format("{:g} ft", layout.scale_bar_ft), x0 + bar_px + 0.5 * label_size,
+                          y0 - 1.0 * label_size, SceneLabel::Align::kLeft, label_size, ink, false});
 }
 
 }  // namespace
@@ -348,7 +361,7 @@ SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const Sequ
   const double psi = run.history.column("THAB").front() * kDeg;
   const Eigen::Vector3d back(-std::sin(psi), 0.0, std::cos(psi));  // toward the eye: the launch right wing, level
   const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d right = up.cross(back);                     // the launch heading, level
+  const Eigen::Vector3d right = up.cross(back);  // the launch heading, level
 
   // 3. One scene per instant, moved into W and onto its layer.
   Scene scene;
@@ -359,8 +372,9 @@ SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const Sequ
   // 4. The title panel (as the animation's HUD).
   const std::string title = run.title();
   if (!title.empty()) scene.hud.push_back(title);
-  scene.hud.push_back(fmt::format("Exposures every {:g} s, launch to {:.2f} s ({}); earth axes, from the right of the launch heading",
-                                  options.interval_s, layout.times_s.back(), end_reason(run)));
+  scene.hud.push_back(
+      fmt::format("Exposures every {:g} s, launch to {:.2f} s ({}); earth axes, from the right of the launch heading",
+                  options.interval_s, layout.times_s.back(), end_reason(run)));
   for (auto& line : hud_verdict_lines(hud_verdict(run.summary.outcome), 90)) scene.hud.push_back(std::move(line));
   for (const auto& warning : options.warnings) {
     for (auto& line : hud_verdict_lines("WARNING: " + warning, 90)) scene.hud.push_back(std::move(line));

@@ -11,9 +11,12 @@ namespace {
 
 Eigen::Vector3d toward_viewer(View view) {
   switch (view) {
-    case View::kSide: return {0.0, 0.0, 1.0};   // from the right wing side
-    case View::kRear: return {-1.0, 0.0, 0.0};  // from behind
-    case View::kTop: return {0.0, 1.0, 0.0};    // from above
+    case View::kSide:
+      return {0.0, 0.0, 1.0};  // from the right wing side
+    case View::kRear:
+      return {-1.0, 0.0, 0.0};  // from behind
+    case View::kTop:
+      return {0.0, 1.0, 0.0};  // from above
   }
   return {0.0, 0.0, 1.0};
 }
@@ -28,9 +31,12 @@ Key quantise(const Eigen::Vector3d& p) {
 
 Eigen::Vector2d project(View view, const Eigen::Vector3d& p_A) noexcept {
   switch (view) {
-    case View::kSide: return {p_A.x(), p_A.y()};
-    case View::kRear: return {p_A.z(), p_A.y()};
-    case View::kTop: return {p_A.x(), p_A.z()};
+    case View::kSide:
+      return {p_A.x(), p_A.y()};
+    case View::kRear:
+      return {p_A.z(), p_A.y()};
+    case View::kTop:
+      return {p_A.x(), p_A.z()};
   }
   return {p_A.x(), p_A.y()};
 }
@@ -94,8 +100,6 @@ Eigen::AlignedBox3d model_bounds_ft(const assets::Model& model) {
   return box;
 }
 
-Eigen::AlignedBox3d fallback_aircraft_box() {
-  return model::fallback_aircraft_box_A();
-}
+Eigen::AlignedBox3d fallback_aircraft_box() { return model::fallback_aircraft_box_A(); }
 
 }  // namespace tres::render

@@ -20,10 +20,9 @@ const Eigen::Vector3f kStrikeLinear(0.90F, 0.05F, 0.03F);
 const Eigen::Vector3f kApproachLinear(0.95F, 0.55F, 0.02F);
 constexpr Color kCrewSheet = rgb(0x1F4FB4);
 constexpr Color kRocketSheet = rgb(0xC0302A);
-constexpr double kFadeSpan_s = 1.5;    // a trail point this old is drawn at the floor below
+constexpr double kFadeSpan_s = 1.5;  // a trail point this old is drawn at the floor below
 constexpr double kFadeFloor = 0.25;
 constexpr double kCameraSmooth_s = 0.15;
-
 
 double fade(double age_s) { return std::clamp(1.0 - age_s / kFadeSpan_s, kFadeFloor, 1.0); }
 
@@ -62,7 +61,8 @@ std::optional<Eigen::Vector3d> nearest_point(const assets::MeshPart& part, const
   for (int i = 0; i <= kSamples; ++i) {
     const Eigen::Vector3d p = feet_A + (static_cast<double>(i) / kSamples) * (head_A - feet_A);
     for (const auto& tri : part.triangles) {
-      const Eigen::Vector3d q = closest_on_triangle(p, part.positions_ft[tri[0]], part.positions_ft[tri[1]], part.positions_ft[tri[2]]);
+      const Eigen::Vector3d q =
+          closest_on_triangle(p, part.positions_ft[tri[0]], part.positions_ft[tri[1]], part.positions_ft[tri[2]]);
       const double d = (q - p).squaredNorm();
       if (d < best_d) {
         best_d = d;
@@ -160,7 +160,8 @@ SceneInset make_inset(const Story& story, View view, const Rect& frame, std::siz
     in.tinted_part = story.key->part;
     in.tint = story.key->strike ? kStrikeLinear : kApproachLinear;
   }
-  const auto series = [&](const std::vector<Eigen::Vector3d>& path_A, const Eigen::Vector3d& now_A, Color color, double width) {
+  const auto series = [&](const std::vector<Eigen::Vector3d>& path_A, const Eigen::Vector3d& now_A, Color color,
+                          double width) {
     SceneInset::Series s{{}, color, width, {}};
     for (std::size_t i = 0; i < n; ++i) {
       s.points.push_back(project(view, path_A[i]));
@@ -187,7 +188,8 @@ std::optional<KeyInstant> key_instant(const Outcome& o) {
       k.t_s = *o.clearance_t_s;
       k.part = o.clearance_part;
       k.distance_ft = o.clearance_ft;
-      k.label = fmt::format("STRIKE {} {} ft at {} s", k.part, format_number(*o.clearance_ft, 1), format_number(k.t_s, 2));
+      k.label =
+          fmt::format("STRIKE {} {} ft at {} s", k.part, format_number(*o.clearance_ft, 1), format_number(k.t_s, 2));
     } else if (o.recontact && o.recontact->t_s && !o.recontact->part.empty()) {
       k.t_s = *o.recontact->t_s;
       k.part = o.recontact->part;
@@ -288,7 +290,8 @@ Story make_story(const RunData& run, const StateTrack& track, const BodySizes& s
     if (const assets::MeshPart* part = aircraft->find(s.key->part)) {
       const SceneState& st = *at_key;
       const Eigen::Vector3d up_A = st.R_AM().col(1);
-      s.key_point_A = nearest_point(*part, model::feet_point(st.p_AM_A, up_A, sizes), model::head_point(st.p_AM_A, up_A, sizes));
+      s.key_point_A =
+          nearest_point(*part, model::feet_point(st.p_AM_A, up_A, sizes), model::head_point(st.p_AM_A, up_A, sizes));
     }
   }
 
@@ -312,7 +315,8 @@ Story make_story(const RunData& run, const StateTrack& track, const BodySizes& s
   for (long i = 0; i < count; ++i) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     long m = 0;
-    for (long j = std::max(0L, i - half); j <= std::min(count - 1, i + half); ++j, ++m) c += s.crew_A[static_cast<std::size_t>(j)];
+    for (long j = std::max(0L, i - half); j <= std::min(count - 1, i + half); ++j, ++m)
+      c += s.crew_A[static_cast<std::size_t>(j)];
     c /= static_cast<double>(m);
     Eigen::Vector3d anchor = c.cwiseMax(box.min()).cwiseMin(box.max());
     if (s.key_point_A) {  // near the key instant the anchor moves to the part's closest point
@@ -358,7 +362,8 @@ bool highlight_on(const Story& story, const FrameTime& frame) {
   return story.key && (frame.held || std::abs(frame.t_s - story.key->t_s) <= 0.1 + 1e-9);
 }
 
-void tell_story(Scene& scene, const SceneState& state, const Story& story, const FrameTime& frame, const std::string& camera) {
+void tell_story(Scene& scene, const SceneState& state, const Story& story, const FrameTime& frame,
+                const std::string& camera) {
   const std::size_t n = samples_until(story, state.t_s);
   if (camera == "follow") {
     scene.camera.target_W = scene.T_WA * sample_at(story, story.camera_target_A, state.t_s);

@@ -27,7 +27,9 @@ constexpr Color kNotExtracted = rgb(0xE4817A);
 constexpr Color kBoundary = rgb(0x101010);
 constexpr Color kContour = rgb(0x1F4E99);
 
-std::string label_of(const SweepVariable& v) { return v.unit.empty() ? v.name : fmt::format("{} ({})", v.name, v.unit); }
+std::string label_of(const SweepVariable& v) {
+  return v.unit.empty() ? v.name : fmt::format("{} ({})", v.name, v.unit);
+}
 
 std::string value_label(double v) {
   std::string s = fmt::format("{:.6g}", v);
@@ -39,7 +41,8 @@ Color mix(int n_ok, int n_clear_fail, int n_extract_fail) {
   const int n = n_ok + n_clear_fail + n_extract_fail;
   if (n == 0) return rgb(0xFFFFFF);
   auto ch = [&](std::uint8_t a, std::uint8_t b, std::uint8_t c) {
-    return static_cast<std::uint8_t>(std::lround((n_ok * a + n_clear_fail * b + n_extract_fail * c) / static_cast<double>(n)));
+    return static_cast<std::uint8_t>(
+        std::lround((n_ok * a + n_clear_fail * b + n_extract_fail * c) / static_cast<double>(n)));
   };
   return {ch(kSuccess.r, kNotClear.r, kNotExtracted.r), ch(kSuccess.g, kNotClear.g, kNotExtracted.g),
           ch(kSuccess.b, kNotClear.b, kNotExtracted.b), 255};
@@ -65,18 +68,25 @@ int px_round(double v) { return static_cast<int>(std::lround(v)); }
 void header(DrawList& list, TextEngine& text, const PlotStyle& style, double left, double top, const std::string& title,
             const std::string& subtitle) {
   const int tsize = px_round(12.0 * style.px_per_pt);
-  list.text(text, {left, top}, title, {.size_px = tsize, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
-  list.text(text, {left, top + 1.5 * tsize}, subtitle, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
+  list.text(text, {left, top}, title,
+            {.size_px = tsize, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
+  list.text(text, {left, top + 1.5 * tsize}, subtitle,
+            {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
 }
 
 /// A row of colour swatches and line samples.
-void outcome_legend(DrawList& list, TextEngine& text, const PlotStyle& style, double x, double y, const std::string& contour_label,
-                    double max_x) {
+void outcome_legend(DrawList& list, TextEngine& text, const PlotStyle& style, double x, double y,
+                    const std::string& contour_label, double max_x) {
   const bool lines = !contour_label.empty();
   const double x_start = x;
   const int size = style.label_font_px;
   const double sw = 1.2 * size;
-  struct Item { std::string label; Color fill; bool line; Stroke stroke; };
+  struct Item {
+    std::string label;
+    Color fill;
+    bool line;
+    Stroke stroke;
+  };
   std::vector<Item> items = {{"success (extracted and clear)", kSuccess, false, {}},
                              {"extracted, not clear", kNotClear, false, {}},
                              {"not extracted", kNotExtracted, false, {}}};
@@ -105,7 +115,8 @@ void outcome_legend(DrawList& list, TextEngine& text, const PlotStyle& style, do
 
 /// Marching squares on a grid of node values z[j][i] at (xs[i], ys[j]); squares with a NaN
 /// corner are skipped; the saddle case is resolved by the centre's mean. Data coordinates.
-std::vector<std::array<Eigen::Vector2d, 2>> contour_segments(const std::vector<double>& xs, const std::vector<double>& ys,
+std::vector<std::array<Eigen::Vector2d, 2>> contour_segments(const std::vector<double>& xs,
+                                                             const std::vector<double>& ys,
                                                              const std::vector<std::vector<double>>& z, double level) {
   std::vector<std::array<Eigen::Vector2d, 2>> out;
   for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
@@ -122,9 +133,12 @@ std::vector<std::array<Eigen::Vector2d, 2>> contour_segments(const std::vector<d
         const int a = e, b = (e + 1) % 4;
         const bool above_a = v[static_cast<std::size_t>(a)] >= level, above_b = v[static_cast<std::size_t>(b)] >= level;
         if (above_a == above_b) continue;
-        const double t = (level - v[static_cast<std::size_t>(a)]) / (v[static_cast<std::size_t>(b)] - v[static_cast<std::size_t>(a)]);
-        const double x = cx[static_cast<std::size_t>(a)] + t * (cx[static_cast<std::size_t>(b)] - cx[static_cast<std::size_t>(a)]);
-        const double y = cy[static_cast<std::size_t>(a)] + t * (cy[static_cast<std::size_t>(b)] - cy[static_cast<std::size_t>(a)]);
+        const double t = (level - v[static_cast<std::size_t>(a)]) /
+                         (v[static_cast<std::size_t>(b)] - v[static_cast<std::size_t>(a)]);
+        const double x =
+            cx[static_cast<std::size_t>(a)] + t * (cx[static_cast<std::size_t>(b)] - cx[static_cast<std::size_t>(a)]);
+        const double y =
+            cy[static_cast<std::size_t>(a)] + t * (cy[static_cast<std::size_t>(b)] - cy[static_cast<std::size_t>(a)]);
         cross.emplace_back(x, y);
         edge_of[static_cast<std::size_t>(n_cross++)] = e;
       }
@@ -152,11 +166,14 @@ std::vector<std::array<Eigen::Vector2d, 2>> contour_segments(const std::vector<d
 struct MapGrid {
   int ix = -1, iy = -1, ip = -1;
   std::vector<double> xs, ys, ps;
-  struct Cell { int ok = 0, not_clear = 0, not_extracted = 0, value_n = 0, runs = 0; double value_sum = 0.0; };
+  struct Cell {
+    int ok = 0, not_clear = 0, not_extracted = 0, value_n = 0, runs = 0;
+    double value_sum = 0.0;
+  };
   std::vector<std::vector<Cell>> cells;  ///< [panel][b * nx + a]
   ContourField field = ContourField::kMargin;
   double vmin = std::numeric_limits<double>::infinity(), vmax = -std::numeric_limits<double>::infinity();
-  std::vector<double> levels;            ///< contour levels strictly inside (vmin, vmax), zero among them when spanned
+  std::vector<double> levels;  ///< contour levels strictly inside (vmin, vmax), zero among them when spanned
 
   /// The cell's mean of the field, NaN unless every run of the cell has a value.
   [[nodiscard]] double mean(std::size_t p, std::size_t a, std::size_t b) const {
@@ -183,7 +200,10 @@ MapGrid map_grid(const SweepData& d, const SweepPlotOptions& o) {
   g.ip = pick(o.panels, "panels", -1);
   if (g.ip < 0 && o.panels.empty() && !d.plot.count("panels")) {
     for (int i = 0; i < static_cast<int>(d.variables.size()); ++i)
-      if (i != g.ix && i != g.iy) { g.ip = i; break; }
+      if (i != g.ix && i != g.iy) {
+        g.ip = i;
+        break;
+      }
   }
   if (g.ip == g.ix || g.ip == g.iy) g.ip = -1;
   if (g.ix < 0) throw InputError("plot sweep", "x", "the sweep has no variable to map");
@@ -213,10 +233,16 @@ MapGrid map_grid(const SweepData& d, const SweepPlotOptions& o) {
     if (a >= nx || b >= ny || p >= np) continue;
     MapGrid::Cell& c = g.cells[p][b * nx + a];
     ++c.runs;
-    if (r.success) ++c.ok;
-    else if (r.extracted) ++c.not_clear;
-    else ++c.not_extracted;
-    if (!std::isnan(value(r))) { c.value_sum += value(r); ++c.value_n; }
+    if (r.success)
+      ++c.ok;
+    else if (r.extracted)
+      ++c.not_clear;
+    else
+      ++c.not_extracted;
+    if (!std::isnan(value(r))) {
+      c.value_sum += value(r);
+      ++c.value_n;
+    }
   }
   for (std::size_t p = 0; p < np; ++p)
     for (std::size_t b = 0; b < ny; ++b)
@@ -248,7 +274,6 @@ std::vector<MapContour> panel_contours(const MapGrid& g, std::size_t p) {
   return out;
 }
 
-
 /// The success map's page: up to two panels per row.
 struct MapLayout {
   double dpi = 200.0;
@@ -279,7 +304,8 @@ MapLayout map_layout(double dpi, std::size_t panels) {
   l.gap_y = l.px(190);
   l.pw = (l.right - l.left - l.gap_x * static_cast<double>(l.cols - 1)) / static_cast<double>(l.cols);
   l.ph = std::min(l.pw, l.px(1100));
-  l.height = px_round(l.top + static_cast<double>(l.rows) * l.ph + static_cast<double>(l.rows - 1) * l.gap_y + l.px(260));
+  l.height =
+      px_round(l.top + static_cast<double>(l.rows) * l.ph + static_cast<double>(l.rows - 1) * l.gap_y + l.px(260));
   return l;
 }
 
@@ -293,13 +319,16 @@ void draw_map_header(DrawList& list, TextEngine& text, const PlotStyle& style, c
                  margin ? "margin contour (ft), 0 = success boundary" : "clearance contour (ft)", l.right);
   if (!std::isfinite(g.vmin)) return;
   const std::string what =
-      margin ? "Contours of the margin (docs/model.md §10: the miss distance when clear, else the strike depth, \u2264 0)"
-             : "Contours of the clearance (an older sweep without margin_ft: the cockpit's figure, it ranks little)";
+      margin
+          ? "Contours of the margin (docs/model.md §10: the miss distance when clear, else the strike depth, \u2264 0)"
+          : "Contours of the clearance (an older sweep without margin_ft: the cockpit's figure, it ranks little)";
   double ty = l.px(50) + l.px(195);
-  for (const auto& line : wrap_text(text, fmt::format("{}: {} to {} ft over the map; cell edges bound the runs' values.", what,
-                                                      format_number(g.vmin, 1), format_number(g.vmax, 1)),
+  for (const auto& line : wrap_text(text,
+                                    fmt::format("{}: {} to {} ft over the map; cell edges bound the runs' values.",
+                                                what, format_number(g.vmin, 1), format_number(g.vmax, 1)),
                                     style.tick_font_px, l.right - l.left)) {
-    list.text(text, {l.left, ty}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
+    list.text(text, {l.left, ty}, line,
+              {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
     ty += 1.3 * style.tick_font_px;
   }
 }
@@ -320,7 +349,8 @@ void draw_map_contours(DrawList& list, TextEngine& text, const PlotStyle& style,
     const auto& s = segs[segs.size() / 2];
     const Point mid{0.5 * (s[0].x + s[1].x), 0.5 * (s[0].y + s[1].y)};
     const std::string lab = fmt::format("{} ft", format_number(level, loose_ticks(g.vmin, g.vmax, 6).decimals));
-    const TextStyle ts{.size_px = style.tick_font_px, .color = kContour, .halign = HAlign::kCenter, .valign = VAlign::kMiddle};
+    const TextStyle ts{
+        .size_px = style.tick_font_px, .color = kContour, .halign = HAlign::kCenter, .valign = VAlign::kMiddle};
     const Rect box = DrawList::text_box(text, mid, lab, ts);
     list.fill_rect(box.grown(l.px(3)), rgb(0xFFFFFF, 210));
     list.text(text, mid, lab, ts);
@@ -340,13 +370,16 @@ void draw_map_boundary(DrawList& list, const PlotStyle& style, const MapLayout& 
   const double bw = 2.0 * style.frame_width_px;
   for (std::size_t b = 0; b < ny; ++b)
     for (std::size_t a = 0; a + 1 < nx; ++a)
-      if (good(a, b) != good(a + 1, b)) list.segment(axes.to_px(xe[a + 1], ye[b]), axes.to_px(xe[a + 1], ye[b + 1]), bw, kBoundary);
+      if (good(a, b) != good(a + 1, b))
+        list.segment(axes.to_px(xe[a + 1], ye[b]), axes.to_px(xe[a + 1], ye[b + 1]), bw, kBoundary);
   for (std::size_t b = 0; b + 1 < ny; ++b)
     for (std::size_t a = 0; a < nx; ++a)
-      if (good(a, b) != good(a, b + 1)) list.segment(axes.to_px(xe[a], ye[b + 1]), axes.to_px(xe[a + 1], ye[b + 1]), bw, kBoundary);
+      if (good(a, b) != good(a, b + 1))
+        list.segment(axes.to_px(xe[a], ye[b + 1]), axes.to_px(xe[a + 1], ye[b + 1]), bw, kBoundary);
   for (std::size_t b = 0; b < ny; ++b)
     for (std::size_t a = 0; a < nx; ++a)
-      if (pc[b * nx + a].runs > 0 && nx * ny <= 900) list.dot(axes.to_px(g.xs[a], g.ys[b]), l.px(2.2), rgb(0x404040, 150));
+      if (pc[b * nx + a].runs > 0 && nx * ny <= 900)
+        list.dot(axes.to_px(g.xs[a], g.ys[b]), l.px(2.2), rgb(0x404040, 150));
 }
 
 /// Panel p: its cells coloured by outcome, the contours, the boundary, the run points, the frame.
@@ -357,10 +390,15 @@ void draw_map_panel(DrawList& list, TextEngine& text, const PlotStyle& style, co
   const Rect frame = l.frame(p);
   const Axes axes(frame, xe.front(), xe.back(), ye.front(), ye.back());
   const auto variable = [&](int i) -> const SweepVariable& { return d.variables[static_cast<std::size_t>(i)]; };
-  const std::string ptitle = g.ip < 0 ? "" : fmt::format("{} = {}{}", variable(g.ip).name, value_label(g.ps[p]),
-                                                         variable(g.ip).unit.empty() ? "" : " " + variable(g.ip).unit);
-  const AxisDecor decor{.title = ptitle, .x_label = label_of(variable(g.ix)),
-                        .y_label = g.iy < 0 ? "" : label_of(variable(g.iy)), .x_ticks = xt, .y_ticks = yt, .grid = false};
+  const std::string ptitle = g.ip < 0 ? ""
+                                      : fmt::format("{} = {}{}", variable(g.ip).name, value_label(g.ps[p]),
+                                                    variable(g.ip).unit.empty() ? "" : " " + variable(g.ip).unit);
+  const AxisDecor decor{.title = ptitle,
+                        .x_label = label_of(variable(g.ix)),
+                        .y_label = g.iy < 0 ? "" : label_of(variable(g.iy)),
+                        .x_ticks = xt,
+                        .y_ticks = yt,
+                        .grid = false};
   list.set_clip(frame);
   const auto& pc = g.cells[p];
   for (std::size_t b = 0; b < ny; ++b) {
@@ -388,18 +426,23 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
   draw_map_header(list, text, style, l, d, g);
   const std::vector<double> xe = edges_of(g.xs), ye = edges_of(g.ys);
   const Ticks xt = inner_ticks(xe.front(), xe.back(), 6);
-  const Ticks yt = g.iy < 0 ? Ticks{.lo = 0, .hi = 1, .step = 1, .decimals = 0, .values = {}} : inner_ticks(ye.front(), ye.back(), 6);
+  const Ticks yt = g.iy < 0 ? Ticks{.lo = 0, .hi = 1, .step = 1, .decimals = 0, .values = {}}
+                            : inner_ticks(ye.front(), ye.back(), 6);
   for (std::size_t p = 0; p < g.ps.size(); ++p) draw_map_panel(list, text, style, l, d, g, p, xt, yt);
   const int csize = px_round(8.0 * style.px_per_pt);
   double cy = l.height - l.px(130);
-  for (const auto& line : wrap_text(text, "Cells: outcome of the run at the cell's centre values (a blend where several runs share a cell). "
-                                          "Base scenarios are representative reconstructions of the report's flight conditions, not the test data.",
-                                    csize, l.right - l.left)) {
-    list.text(text, {0.5 * (l.left + l.right), cy}, line, {.size_px = csize, .color = rgb(0x505050), .halign = HAlign::kCenter});
+  for (const auto& line : wrap_text(
+           text,
+           "Cells: outcome of the run at the cell's centre values (a blend where several runs share a cell). "
+           "Base scenarios are representative reconstructions of the report's flight conditions, not the test data.",
+           csize, l.right - l.left)) {
+    list.text(text, {0.5 * (l.left + l.right), cy}, line,
+              {.size_px = csize, .color = rgb(0x505050), .halign = HAlign::kCenter});
     cy += 1.3 * csize;
   }
 
-  fig.image = maker.renderer().render(list, text.atlas(), {.width_px = l.width, .height_px = l.height, .samples = o.samples});
+  fig.image =
+      maker.renderer().render(list, text.atlas(), {.width_px = l.width, .height_px = l.height, .samples = o.samples});
   fig.metadata = {{"Software", fmt::format("tres {}", version())},
                   {"Title", d.title},
                   {"tres_version", d.tres_version},
@@ -409,14 +452,18 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
 }
 
 /// The Monte Carlo page's P(success) as the sample grows, with its Wilson band.
-void p_success_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f, double dpi) {
+void p_success_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f,
+                     double dpi) {
   const std::int64_t n = static_cast<std::int64_t>(d.rows.size());
   (void)dpi;
   const Ticks xt = loose_ticks(0.0, static_cast<double>(std::max<std::int64_t>(n, 1)), 5);
   const Ticks yt = loose_ticks(0.0, 1.0, 5);
   const Axes axes(f, xt.lo, xt.hi, yt.lo, yt.hi);
-  const AxisDecor decor{.title = "P(success) with its 95 % Wilson interval", .x_label = "runs", .y_label = "P(success)",
-                        .x_ticks = xt, .y_ticks = yt};
+  const AxisDecor decor{.title = "P(success) with its 95 % Wilson interval",
+                        .x_label = "runs",
+                        .y_label = "P(success)",
+                        .x_ticks = xt,
+                        .y_ticks = yt};
   draw_grid(list, axes, decor, style);
   list.set_clip(f);
   std::vector<double> xv, pv;
@@ -443,7 +490,8 @@ void p_success_panel(DrawList& list, TextEngine& text, const PlotStyle& style, c
 }
 
 /// The Monte Carlo page's scatter: the first two variables (or the first against the margin), by outcome.
-void scatter_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f, double dpi) {
+void scatter_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f,
+                   double dpi) {
   auto px = [&](double pt200) { return pt200 * dpi / 200.0; };
   const std::int64_t n = static_cast<std::int64_t>(d.rows.size());
   const bool two = d.variables.size() >= 2;
@@ -453,8 +501,14 @@ void scatter_panel(DrawList& list, TextEngine& text, const PlotStyle& style, con
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const auto& r : d.rows) {
     const double x = xval(r), y = yval(r);
-    if (std::isfinite(x)) { x0 = std::min(x0, x); x1 = std::max(x1, x); }
-    if (std::isfinite(y)) { y0 = std::min(y0, y); y1 = std::max(y1, y); }
+    if (std::isfinite(x)) {
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+    }
+    if (std::isfinite(y)) {
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
   }
   if (!std::isfinite(x0)) x0 = 0, x1 = 1;
   if (!std::isfinite(y0)) y0 = 0, y1 = 1;
@@ -463,7 +517,8 @@ void scatter_panel(DrawList& list, TextEngine& text, const PlotStyle& style, con
   const AxisDecor decor{.title = "Runs by outcome",
                         .x_label = d.variables.empty() ? "run" : label_of(d.variables[0]),
                         .y_label = two ? label_of(d.variables[1]) : (margin ? "margin (ft)" : "clearance (ft)"),
-                        .x_ticks = xt, .y_ticks = yt};
+                        .x_ticks = xt,
+                        .y_ticks = yt};
   draw_grid(list, axes, decor, style);
   list.set_clip(f);
   const double rad = n > 3000 ? px(2.2) : px(3.5);
@@ -488,10 +543,16 @@ void histogram_panel(DrawList& list, TextEngine& text, const PlotStyle& style, c
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto& r : d.rows) {
     const double v = r.*hist.field;
-    if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+    if (std::isfinite(v)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
   }
   if (!std::isfinite(lo)) lo = 0, hi = 1;
-  if (hi <= lo) { lo -= 0.5; hi += 0.5; }
+  if (hi <= lo) {
+    lo -= 0.5;
+    hi += 0.5;
+  }
   const Ticks xt = loose_ticks(lo, hi, 6);
   // About 24 bins on a nice width.
   const double bin = nice_number((xt.hi - xt.lo) / 24.0, true);
@@ -501,7 +562,10 @@ void histogram_panel(DrawList& list, TextEngine& text, const PlotStyle& style, c
   int missing = 0;
   for (const auto& r : d.rows) {
     const double v = r.*hist.field;
-    if (!std::isfinite(v)) { ++missing; continue; }
+    if (!std::isfinite(v)) {
+      ++missing;
+      continue;
+    }
     const auto b = std::min(nb - 1, static_cast<std::size_t>(std::max(0.0, std::floor((v - b0) / bin))));
     (r.success ? ok : bad)[b] += 1;
   }
@@ -510,8 +574,12 @@ void histogram_panel(DrawList& list, TextEngine& text, const PlotStyle& style, c
   const Ticks yt = loose_ticks(0.0, static_cast<double>(top_count), 5);
   const Axes axes(f, std::min(xt.lo, b0), std::max(xt.hi, b0 + bin * static_cast<double>(nb)), yt.lo, yt.hi);
   const Ticks xt2 = inner_ticks(axes.x_lo(), axes.x_hi(), 6);
-  const AxisDecor decor{.title = missing ? fmt::format("{} ({} runs without a value)", hist.title, missing) : hist.title,
-                        .x_label = hist.label, .y_label = "runs", .x_ticks = xt2, .y_ticks = yt};
+  const AxisDecor decor{
+      .title = missing ? fmt::format("{} ({} runs without a value)", hist.title, missing) : hist.title,
+      .x_label = hist.label,
+      .y_label = "runs",
+      .x_ticks = xt2,
+      .y_ticks = yt};
   draw_grid(list, axes, decor, style);
   list.set_clip(f);
   for (std::size_t b = 0; b < nb; ++b) {
@@ -529,10 +597,13 @@ void histogram_panel(DrawList& list, TextEngine& text, const PlotStyle& style, c
 }
 
 /// The Monte Carlo page's last cell: the varied variables and a note on the histograms.
-void summary_cell(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f, bool miss) {
+void summary_cell(DrawList& list, TextEngine& text, const PlotStyle& style, const SweepData& d, const Rect& f,
+                  bool miss) {
   double y = f.y0;
   const TextStyle ts{.size_px = style.label_font_px, .color = style.text_color, .valign = VAlign::kTop};
-  list.text(text, {f.x0, y}, "Varied:", {.size_px = style.label_font_px, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
+  list.text(
+      text, {f.x0, y}, "Varied:",
+      {.size_px = style.label_font_px, .color = style.text_color, .font = FontStyle::kBold, .valign = VAlign::kTop});
   y += 1.5 * style.label_font_px;
   for (const auto& v : d.variables) {
     list.text(text, {f.x0, y}, label_of(v), ts);
@@ -540,9 +611,11 @@ void summary_cell(DrawList& list, TextEngine& text, const PlotStyle& style, cons
   }
   y += 0.6 * style.label_font_px;
   const std::string note = fmt::format(
-      "Histogram bars: successful runs (green) below unsuccessful ones (red). {} Wilson score interval at 95 % (z = 1.96).",
+      "Histogram bars: successful runs (green) below unsuccessful ones (red). {} Wilson score interval at 95 % (z = "
+      "1.96).",
       miss ? "The first histogram is of the miss distance (miss_ft), null where he never left the cockpit's chimney."
-           : "This sweep's results.csv has no miss_ft column (written before it existed): the first histogram falls back "
+           : "This sweep's results.csv has no miss_ft column (written before it existed): the first histogram falls "
+             "back "
              "to the clearance (clearance_ft), which ranks little.");
   for (const auto& line : wrap_text(text, note, style.tick_font_px, f.width())) {
     list.text(text, {f.x0, y}, line, {.size_px = style.tick_font_px, .color = rgb(0x505050), .valign = VAlign::kTop});
@@ -566,8 +639,9 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
   DrawList list;
   const double left = px(170), right = width - px(60);
   header(list, text, style, left, px(50), d.title.empty() ? "Monte Carlo" : d.title,
-         fmt::format("{} sample of {} runs (seed {}); tres {}", d.sampling == "latin_hypercube" ? "Latin hypercube" : "Monte Carlo",
-                     n, d.seed ? std::to_string(*d.seed) : "-", d.tres_version));
+         fmt::format("{} sample of {} runs (seed {}); tres {}",
+                     d.sampling == "latin_hypercube" ? "Latin hypercube" : "Monte Carlo", n,
+                     d.seed ? std::to_string(*d.seed) : "-", d.tres_version));
   const int big = px_round(11.0 * style.px_per_pt);
   list.text(text, {left, px(200)},
             n == 0 ? std::string("no runs")
@@ -584,7 +658,8 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
   const double pw = (right - left - gap_x) / 2.0;
   const double ph = (height - px(120) - top - 2 * gap_y) / 3.0;
   auto frame_at = [&](int c, int r) {
-    return Rect{left + c * (pw + gap_x), top + r * (ph + gap_y), left + c * (pw + gap_x) + pw, top + r * (ph + gap_y) + ph};
+    return Rect{left + c * (pw + gap_x), top + r * (ph + gap_y), left + c * (pw + gap_x) + pw,
+                top + r * (ph + gap_y) + ph};
   };
   p_success_panel(list, text, style, d, frame_at(0, 0), o.dpi);
   scatter_panel(list, text, style, d, frame_at(1, 0), o.dpi);
@@ -592,16 +667,18 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
   // The miss distance ranks the successes (docs/model.md §10); a sweep written before that column
   // has only the clearance, and the panel's title says so.
   const bool miss = d.has_column("miss_ft");
-  const Hist hists[3] = {miss ? Hist{"Miss distance", "miss_ft (ft)", &SweepRow::miss_ft}
-                              : Hist{"Clearance (older sweep: no miss_ft column)", "clearance_ft (ft)", &SweepRow::clearance_ft},
-                         {"Peak acceleration on the crewman", "peak GEES (g)", &SweepRow::peak_gees},
-                         {"Dynamic Response Index (foot to head)", "DRI", &SweepRow::dri}};
+  const Hist hists[3] = {
+      miss ? Hist{"Miss distance", "miss_ft (ft)", &SweepRow::miss_ft}
+           : Hist{"Clearance (older sweep: no miss_ft column)", "clearance_ft (ft)", &SweepRow::clearance_ft},
+      {"Peak acceleration on the crewman", "peak GEES (g)", &SweepRow::peak_gees},
+      {"Dynamic Response Index (foot to head)", "DRI", &SweepRow::dri}};
   histogram_panel(list, text, style, d, frame_at(0, 1), hists[0]);
   histogram_panel(list, text, style, d, frame_at(1, 1), hists[1]);
   histogram_panel(list, text, style, d, frame_at(0, 2), hists[2]);
   summary_cell(list, text, style, d, frame_at(1, 2), miss);
   Figure fig;
-  fig.image = maker.renderer().render(list, text.atlas(), {.width_px = width, .height_px = height, .samples = o.samples});
+  fig.image =
+      maker.renderer().render(list, text.atlas(), {.width_px = width, .height_px = height, .samples = o.samples});
   fig.metadata = {{"Software", fmt::format("tres {}", version())},
                   {"Title", d.title},
                   {"tres_version", d.tres_version},

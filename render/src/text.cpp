@@ -176,8 +176,8 @@ TextEngine::TextEngine(const FontFiles& files) : impl_(std::make_unique<Impl>())
     in.read(lf.bytes.data(), static_cast<std::streamsize>(lf.bytes.size()));
     if (!in) throw InputError(paths[i].string(), "", "cannot read the font");
     FT_Face face = nullptr;
-    if (FT_New_Memory_Face(lib, reinterpret_cast<const FT_Byte*>(lf.bytes.data()), static_cast<FT_Long>(lf.bytes.size()),
-                           0, &face) != 0) {
+    if (FT_New_Memory_Face(lib, reinterpret_cast<const FT_Byte*>(lf.bytes.data()),
+                           static_cast<FT_Long>(lf.bytes.size()), 0, &face) != 0) {
       throw InputError(paths[i].string(), "", "not a font FreeType can read");
     }
     lf.face.reset(face);

@@ -252,7 +252,6 @@ void draw_panel(DrawList& list, TextEngine& text, const PlotStyle& style, const 
                .valign = VAlign::kMiddle});
 }
 
-
 /// The sixth cell: the base run's outputs and the factors' base values.
 void draw_notes(DrawList& list, TextEngine& text, const PlotStyle& style, const Sensitivity& s, const Rect& cell) {
   double y = cell.y0;

@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "tres/common/parallel_for.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
+#include "tres/common/parallel_for.hpp"
 #include "tres/common/version.hpp"
 #include "tres/sim/constants.hpp"
 
@@ -247,9 +247,12 @@ std::string clause(const Measure& m, const Labels& at, bool name_levels) {
 
 std::string prefix(const Direction& d, const Labels& at) {
   switch (d.verdict) {
-    case Verdict::holds: return "Holds: ";
-    case Verdict::does_not_hold: return "Does not hold: ";
-    case Verdict::holds_only_where: return fmt::format("Holds only from {} to {}: ", at[d.first], at[d.last]);
+    case Verdict::holds:
+      return "Holds: ";
+    case Verdict::does_not_hold:
+      return "Does not hold: ";
+    case Verdict::holds_only_where:
+      return fmt::format("Holds only from {} to {}: ", at[d.first], at[d.last]);
   }
   return "";
 }
@@ -522,8 +525,8 @@ ClaimResult claim_c(const TiltRuns& runs) {
   const Json speed = speed_json(runs, speed_text);
   const std::size_t n1 = runs.by_airspeed.size();
   const std::string lead = d.verdict == Verdict::holds           ? "Holds: "
-                     : d.verdict == Verdict::does_not_hold ? "Does not hold: "
-                                                           : "Holds only where: ";
+                           : d.verdict == Verdict::does_not_hold ? "Does not hold: "
+                                                                 : "Holds only where: ";
   std::string common_text;
   if (d.verdict == Verdict::holds_only_where) {
     common_text = common.verdict == Verdict::does_not_hold
@@ -566,9 +569,12 @@ Conditions load_conditions(const fs::path& dir) {
 
 const char* to_string(Verdict v) {
   switch (v) {
-    case Verdict::holds: return "holds";
-    case Verdict::does_not_hold: return "does not hold";
-    case Verdict::holds_only_where: return "holds only where";
+    case Verdict::holds:
+      return "holds";
+    case Verdict::does_not_hold:
+      return "does not hold";
+    case Verdict::holds_only_where:
+      return "holds only where";
   }
   return "?";
 }

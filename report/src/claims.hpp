@@ -63,10 +63,10 @@ inline constexpr double kAgreement_s = 0.001;
                                                              std::span<const double> weight_emergence_s);
 
 struct ClaimResult {
-  std::string claim;                        ///< the claim in our words, one sentence
+  std::string claim;  ///< the claim in our words, one sentence
   Verdict verdict = Verdict::does_not_hold;
-  std::string sentence;                     ///< the verdict with the numbers, for the page
-  nlohmann::ordered_json numbers;           ///< every number the sentence rests on (levels, measures, limits, ratios)
+  std::string sentence;            ///< the verdict with the numbers, for the page
+  nlohmann::ordered_json numbers;  ///< every number the sentence rests on (levels, measures, limits, ratios)
 };
 
 /// The three claims (a), (b), (c), in that order, simulated from the conditions folder

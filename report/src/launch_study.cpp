@@ -69,15 +69,22 @@ std::optional<double> LaunchPoint::margin_ft() const {
 
 LaunchPoint launch_point(double start_s, const Outcome& outcome) {
   const auto& o = outcome.json;
-  return LaunchPoint{start_s,           boolean_at(o, "extracted"), boolean_at(o, "clear"), boolean_at(o, "success"),
-                     number_at(o, "miss_ft"), number_at(o, "clearance_ft")};
+  return LaunchPoint{start_s,
+                     boolean_at(o, "extracted"),
+                     boolean_at(o, "clear"),
+                     boolean_at(o, "success"),
+                     number_at(o, "miss_ft"),
+                     number_at(o, "clearance_ft")};
 }
 
 int LaunchStudy::successes() const {
-  return static_cast<int>(std::count_if(points.begin(), points.end(), [](const LaunchPoint& p) { return p.success.value_or(false); }));
+  return static_cast<int>(
+      std::count_if(points.begin(), points.end(), [](const LaunchPoint& p) { return p.success.value_or(false); }));
 }
 
-Interval LaunchStudy::interval_95() const { return wilson_interval(successes(), static_cast<std::int64_t>(points.size())); }
+Interval LaunchStudy::interval_95() const {
+  return wilson_interval(successes(), static_cast<std::int64_t>(points.size()));
+}
 
 std::optional<double> LaunchStudy::miss_min_ft() const {
   std::optional<double> m;

@@ -45,7 +45,7 @@ struct LaunchStudy {
   std::string run;
   double period_s = 1.0;
   bool rotating = false;
-  std::vector<LaunchPoint> points;     ///< in instant order
+  std::vector<LaunchPoint> points;  ///< in instant order
 
   [[nodiscard]] int successes() const;
   /// "Success at the majority of instants": at least 13 of 24 (more than half).

@@ -7,17 +7,17 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdlib>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <functional>
 #include <map>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -27,12 +27,12 @@
 #include "appendix_sweep.hpp"
 #include "claims.hpp"
 #include "launch_study.hpp"
-#include "tres/common/parallel_for.hpp"
 #include "report_pages.hpp"
 #include "tres/assets/model.hpp"
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
+#include "tres/common/parallel_for.hpp"
 #include "tres/common/verify.hpp"
 #include "tres/common/version.hpp"
 #include "tres/pipeline/run_and_judge.hpp"
@@ -83,9 +83,12 @@ class Manifest {
     if (const auto text = read_text(file_)) {
       try {
         j_ = nlohmann::json::parse(*text);
-        if (!j_.is_object()) damage = "not a JSON object";
-        else if (j_.value("format", 0) == 1) j_ = nlohmann::json::object();  // an older tres: rebuilt quietly
-        else if (j_.value("format", 0) != kFormat) damage = "no \"format\": 2";
+        if (!j_.is_object())
+          damage = "not a JSON object";
+        else if (j_.value("format", 0) == 1)
+          j_ = nlohmann::json::object();  // an older tres: rebuilt quietly
+        else if (j_.value("format", 0) != kFormat)
+          damage = "no \"format\": 2";
       } catch (const nlohmann::json::exception&) {
         damage = fmt::format("not valid JSON ({} bytes)", text->size());
       }
@@ -99,8 +102,8 @@ class Manifest {
     }
     if (!j_.is_object()) j_ = nlohmann::json::object();
     j_["format"] = kFormat;
-    for (const char* k : {"runs", "figures", "sequences", "animations", "sweeps", "sweep_figures", "launch", "launch_figures",
-                          "claims"}) {
+    for (const char* k : {"runs", "figures", "sequences", "animations", "sweeps", "sweep_figures", "launch",
+                          "launch_figures", "claims"}) {
       if (!j_.contains(k) || !j_[k].is_object()) j_[k] = nlohmann::json::object();
     }
   }
@@ -110,7 +113,8 @@ class Manifest {
     const auto& m = j_.at(kind);
     if (!m.contains(key) || !m[key].is_object()) return std::nullopt;
     const auto& e = m[key];
-    if (!e.contains("input") || !e["input"].is_string() || !e.contains("files") || !e["files"].is_object()) return std::nullopt;
+    if (!e.contains("input") || !e["input"].is_string() || !e.contains("files") || !e["files"].is_object())
+      return std::nullopt;
     Entry out{e["input"].get<std::string>(), {}};
     for (const auto& [name, h] : e["files"].items()) {
       if (!h.is_string()) return std::nullopt;
@@ -118,7 +122,8 @@ class Manifest {
     }
     return out;
   }
-  void set(const char* kind, const std::string& key, const std::string& input, const std::map<std::string, std::string>& files) {
+  void set(const char* kind, const std::string& key, const std::string& input,
+           const std::map<std::string, std::string>& files) {
     const std::lock_guard lock(mutex_);
     j_[kind][key] = {{"input", input}, {"files", files}};
     write_file_atomic(file_, j_.dump(2) + "\n");  // sorted keys: the bytes do not depend on the order of completion
@@ -146,8 +151,8 @@ std::string files_problem(const fs::path& root, const Manifest::Entry& e) {
     const auto bytes = read_bytes_if_any(root / f);
     if (!bytes) return fmt::format("{}: missing", f);
     if (const std::string found = xxh3_hex(*bytes); found != h) {
-      return fmt::format("{}: does not match its hash in manifest.json ({} vs {}, {} bytes): damaged or edited", f, found, h,
-                         bytes->size());
+      return fmt::format("{}: does not match its hash in manifest.json ({} vs {}, {} bytes): damaged or edited", f,
+                         found, h, bytes->size());
     }
   }
   return "";
@@ -219,14 +224,16 @@ class Progress {
   }
   void print_locked() {
     if (!enabled_) return;
-    const double left = (runs_total_ - runs_done_) * run_cost_s_ / jobs_ + (figures_total_ - figures_done_) * figure_cost_s_ +
+    const double left = (runs_total_ - runs_done_) * run_cost_s_ / jobs_ +
+                        (figures_total_ - figures_done_) * figure_cost_s_ +
                         static_cast<double>(sweep_runs_total_ - sweep_runs_done_) * sweep_run_cost_s_ / jobs_ +
                         (sweep_figures_total_ - sweep_figures_done_) * figure_cost_s_ +
                         (animations_total_ - animations_done_) * animation_cost_s_;
-    std::string line = fmt::format("tres report: runs {}/{}, figures {}/{}", runs_done_, runs_total_, figures_done_, figures_total_);
+    std::string line =
+        fmt::format("tres report: runs {}/{}, figures {}/{}", runs_done_, runs_total_, figures_done_, figures_total_);
     if (sweep_runs_total_ + sweep_figures_total_ > 0) {
-      line += fmt::format(", sweep runs {}/{}, sweep figures {}/{}", sweep_runs_done_, sweep_runs_total_, sweep_figures_done_,
-                          sweep_figures_total_);
+      line += fmt::format(", sweep runs {}/{}, sweep figures {}/{}", sweep_runs_done_, sweep_runs_total_,
+                          sweep_figures_done_, sweep_figures_total_);
     }
     if (animations_total_ > 0) line += fmt::format(", animations {}/{}", animations_done_, animations_total_);
     line += fmt::format("; {:.1f} s", seconds_since(t0_));
@@ -248,7 +255,7 @@ class Progress {
   int sweep_figures_total_ = 0, sweep_figures_done_ = 0;
   Clock::time_point sweeps_t0_;
   double run_cost_s_ = 0.4, figure_cost_s_ = 0.2, animation_cost_s_ = 20.0;  // first guesses, then measured
-  double sweep_run_cost_s_ = 0.01;  // one run without a history, one thread
+  double sweep_run_cost_s_ = 0.01;                                           // one run without a history, one thread
   bool printed_ = false;
 };
 
@@ -263,24 +270,27 @@ void remove_dead_temporaries(const fs::path& dir) {
     const auto at = name.rfind(".tmp-");
     if (name.empty() || name.front() != '.' || at == std::string::npos) continue;
     const long pid = std::strtol(name.c_str() + at + 5, nullptr, 10);
-    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) dead.push_back(e.path());
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      dead.push_back(e.path());
   }
   for (const auto& p : dead) fs::remove_all(p, ec);
 }
 
 constexpr std::string_view kCaptionNote =
-    "Representative reconstruction of the report's flight condition, not the test data; not tuned to the report's outcomes.";
+    "Representative reconstruction of the report's flight condition, not the test data; not tuned to the report's "
+    "outcomes.";
 constexpr std::string_view kSweepNote =
-    "Base scenario: a representative reconstruction of the report's flight condition, not the test data; not tuned to the "
+    "Base scenario: a representative reconstruction of the report's flight condition, not the test data; not tuned to "
+    "the "
     "report's outcomes.";
 
 /// A sweep of the appendix and its input hashes.
 struct SweepItem {
-  std::string name;                        ///< the file's stem
-  std::string file;                        ///< the file's name
+  std::string name;  ///< the file's stem
+  std::string file;  ///< the file's name
   std::unique_ptr<detail::AppendixSweep> sweep;
-  std::string hash;                        ///< its results' inputs (manifest "sweeps")
-  std::string figure_hash;                 ///< its figure's (manifest "sweep_figures")
+  std::string hash;         ///< its results' inputs (manifest "sweeps")
+  std::string figure_hash;  ///< its figure's (manifest "sweep_figures")
 };
 
 /// One run of the report: its plan entry, its scenario, its input hash (the resolved scenario
@@ -293,7 +303,8 @@ struct RunItem {
 };
 
 /// Whether an item other than a run is fresh: (kind, key, input hash, files it must have).
-using FreshTest = std::function<bool(const char*, const std::string&, const std::string&, const std::vector<std::string>&)>;
+using FreshTest =
+    std::function<bool(const char*, const std::string&, const std::string&, const std::vector<std::string>&)>;
 
 std::string launch_file(const std::string& run) { return "launch/" + run + ".json"; }
 
@@ -332,7 +343,8 @@ std::vector<LaunchItem> launch_stage(const std::vector<RunItem>& runs, const fs:
   if (!todo.empty()) {
     fs::create_directories(out / "launch");
     const auto n = static_cast<int>(todo.size()) * detail::kLaunchInstants;
-    std::vector<std::vector<detail::LaunchPoint>> points(todo.size(), std::vector<detail::LaunchPoint>(detail::kLaunchInstants));
+    std::vector<std::vector<detail::LaunchPoint>> points(todo.size(),
+                                                         std::vector<detail::LaunchPoint>(detail::kLaunchInstants));
     const Judge judge;
     std::atomic<std::int64_t> done{0};
     parallel_for(n, jobs, [&](int i) {
@@ -367,23 +379,28 @@ std::vector<LaunchItem> launch_stage(const std::vector<RunItem>& runs, const fs:
 /// condition, a panel per selected run of its rotating conditions: fig-launch-NN.png. A figure's
 /// inputs: its runs' study hashes, the stack fingerprint, the note and the tres version.
 std::vector<detail::LaunchFigurePage> launch_figure_stage(const Plan& plan, const std::vector<LaunchItem>& studies,
-                                                          const fs::path& out, Manifest& manifest, const FreshTest& fresh,
-                                                          bool force, FigureDrawer* drawer, const std::string& fingerprint,
-                                                          int& drawn) {
+                                                          const fs::path& out, Manifest& manifest,
+                                                          const FreshTest& fresh, bool force, FigureDrawer* drawer,
+                                                          const std::string& fingerprint, int& drawn) {
   std::vector<detail::LaunchFigurePage> pages;
   for (const auto& cf : plan.conditions_figures) {
     detail::LaunchFigurePage page{cf.figure, fmt::format("fig-launch-{:02}.png", cf.figure), "", {}, false, false};
     LaunchPlot plot;
-    std::string inputs = fmt::format("launch figure\n{}\n{}\n{}\n{}\n", cf.figure, fingerprint, kCaptionNote, version());
+    std::string inputs =
+        fmt::format("launch figure\n{}\n{}\n{}\n{}\n", cf.figure, fingerprint, kCaptionNote, version());
     std::vector<std::string> conditions;
     for (const auto& item : studies) {
       const PlannedRun& p = *item.run->plan;
-      if (!item.study.rotating || std::find(cf.conditions.begin(), cf.conditions.end(), p.condition) == cf.conditions.end()) {
+      if (!item.study.rotating ||
+          std::find(cf.conditions.begin(), cf.conditions.end(), p.condition) == cf.conditions.end()) {
         continue;
       }
-      if (std::find(conditions.begin(), conditions.end(), p.condition) == conditions.end()) conditions.push_back(p.condition);
-      LaunchPlot::Series series{p.run, fmt::format("Run {}: condition {}, THARV {:g}°", p.run, p.condition, p.THARV_deg),
-                                item.study.period_s, {}};
+      if (std::find(conditions.begin(), conditions.end(), p.condition) == conditions.end())
+        conditions.push_back(p.condition);
+      LaunchPlot::Series series{p.run,
+                                fmt::format("Run {}: condition {}, THARV {:g}°", p.run, p.condition, p.THARV_deg),
+                                item.study.period_s,
+                                {}};
       for (const auto& pt : item.study.points) {
         series.points.push_back({pt.start_s, pt.success.value_or(false), pt.margin_ft().value_or(std::nan(""))});
       }
@@ -396,7 +413,8 @@ std::vector<detail::LaunchFigurePage> launch_figure_stage(const Plan& plan, cons
     for (std::size_t i = 0; i < conditions.size(); ++i) {
       list += (i == 0 ? "" : i + 1 == conditions.size() ? " and " : ", ") + conditions[i];
     }
-    page.title = fmt::format("Launch instant, {} {} (Fig. {})", conditions.size() == 1 ? "condition" : "conditions", list, cf.figure);
+    page.title = fmt::format("Launch instant, {} {} (Fig. {})", conditions.size() == 1 ? "condition" : "conditions",
+                             list, cf.figure);
     plot.title = page.title;
     if (drawer) {
       const std::string h = hash_hex(inputs);
@@ -419,15 +437,17 @@ std::vector<detail::LaunchFigurePage> launch_figure_stage(const Plan& plan, cons
 /// the tres version, the module's definitions) changes. Needs condition-01, -08 and -09 in the
 /// conditions folder; without them the appendix says so instead.
 std::optional<std::vector<claims::ClaimResult>> claims_stage(const fs::path& conditions_dir, const fs::path& out,
-                                                             Manifest& manifest, const FreshTest& fresh, bool force, int jobs,
-                                                             ReportSummary& summary) {
+                                                             Manifest& manifest, const FreshTest& fresh, bool force,
+                                                             int jobs, ReportSummary& summary) {
   for (const char* f : {"condition-01.yaml", "condition-08.yaml", "condition-09.yaml"}) {
     if (!fs::exists(conditions_dir / f)) {
-      summary.notes.push_back(fmt::format("the report's claims are not tested: {} is missing", (conditions_dir / f).string()));
+      summary.notes.push_back(
+          fmt::format("the report's claims are not tested: {} is missing", (conditions_dir / f).string()));
       return std::nullopt;
     }
   }
-  const std::string hash = hash_hex(fmt::format("claims\n{}\n{}\n", claims::claims_fingerprint(conditions_dir), version()));
+  const std::string hash =
+      hash_hex(fmt::format("claims\n{}\n{}\n", claims::claims_fingerprint(conditions_dir), version()));
   if (!force && fresh("claims", "claims", hash, {"claims.json"})) {
     try {
       return claims::from_json(nlohmann::ordered_json::parse(read_text(out / "claims.json").value_or("")));
@@ -460,12 +480,14 @@ bool holds_other_sweep(const fs::path& dir, const std::string& fingerprint) {
 std::string ReportSummary::line() const {
   // The confusion matrix, not a bare agreement count: answering "success" every time would
   // agree on most of the report's runs.
-  std::string s = fmt::format("tres report: {} runs ({} simulated), {} successes; against the report's stated outcomes: "
-                              "{} both success, {} both failure, {} we succeed where it failed, {} we fail where it succeeded",
-                              runs, runs_done, successes, both_success, both_failure, ours_success_report_failure,
-                              ours_failure_report_success);
-  if (figures_available) s += fmt::format("; {} figures ({} drawn), {} sequence stills drawn", figures, figures_drawn, sequences_drawn);
-  else s += "; no figures (built without the renderer)";
+  std::string s = fmt::format(
+      "tres report: {} runs ({} simulated), {} successes; against the report's stated outcomes: "
+      "{} both success, {} both failure, {} we succeed where it failed, {} we fail where it succeeded",
+      runs, runs_done, successes, both_success, both_failure, ours_success_report_failure, ours_failure_report_success);
+  if (figures_available)
+    s += fmt::format("; {} figures ({} drawn), {} sequence stills drawn", figures, figures_drawn, sequences_drawn);
+  else
+    s += "; no figures (built without the renderer)";
   if (sweeps > 0) {
     s += fmt::format("; appendix: {} sweeps, {} runs ({} simulated)", sweeps, sweep_runs, sweep_runs_done);
     if (figures_available) s += fmt::format(", {} sweep figures ({} drawn)", sweeps, sweep_figures_drawn);
@@ -513,9 +535,8 @@ struct Stages {
     return why.empty();
   }
   [[nodiscard]] FreshTest fresh() const {
-    return [this](const char* kind, const std::string& key, const std::string& input, const std::vector<std::string>& files) {
-      return item_is_fresh(kind, key, input, files);
-    };
+    return [this](const char* kind, const std::string& key, const std::string& input,
+                  const std::vector<std::string>& files) { return item_is_fresh(kind, key, input, files); };
   }
 
   /// A run is fresh when its inputs match the manifest's and its directory verifies with the
@@ -532,10 +553,14 @@ struct Stages {
     if (e && e->input != input) return false;  // its scenario or tres changed: an ordinary redo
     const RunCheck c = check_run_directory(dir);
     std::string why;
-    if (!c.ok()) why = c.text();
-    else if (c.status == RunCheck::Status::kUnverified) why = c.text() + ": not written by this tres";
-    else if (e && run_files(c) != e->files) why = "its files are not those manifest.json recorded: replaced or edited";
-    else if (!e && input_hash_of_run(dir) != input) return false;  // another scenario's run
+    if (!c.ok())
+      why = c.text();
+    else if (c.status == RunCheck::Status::kUnverified)
+      why = c.text() + ": not written by this tres";
+    else if (e && run_files(c) != e->files)
+      why = "its files are not those manifest.json recorded: replaced or edited";
+    else if (!e && input_hash_of_run(dir) != input)
+      return false;  // another scenario's run
     if (!why.empty()) {
       summary.notes.push_back(fmt::format("run {}: redone: {}", label, why));
       return false;
@@ -562,8 +587,10 @@ std::vector<SweepItem> load_appendix_sweeps(const ReportOptions& options) {
   std::vector<SweepItem> sweeps;
   if (!options.sweeps) return sweeps;
   for (const auto& file : load_appendix_list(options.sweeps_dir.empty() ? default_sweeps_dir() : options.sweeps_dir)) {
-    SweepItem item{file.stem().string(), file.filename().string(), std::make_unique<detail::AppendixSweep>(file), "", ""};
-    item.hash = hash_hex(fmt::format("sweep\n{}\n{}\n{}\n", item.sweep->info().fingerprint, version(), format_version()));
+    SweepItem item{file.stem().string(), file.filename().string(), std::make_unique<detail::AppendixSweep>(file), "",
+                   ""};
+    item.hash =
+        hash_hex(fmt::format("sweep\n{}\n{}\n{}\n", item.sweep->info().fingerprint, version(), format_version()));
     sweeps.push_back(std::move(item));
   }
   return sweeps;
@@ -575,7 +602,8 @@ std::vector<RunItem> plan_runs(const Stages& st, const std::vector<std::string>&
   for (const auto& label : selected) {
     const PlannedRun* p = st.plan.find(label);
     RunItem item{p, sim::load_scenario(st.plan.conditions_dir / p->file), "", false};
-    item.hash = hash_hex(fmt::format("run\n{}\n{}\n{}\n", sim::scenario_hash(item.scenario), version(), format_version()));
+    item.hash =
+        hash_hex(fmt::format("run\n{}\n{}\n{}\n", sim::scenario_hash(item.scenario), version(), format_version()));
     item.stale = st.options.force || !st.run_is_fresh(label, item.hash);
     runs.push_back(std::move(item));
   }
@@ -608,17 +636,20 @@ void run_stage(Stages& st, const std::vector<RunItem>& runs) {
 /// 3. The sheets. A figure's inputs: the hashes of the runs it draws, the stack fingerprint,
 /// the note under its caption and the tres version. With figure_threads > 1 each thread draws
 /// with a drawer (a GL context) of its own, made in that thread.
-void sheets_stage(Stages& st, const std::vector<PlannedFigure>& figures, const std::map<std::string, std::string>& run_hash) {
+void sheets_stage(Stages& st, const std::vector<PlannedFigure>& figures,
+                  const std::map<std::string, std::string>& run_hash) {
   struct FigureItem {
     const PlannedFigure* figure;
     std::string hash;
   };
   std::vector<FigureItem> todo;
   for (const auto& f : figures) {
-    std::string inputs = fmt::format("figure\n{}\n{}\n{}\n{}\n{}\n", f.figure, f.conditions_sheet, st.fingerprint, kCaptionNote, version());
+    std::string inputs = fmt::format("figure\n{}\n{}\n{}\n{}\n{}\n", f.figure, f.conditions_sheet, st.fingerprint,
+                                     kCaptionNote, version());
     for (const auto& r : f.runs) inputs += r + "=" + run_hash.at(r) + "\n";
     const std::string h = hash_hex(inputs);
-    if (st.options.force || !st.item_is_fresh("figures", f.file_name(), h, {f.file_name(), "thumbs/" + f.file_name()})) {
+    if (st.options.force ||
+        !st.item_is_fresh("figures", f.file_name(), h, {f.file_name(), "thumbs/" + f.file_name()})) {
       todo.push_back({&f, h});
     }
   }
@@ -659,9 +690,10 @@ void sequences_stage(Stages& st, const std::vector<RunItem>& runs) {
   };
   std::vector<SequenceItem> todo;
   for (const auto& r : runs) {
-    SequenceItem item{&r.plan->run,
-                      hash_hex(fmt::format("sequence\n{}\n{}\n{}\n{}\n", r.hash, st.fingerprint, kCaptionNote, version())),
-                      {"runs/" + r.plan->run + "/sequence.png"}};
+    SequenceItem item{
+        &r.plan->run,
+        hash_hex(fmt::format("sequence\n{}\n{}\n{}\n{}\n", r.hash, st.fingerprint, kCaptionNote, version())),
+        {"runs/" + r.plan->run + "/sequence.png"}};
     if (r.plan->run == "1") item.files.insert(item.files.end(), {"fig-01.png", "thumbs/fig-01.png"});
     // A run redone now has a new directory (its still went with the old one): no note for that.
     if (st.options.force || r.stale || !st.item_is_fresh("sequences", r.plan->run, item.hash, item.files)) {
@@ -704,7 +736,8 @@ std::int64_t sweeps_stage(Stages& st, std::vector<SweepItem>& sweeps) {
     }
     if (!st.drawer) continue;
     const std::string file = detail::sweep_figure_file(s.name, s.sweep->info().sampling);
-    s.figure_hash = hash_hex(fmt::format("sweep figure\n{}\n{}\n{}\n{}\n", s.hash, st.fingerprint, kSweepNote, version()));
+    s.figure_hash =
+        hash_hex(fmt::format("sweep figure\n{}\n{}\n{}\n{}\n", s.hash, st.fingerprint, kSweepNote, version()));
     if (st.options.force || !st.item_is_fresh("sweep_figures", file, s.figure_hash, {file, "thumbs/" + file})) {
       figure_todo.push_back(&s);
     }
@@ -719,7 +752,8 @@ std::int64_t sweeps_stage(Stages& st, std::vector<SweepItem>& sweeps) {
         dir, st.jobs, [&](std::int64_t done, std::int64_t) { st.progress.sweep_runs_done(runs_before + done); },
         st.summary.notes);
     runs_before += s->sweep->info().runs;
-    if (!fs::exists(dir / "results.csv")) throw std::runtime_error(fmt::format("{}: no results.csv after its sweep", dir.string()));
+    if (!fs::exists(dir / "results.csv"))
+      throw std::runtime_error(fmt::format("{}: no results.csv after its sweep", dir.string()));
     const std::string rel = "sweeps/" + s->name + "/";
     st.manifest.set("sweeps", s->name, s->hash, hash_files(st.out, {rel + "results.csv", rel + "sweep.json"}));
   }
@@ -742,7 +776,8 @@ void animations_stage(Stages& st, const std::vector<RunItem>& runs) {
   std::vector<std::string> hashes;
   for (const auto& r : runs) {
     const std::string h = hash_hex(fmt::format("animation\n{}\n{}\n{}\n", r.hash, st.fingerprint, version()));
-    if (st.options.force || !st.item_is_fresh("animations", r.plan->run, h, {"animations/" + r.plan->run + "/poster.png"})) {
+    if (st.options.force ||
+        !st.item_is_fresh("animations", r.plan->run, h, {"animations/" + r.plan->run + "/poster.png"})) {
       todo.push_back(&r);
       hashes.push_back(h);
     }
@@ -779,10 +814,11 @@ AppendixStudies studies_stage(Stages& st, const std::vector<RunItem>& runs, std:
   a.launch = launch_stage(runs, st.out, st.manifest, st.fresh(), st.options.force, st.jobs, st.summary.launch_runs_done,
                           [&](std::int64_t d) { st.progress.sweep_runs_done(runs_before + d); });
   st.progress.sweep_runs_done(runs_before + st.summary.launch_runs);
-  a.launch_figures = launch_figure_stage(st.plan, a.launch, st.out, st.manifest, st.fresh(), st.options.force, st.drawer,
-                                         st.fingerprint, st.summary.launch_figures_drawn);
+  a.launch_figures = launch_figure_stage(st.plan, a.launch, st.out, st.manifest, st.fresh(), st.options.force,
+                                         st.drawer, st.fingerprint, st.summary.launch_figures_drawn);
   st.summary.launch_figures = static_cast<int>(a.launch_figures.size());
-  a.claims = claims_stage(st.plan.conditions_dir, st.out, st.manifest, st.fresh(), st.options.force, st.jobs, st.summary);
+  a.claims =
+      claims_stage(st.plan.conditions_dir, st.out, st.manifest, st.fresh(), st.options.force, st.jobs, st.summary);
   return a;
 }
 
@@ -848,7 +884,8 @@ ReportSummary make_report(const ReportOptions& options) {
   const std::vector<std::string> selected = selected_runs(options, plan);
   const int hw = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const int jobs = options.jobs > 0 ? options.jobs : hw;
-  if (options.jobs > 1024) throw InputError("", "jobs", fmt::format("{} is out of range; expected 1 to 1024", options.jobs));
+  if (options.jobs > 1024)
+    throw InputError("", "jobs", fmt::format("{} is out of range; expected 1 to 1024", options.jobs));
   std::vector<SweepItem> sweeps = load_appendix_sweeps(options);
   summary.sweeps = static_cast<int>(sweeps.size());
   for (const auto& s : sweeps) summary.sweep_runs += s.sweep->info().runs;
@@ -882,7 +919,8 @@ ReportSummary make_report(const ReportOptions& options) {
     throw InputError("", "animations", "this tres was built without the renderer; animations cannot be made");
   }
   st.fingerprint = drawer ? drawer->fingerprint() : std::string();
-  progress.set_totals(static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.stale; })), 0, 0);
+  progress.set_totals(static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.stale; })),
+                      0, 0);
 
   run_stage(st, runs);
   const auto t_sheets = Clock::now();

@@ -29,7 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDpi = 200.0;
-constexpr int kThumbFactor = 8;  // 1700 x 2200 -> 212 x 275
+constexpr int kThumbFactor = 8;       // 1700 x 2200 -> 212 x 275
 constexpr int kSweepThumbFactor = 4;  // 1700 px wide -> 425: the maps stay legible beside their text
 
 /// A box-filtered copy `factor` times smaller (pixel means over factor x factor blocks).
@@ -78,7 +78,8 @@ class RenderFigureDrawer final : public FigureDrawer {
     const fs::path png = out / figure.file_name(), thumb = out / "thumbs" / figure.file_name();
     const std::string thumb_title = fmt::format("Fig. {} (thumbnail)", figure.figure);
     writer_.post([fig, png, thumb, thumb_title, note, written = std::move(written)] {
-      image::write_png(png, fig->image, fig->metadata, {.compression_level = 1, .filter = image::PngFilter::kNone, .dpi = kDpi});
+      image::write_png(png, fig->image, fig->metadata,
+                       {.compression_level = 1, .filter = image::PngFilter::kNone, .dpi = kDpi});
       image::write_png(thumb, shrink(fig->image, kThumbFactor), {{"Title", thumb_title}, {"reconstruction_note", note}},
                        {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kThumbFactor});
       if (written) written();
@@ -89,14 +90,16 @@ class RenderFigureDrawer final : public FigureDrawer {
                      const std::string& note, std::function<void()> written) override {
     // The three models once for all the report's stills (each load is an assimp import).
     if (!sequence_models_) sequence_models_ = std::make_unique<render::SequenceModels>(render::SequenceModels::load());
-    auto fig = std::make_shared<render::Figure>(render::render_sequence(maker_, render::read_run(run_dir), *sequence_models_).figure);
+    auto fig = std::make_shared<render::Figure>(
+        render::render_sequence(maker_, render::read_run(run_dir), *sequence_models_).figure);
     fig->metadata["reconstruction_note"] = note;
     writer_.post([fig, pngs, thumb, note, written = std::move(written)] {
       for (const fs::path& png : pngs) {
         image::write_png(png, fig->image, fig->metadata, {.compression_level = 6, .filter = image::PngFilter::kSub});
       }
       if (!thumb.empty()) {
-        image::write_png(thumb, shrink(fig->image, kThumbFactor), {{"Title", "Fig. 1 (thumbnail)"}, {"reconstruction_note", note}},
+        image::write_png(thumb, shrink(fig->image, kThumbFactor),
+                         {{"Title", "Fig. 1 (thumbnail)"}, {"reconstruction_note", note}},
                          {.compression_level = 6, .filter = image::PngFilter::kSub});
       }
       if (written) written();
@@ -105,7 +108,8 @@ class RenderFigureDrawer final : public FigureDrawer {
 
   void flush() override { writer_.flush(); }
 
-  void draw_sweep(const fs::path& sweep_dir, const fs::path& out, const std::string& file_name, const std::string& note) override {
+  void draw_sweep(const fs::path& sweep_dir, const fs::path& out, const std::string& file_name,
+                  const std::string& note) override {
     render::SweepPlotOptions options;
     options.dpi = kDpi;
     const render::SweepData data = render::read_sweep_results(sweep_dir);
@@ -114,7 +118,8 @@ class RenderFigureDrawer final : public FigureDrawer {
     // Monte Carlo page does not, so the note goes into its bottom margin, as on the sheets.
     if (data.sampling != "grid") add_note(fig.image, note);
     fig.metadata["reconstruction_note"] = note;
-    image::write_png(out / file_name, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = kDpi});
+    image::write_png(out / file_name, fig.image, fig.metadata,
+                     {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = kDpi});
     image::write_png(out / "thumbs" / file_name, shrink(fig.image, kSweepThumbFactor),
                      {{"Title", fmt::format("{} (thumbnail)", fig.metadata["Title"])}, {"reconstruction_note", note}},
                      {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kSweepThumbFactor});
@@ -122,7 +127,8 @@ class RenderFigureDrawer final : public FigureDrawer {
 
   /// The panels' conditions have periods of their own (2 to 3 s in one group), so the shared x
   /// axis is the instant as a fraction of its period, T0/P from 0 to 1; each panel's title says P.
-  void draw_launch(const LaunchPlot& plot, const fs::path& out, const std::string& file_name, const std::string& note) override {
+  void draw_launch(const LaunchPlot& plot, const fs::path& out, const std::string& file_name,
+                   const std::string& note) override {
     render::LaunchFigureData data;
     data.title = plot.title;
     data.note = note;
@@ -135,7 +141,8 @@ class RenderFigureDrawer final : public FigureDrawer {
     }
     render::Figure fig = render::launch_figure(maker_, data, kDpi);
     fig.metadata["reconstruction_note"] = note;
-    image::write_png(out / file_name, fig.image, fig.metadata, {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = kDpi});
+    image::write_png(out / file_name, fig.image, fig.metadata,
+                     {.compression_level = 1, .filter = image::PngFilter::kSub, .dpi = kDpi});
     image::write_png(out / "thumbs" / file_name, shrink(fig.image, kSweepThumbFactor),
                      {{"Title", fmt::format("{} (thumbnail)", plot.title)}, {"reconstruction_note", note}},
                      {.compression_level = 6, .filter = image::PngFilter::kSub, .dpi = kDpi / kSweepThumbFactor});

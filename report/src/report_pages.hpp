@@ -21,10 +21,10 @@ namespace tres::report::detail {
 /// What the pages show of one run: its plan entry and its summary.json (null if missing).
 struct RunPage {
   const PlannedRun* plan = nullptr;
-  nlohmann::json summary;   ///< the run directory's summary.json
-  bool animation = false;   ///< animations/<run>/animation.mp4 exists
-  bool poster = false;      ///< animations/<run>/poster.png exists
-  bool sequence = false;    ///< runs/<run>/sequence.png exists
+  nlohmann::json summary;             ///< the run directory's summary.json
+  bool animation = false;             ///< animations/<run>/animation.mp4 exists
+  bool poster = false;                ///< animations/<run>/poster.png exists
+  bool sequence = false;              ///< runs/<run>/sequence.png exists
   std::optional<LaunchStudy> launch;  ///< its launch-instant study (with --sweeps)
 };
 
@@ -38,8 +38,8 @@ struct LaunchFigurePage {
 
 struct FigurePage {
   PlannedFigure figure;
-  bool exists = false;      ///< fig-NN.png is there
-  bool thumb = false;       ///< thumbs/fig-NN.png is there
+  bool exists = false;  ///< fig-NN.png is there
+  bool thumb = false;   ///< thumbs/fig-NN.png is there
 };
 
 /// What a sweep shows, measured from its rows and set against the report's claims (success
@@ -47,8 +47,8 @@ struct FigurePage {
 /// suffices up to 340 kt), or P(success) with its 95 % interval for a sampled sweep.
 struct SweepFinding {
   std::int64_t runs = 0, successes = 0;
-  std::string text;                  ///< plain UTF-8 sentences (escape for HTML)
-  nlohmann::ordered_json numbers;    ///< the measured numbers the text states, for report.json
+  std::string text;                ///< plain UTF-8 sentences (escape for HTML)
+  nlohmann::ordered_json numbers;  ///< the measured numbers the text states, for report.json
 };
 /// From the folder's results (tres::read_sweep_results).
 [[nodiscard]] SweepFinding sweep_finding(const SweepData& table, const SweepInfo& info);
@@ -61,12 +61,12 @@ struct SweepFinding {
 
 /// One sweep of the appendix.
 struct SweepPage {
-  std::string name;          ///< the sweep file's stem: sweeps/<name>/, fig-sweep-<name>.png
-  std::string file;          ///< the sweep file's name in the sweeps folder
+  std::string name;  ///< the sweep file's stem: sweeps/<name>/, fig-sweep-<name>.png
+  std::string file;  ///< the sweep file's name in the sweeps folder
   SweepInfo info;
   SweepFinding finding;
-  bool figure = false;       ///< fig-sweep-<name>.png is there
-  bool thumb = false;        ///< thumbs/fig-sweep-<name>.png is there
+  bool figure = false;  ///< fig-sweep-<name>.png is there
+  bool thumb = false;   ///< thumbs/fig-sweep-<name>.png is there
   [[nodiscard]] std::string figure_file() const { return sweep_figure_file(name, info.sampling); }
   [[nodiscard]] std::string dir() const { return "sweeps/" + name; }
 };
@@ -75,9 +75,9 @@ struct PageInput {
   const Plan* plan = nullptr;
   std::vector<RunPage> runs;
   std::vector<FigurePage> figures;
-  std::string fingerprint;  ///< empty when built without the renderer
+  std::string fingerprint;                  ///< empty when built without the renderer
   bool fig01 = false, fig01_thumb = false;  ///< fig-01.png (run 1's sequence still) and its thumbnail
-  bool appendix = false;    ///< --sweeps: the page and report.json have the appendix
+  bool appendix = false;                    ///< --sweeps: the page and report.json have the appendix
   std::vector<SweepPage> sweeps;
   std::vector<LaunchFigurePage> launch_figures;
   /// The report's three claims tested (with --sweeps; none when their conditions are missing).
@@ -97,7 +97,9 @@ struct Confusion {
   int ours_success_report_failure = 0, ours_failure_report_success = 0;
   int not_compared = 0;
   [[nodiscard]] int agreements() const { return both_success + both_failure; }
-  [[nodiscard]] int compared() const { return agreements() + ours_success_report_failure + ours_failure_report_success; }
+  [[nodiscard]] int compared() const {
+    return agreements() + ours_success_report_failure + ours_failure_report_success;
+  }
   /// What answering "success" for every compared run would agree on.
   [[nodiscard]] int report_successes() const { return both_success + ours_failure_report_success; }
 };

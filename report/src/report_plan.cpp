@@ -41,7 +41,8 @@ std::filesystem::path default_conditions_dir() {
 Plan load_plan(const std::filesystem::path& conditions_dir) {
   const auto file = conditions_dir / "groups.json";
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", "cannot be read; expected the report's groups.json (report/conditions/)");
+  if (!in)
+    throw InputError(file.string(), "", "cannot be read; expected the report's groups.json (report/conditions/)");
   std::stringstream ss;
   ss << in.rdbuf();
   nlohmann::json j;
@@ -115,8 +116,10 @@ std::vector<PlannedFigure> plan_figures(const Plan& plan, const std::vector<std:
     for (const auto& cond : c.conditions) {
       // The aircraft's motion is the condition's whatever THARV: draw it from the 13° run, or
       // from the "b" run when only that one is selected.
-      if (chosen.count(cond) != 0) f.runs.push_back(cond);
-      else if (chosen.count(cond + "b") != 0) f.runs.push_back(cond + "b");
+      if (chosen.count(cond) != 0)
+        f.runs.push_back(cond);
+      else if (chosen.count(cond + "b") != 0)
+        f.runs.push_back(cond + "b");
     }
     if (!f.runs.empty()) out.push_back(std::move(f));
   }

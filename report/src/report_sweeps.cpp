@@ -36,7 +36,8 @@ std::string trim(std::string_view s) {
 bool plain_sweep_name(const std::string& name) {
   if (name.empty() || name.front() == '.') return false;
   const bool chars = std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+           c == '.';
   });
   const std::string ext = fs::path(name).extension().string();
   return chars && (ext == ".yaml" || ext == ".yml") && !fs::path(name).stem().empty();
@@ -81,7 +82,8 @@ std::string span_of(double a, double b, const std::string& unit) {
 std::string between_of(double a, double b, const std::string& unit) {
   if (a == b) return "at " + with_unit(a, unit);
   const bool each = unit == "deg" || unit == "deg/s";
-  return each ? "between " + with_unit(a, unit) + " and " + with_unit(b, unit) : "between " + num(a) + " and " + num(b) + unit_only(unit);
+  return each ? "between " + with_unit(a, unit) + " and " + with_unit(b, unit)
+              : "between " + num(a) + " and " + num(b) + unit_only(unit);
 }
 
 /// Consecutive runs of `chosen` among the sorted grid values `all`: "0° to 8° and 14° to 30°".
@@ -98,11 +100,14 @@ std::string ranges_of(const std::vector<double>& all, const std::set<double>& ch
     i = j + 1;
   }
   std::string out;
-  for (std::size_t i = 0; i < parts.size(); ++i) out += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
   return out;
 }
 
-std::string plural(std::int64_t n, const char* one, const char* many) { return fmt::format("{} {}", n, n == 1 ? one : many); }
+std::string plural(std::int64_t n, const char* one, const char* many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
+}
 
 // ---- The claims -------------------------------------------------------------------------
 
@@ -143,7 +148,8 @@ std::string panel_text(const SweepData& t, const std::vector<std::size_t>& panel
   for (std::size_t i = 0; i < panel_vars.size(); ++i) {
     const auto& v = t.variables[panel_vars[i]];
     out += i == 0 ? "At " : ", ";
-    out += is_tilt(v) ? fmt::format("{} of launcher tilt (THARV {})", with_unit(tilt_of(key[i]), "deg"), with_unit(key[i], "deg"))
+    out += is_tilt(v) ? fmt::format("{} of launcher tilt (THARV {})", with_unit(tilt_of(key[i]), "deg"),
+                                    with_unit(key[i], "deg"))
                       : fmt::format("{} = {}", v.name, with_unit(key[i], v.unit));
   }
   return out;
@@ -165,7 +171,9 @@ struct Speeds {
   double lo = 0.0, hi = 0.0;
   std::string unit;
   /// " at every airspeed from 80 to 340 kt", or "" without an airspeed variable.
-  [[nodiscard]] std::string every() const { return var ? fmt::format(" at every airspeed from {}", span_of(lo, hi, unit)) : ""; }
+  [[nodiscard]] std::string every() const {
+    return var ? fmt::format(" at every airspeed from {}", span_of(lo, hi, unit)) : "";
+  }
 };
 Speeds speeds_of(const SweepData& t) {
   Speeds s;
@@ -245,7 +253,8 @@ SweepFinding rate_finding(const SweepData& t, std::size_t rate, SweepFinding f) 
     std::string s = panel_text(t, panel_vars, p.key);
     s += s.empty() ? "" : ": ";
     if (!first_fail) {
-      s += fmt::format("all {} runs succeed, at {}s up to {}{}", p.rows.size(), what, with_unit(rates.back(), rv.unit), speeds.every());
+      s += fmt::format("all {} runs succeed, at {}s up to {}{}", p.rows.size(), what, with_unit(rates.back(), rv.unit),
+                       speeds.every());
     } else {
       if (safe_to && *safe_to == rates.front()) {
         s += fmt::format("every run at a {} of {} succeeds{}; ", what, with_unit(*safe_to, rv.unit), speeds.every());
@@ -297,20 +306,27 @@ SweepFinding rate_finding(const SweepData& t, std::size_t rate, SweepFinding f) 
       ++below;
       below_failed += r.success ? 0 : 1;
     }
-    f.text += fmt::format(" The report: success while roll and pitch rates stay below about {}. Here ", with_unit(kClaimRate_deg_s, "deg/s"));
-    if (below == 0) f.text += fmt::format("no run has a {} below it", what);
-    else if (below_failed == 0) f.text += fmt::format("every run below {} succeeds", with_unit(kClaimRate_deg_s, "deg/s"));
+    f.text += fmt::format(" The report: success while roll and pitch rates stay below about {}. Here ",
+                          with_unit(kClaimRate_deg_s, "deg/s"));
+    if (below == 0)
+      f.text += fmt::format("no run has a {} below it", what);
+    else if (below_failed == 0)
+      f.text += fmt::format("every run below {} succeeds", with_unit(kClaimRate_deg_s, "deg/s"));
     else {
       f.text += fmt::format("{} of the {} runs below {} {}", below_failed, below, with_unit(kClaimRate_deg_s, "deg/s"),
                             fail_verb(static_cast<std::size_t>(below_failed)));
     }
     if (lowest_failing) {
-      const char* rel = *lowest_failing > kClaimRate_deg_s ? "above" : *lowest_failing == kClaimRate_deg_s ? "at" : "below";
-      f.text += fmt::format(", and the lowest failing {} is {}, {} the report's figure.", what, with_unit(*lowest_failing, rv.unit), rel);
+      const char* rel = *lowest_failing > kClaimRate_deg_s    ? "above"
+                        : *lowest_failing == kClaimRate_deg_s ? "at"
+                                                              : "below";
+      f.text += fmt::format(", and the lowest failing {} is {}, {} the report's figure.", what,
+                            with_unit(*lowest_failing, rv.unit), rel);
     } else {
       f.text += ", and no run fails: the map does not reach a limit.";
     }
-    f.numbers["claim"] = fmt::format("success while roll and pitch rates stay below about {:g} deg/s", kClaimRate_deg_s);
+    f.numbers["claim"] =
+        fmt::format("success while roll and pitch rates stay below about {:g} deg/s", kClaimRate_deg_s);
     f.numbers["runs_below_claim"] = below;
     f.numbers["failures_below_claim"] = below_failed;
   }
@@ -344,9 +360,10 @@ SweepFinding tilt_finding(const SweepData& t, std::size_t tharv, SweepFinding f)
                          with_unit(90.0 - tilts.back(), "deg"), speeds.every());
   } else {
     f.text = ok.empty() ? fmt::format("No tilt succeeds{}", speeds.every())
-                        : fmt::format("Every run succeeds at launcher tilts of {}{}", ranges_of(tilts, ok, "deg"), speeds.every());
-    f.text += fmt::format("; {} {} ({}) at tilts of {}{}.", n_failed, n_failed == 1 ? "run fails" : "runs fail", failure_kind(t, failed),
-                          ranges_of(tilts, failing, "deg"), speeds_in(t, speeds, failed));
+                        : fmt::format("Every run succeeds at launcher tilts of {}{}", ranges_of(tilts, ok, "deg"),
+                                      speeds.every());
+    f.text += fmt::format("; {} {} ({}) at tilts of {}{}.", n_failed, n_failed == 1 ? "run fails" : "runs fail",
+                          failure_kind(t, failed), ranges_of(tilts, failing, "deg"), speeds_in(t, speeds, failed));
   }
 
   // The grid's tilts nearest the claim's 15°.
@@ -362,11 +379,12 @@ SweepFinding tilt_finding(const SweepData& t, std::size_t tharv, SweepFinding f)
     near_rows.push_back(r);
     if (!t.rows[r].success) near_failed.push_back(r);
   }
-  f.text += fmt::format(" The report: about {} of launcher tilt suffices up to {} kt. ", with_unit(kClaimTilt_deg, "deg"),
-                        num(kClaimAirspeed_kt));
+  f.text += fmt::format(" The report: about {} of launcher tilt suffices up to {} kt. ",
+                        with_unit(kClaimTilt_deg, "deg"), num(kClaimAirspeed_kt));
   const std::string claim = with_unit(kClaimTilt_deg, "deg");
   f.text += best == 0.0 ? "At " + claim
-                        : fmt::format("At {}, the {} nearest {}", list_of(nearest, "deg"), nearest.size() == 1 ? "tilt" : "tilts", claim);
+                        : fmt::format("At {}, the {} nearest {}", list_of(nearest, "deg"),
+                                      nearest.size() == 1 ? "tilt" : "tilts", claim);
   if (near_failed.empty()) {
     f.text += speeds.var ? fmt::format(", every airspeed up to {} succeeds", with_unit(speeds.hi, speeds.unit))
                          : std::string(", every run succeeds");
@@ -374,9 +392,11 @@ SweepFinding tilt_finding(const SweepData& t, std::size_t tharv, SweepFinding f)
     f.text += fmt::format(", {} of {} runs {}{}", near_failed.size(), near_rows.size(), fail_verb(near_failed.size()),
                           speeds_in(t, speeds, near_failed));
   }
-  if (speeds.var && speeds.unit == "kt" && speeds.hi < kClaimAirspeed_kt) f.text += fmt::format(" (the map ends at {} kt)", num(speeds.hi));
+  if (speeds.var && speeds.unit == "kt" && speeds.hi < kClaimAirspeed_kt)
+    f.text += fmt::format(" (the map ends at {} kt)", num(speeds.hi));
   f.text += ".";
-  if (!failed.empty() && !ok.empty()) f.text += fmt::format(" The smallest tilt at which every run succeeds is {}.", with_unit(*ok.begin(), "deg"));
+  if (!failed.empty() && !ok.empty())
+    f.text += fmt::format(" The smallest tilt at which every run succeeds is {}.", with_unit(*ok.begin(), "deg"));
 
   f.numbers["kind"] = "tilt";
   f.numbers["claim"] = "about 15 deg of launcher tilt suffices up to 340 kt";
@@ -409,15 +429,15 @@ SweepFinding sampled_finding(const SweepData& t, const SweepInfo& info, SweepFin
     varied += (i == 0 ? "" : i + 1 == t.variables.size() ? " and " : ", ") + t.variables[i].name;
   }
   f.text = fmt::format("{} of {} runs succeed{}: P(success) = {:.3f}, 95 % Wilson interval {:.3f} to {:.3f}", k, n,
-                       varied.empty() ? "" : " with " + varied + " spread", n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0,
-                       lo, hi);
+                       varied.empty() ? "" : " with " + varied + " spread",
+                       n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0, lo, hi);
   if (info.reference_outcome == "success" || info.reference_outcome == "failure") {
     f.text += fmt::format(" (the report's outcome for the base condition: {})", info.reference_outcome);
   }
   f.text += fmt::format(". Extracted in {} and clear in {} of the runs.", extracted, clear);
   if (n > 0) {
-    f.text += fmt::format(" Peak g {:.1f} to {:.1f}; DRI {:.1f} to {:.1f}, above {:g} in {}.", g_lo, g_hi, d_lo, d_hi, kDriLimit,
-                          plural(dri_above, "run", "runs"));
+    f.text += fmt::format(" Peak g {:.1f} to {:.1f}; DRI {:.1f} to {:.1f}, above {:g} in {}.", g_lo, g_hi, d_lo, d_hi,
+                          kDriLimit, plural(dri_above, "run", "runs"));
   }
   f.numbers["kind"] = "probability";
   f.numbers["p_success"] = n > 0 ? Json(static_cast<double>(k) / static_cast<double>(n)) : Json(nullptr);
@@ -473,13 +493,15 @@ SweepFinding sensitivity_finding(const SweepData& t, SweepFinding f) {
     std::string top;
     for (std::size_t i = 0; i < std::min<std::size_t>(3, order.size()); ++i) {
       const auto* fa = order[i];
-      top += fmt::format("{}{} ({} / {})", i == 0 ? "" : ", ", fa->label, output_text(fa->at_low.*(info.field), info.unit),
-                         output_text(fa->at_high.*(info.field), info.unit));
+      top +=
+          fmt::format("{}{} ({} / {})", i == 0 ? "" : ", ", fa->label, output_text(fa->at_low.*(info.field), info.unit),
+                      output_text(fa->at_high.*(info.field), info.unit));
     }
-    parts.push_back(fmt::format("{} (base {}): most moved by {}", info.title, output_text(s.base.*(info.field), info.unit), top));
+    parts.push_back(
+        fmt::format("{} (base {}): most moved by {}", info.title, output_text(s.base.*(info.field), info.unit), top));
   }
-  f.text = fmt::format("{} of {} runs succeed (the base and each of {} factors at its low and high value). ", f.successes,
-                       f.runs, s.factors.size());
+  f.text = fmt::format("{} of {} runs succeed (the base and each of {} factors at its low and high value). ",
+                       f.successes, f.runs, s.factors.size());
   for (std::size_t i = 0; i < parts.size(); ++i) f.text += parts[i] + (i + 1 == parts.size() ? "." : "; ");
   f.numbers["kind"] = "sensitivity";
   f.numbers["base"] = outputs_json(s.base);
@@ -498,7 +520,8 @@ SweepFinding counts_finding(const SweepData& t, SweepFinding f) {
         lo = std::min(lo, r.values[i]);
         hi = std::max(hi, r.values[i]);
       }
-      spans += fmt::format("{}{} {}", spans.empty() ? "" : ", ", t.variables[i].name, span_of(lo, hi, t.variables[i].unit));
+      spans +=
+          fmt::format("{}{} {}", spans.empty() ? "" : ", ", t.variables[i].name, span_of(lo, hi, t.variables[i].unit));
     }
     if (!spans.empty()) f.text += "; the failures are at " + spans;
   }
@@ -515,8 +538,9 @@ std::vector<fs::path> load_appendix_list(const fs::path& dir) {
   const fs::path list = dir / "appendix.txt";
   std::ifstream in(list, std::ios::binary);
   if (!in) {
-    throw InputError(list.string(), "",
-                     "cannot be read; expected the list of the appendix's sweep files, one a line (docs/report.md, --sweeps-dir)");
+    throw InputError(
+        list.string(), "",
+        "cannot be read; expected the list of the appendix's sweep files, one a line (docs/report.md, --sweeps-dir)");
   }
   std::vector<fs::path> files;
   std::set<std::string> stems;
@@ -526,10 +550,12 @@ std::vector<fs::path> load_appendix_list(const fs::path& dir) {
     if (name.empty()) continue;
     const std::string where = location(list.string(), n);
     if (!plain_sweep_name(name)) {
-      throw InputError(where, name, "not a sweep file's name; expected a NAME.yaml in this folder (letters, digits, '-', '_', '.')");
+      throw InputError(where, name,
+                       "not a sweep file's name; expected a NAME.yaml in this folder (letters, digits, '-', '_', '.')");
     }
     if (!stems.insert(fs::path(name).stem().string()).second) throw InputError(where, name, "listed twice");
-    if (!fs::is_regular_file(dir / name)) throw InputError(where, name, fmt::format("file not found in {}", dir.string()));
+    if (!fs::is_regular_file(dir / name))
+      throw InputError(where, name, fmt::format("file not found in {}", dir.string()));
     files.push_back(dir / name);
   }
   if (files.empty()) throw InputError(list.string(), "", "lists no sweep file; expected one sweep file's name a line");

@@ -12,8 +12,8 @@ namespace tres::sim {
 
 std::size_t AircraftMotion::segment_at(double t_s) const {
   // upper_bound: the first row strictly after t; the segment starts one before it.
-  const auto it = std::upper_bound(table.begin(), table.end(), t_s,
-                                   [](double t, const AircraftRow& r) { return t < r.t_s; });
+  const auto it =
+      std::upper_bound(table.begin(), table.end(), t_s, [](double t, const AircraftRow& r) { return t < r.t_s; });
   const auto k = static_cast<std::size_t>(std::distance(table.begin(), it));
   return k == 0 ? 0 : k - 1;
 }
@@ -121,7 +121,8 @@ Pieces pieces_of(const AircraftMotion& m, std::size_t seg, double t_b) {
   const bool hold = m.interpolation == Interpolation::hold || seg + 1 >= m.table.size();
   double max_rate = 0.0;
   if (!hold) max_rate = std::max(m.table[seg].w_EA_A.norm(), m.table[seg + 1].w_EA_A.norm());
-  const double step = hold ? kHoldPiece_s : std::min(kLinearStep_s, max_rate > 0.0 ? kMaxTurn_rad / max_rate : kLinearStep_s);
+  const double step =
+      hold ? kHoldPiece_s : std::min(kLinearStep_s, max_rate > 0.0 ? kMaxTurn_rad / max_rate : kLinearStep_s);
   const double n = std::max(1.0, std::ceil((t_b - t_a) / step));
   const long count = n > 1e15 ? static_cast<long>(1e15) : static_cast<long>(n);
   return {count, (t_b - t_a) / static_cast<double>(count), hold};
@@ -176,9 +177,11 @@ CarriedAircraft carry_aircraft(const AircraftMotion& m, double T0_s) {
 AircraftMotion enter_at(const AircraftMotion& m, double T0_s) {
   const CarriedAircraft c = carry_aircraft(m, T0_s);
   if (c.ground_t_s)
-    throw InputError("", "aircraft.start",
-                     fmt::format("the aircraft reaches the ground (altitude 0) at table time {:.4g} s, before the start "
-                                 "{} s; expected a start before it reaches the ground", *c.ground_t_s, shortest(T0_s)));
+    throw InputError(
+        "", "aircraft.start",
+        fmt::format("the aircraft reaches the ground (altitude 0) at table time {:.4g} s, before the start "
+                    "{} s; expected a start before it reaches the ground",
+                    *c.ground_t_s, shortest(T0_s)));
   AircraftMotion out = m;
   out.altitude_ft = c.p_EA_E.y();  // the horizontal position is re-zeroed: E's origin stays below him
   out.v_EA_E = c.v_EA_E;

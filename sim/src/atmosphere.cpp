@@ -9,13 +9,13 @@
 namespace tres::sim {
 namespace {
 // US 1976 constants, in its own SI units; converted to slug/ft^3 only at the end.
-constexpr double kG0 = 9.80665;          // m/s^2
-constexpr double kM0 = 28.9644;          // kg/kmol
-constexpr double kRstar = 8314.32;       // J/(kmol K)
-constexpr double kT0 = 288.15;           // K
-constexpr double kP0 = 101325.0;         // Pa
-constexpr double kLapse = -0.0065;       // K/m, 0 to 11 km
-constexpr double kH1 = 11000.0;          // m, tropopause
+constexpr double kG0 = 9.80665;             // m/s^2
+constexpr double kM0 = 28.9644;             // kg/kmol
+constexpr double kRstar = 8314.32;          // J/(kmol K)
+constexpr double kT0 = 288.15;              // K
+constexpr double kP0 = 101325.0;            // Pa
+constexpr double kLapse = -0.0065;          // K/m, 0 to 11 km
+constexpr double kH1 = 11000.0;             // m, tropopause
 constexpr double kT1 = kT0 + kLapse * kH1;  // 216.65 K
 constexpr double kSlugFt3_per_KgM3 = 0.3048 * 0.3048 * 0.3048 / kKg_per_slug;
 
@@ -25,9 +25,7 @@ double geopotential_m(double z_ft) noexcept { return geopotential_ft(z_ft) / kFt
 double p1() noexcept { return kP0 * std::pow(kT1 / kT0, -kG0 * kM0 / (kRstar * kLapse)); }
 }  // namespace
 
-double geopotential_ft(double z_ft) noexcept {
-  return kEarthRadiusUS1976_ft * z_ft / (kEarthRadiusUS1976_ft + z_ft);
-}
+double geopotential_ft(double z_ft) noexcept { return kEarthRadiusUS1976_ft * z_ft / (kEarthRadiusUS1976_ft + z_ft); }
 
 double air_temperature_K(double z_ft) noexcept {
   const double h = geopotential_m(z_ft);
@@ -70,8 +68,8 @@ constexpr double kTableBottom_ft = -8192.0;  // below the Dead Sea; lower altitu
 constexpr int kNodes = static_cast<int>((kH1_ft - kTableBottom_ft) / kNodeStep_ft) + 2;
 
 struct DensityNode {
-  double rho;            // rho0 theta_j^(n - 1)
-  double dtheta_rel;     // (d theta / dH) / theta_j, per ft
+  double rho;         // rho0 theta_j^(n - 1)
+  double dtheta_rel;  // (d theta / dH) / theta_j, per ft
 };
 
 const std::array<DensityNode, kNodes>& density_nodes() {

@@ -20,9 +20,9 @@ static_assert(static_cast<int>(LineMode::released) == static_cast<int>(model::Li
 /// Step 3's results that the later steps share.
 struct EscapeSystem::CrewFrame {
   bool free = false;
-  BodyView M;                    // the crewman as a free body; set only when he is free
-  Vec3 rho_E = Vec3::Zero();     // on the rail: his CG from the aircraft point, E
-  Vec3 u_E;                      // the rail axis in E
+  BodyView M;                 // the crewman as a free body; set only when he is free
+  Vec3 rho_E = Vec3::Zero();  // on the rail: his CG from the aircraft point, E
+  Vec3 u_E;                   // the rail axis in E
 };
 /// The line's force on each body (docs/model.md §5), E.
 struct EscapeSystem::LineForces {
@@ -36,10 +36,18 @@ struct EscapeSystem::AeroLoads {
 };
 
 EscapeSystem::EscapeSystem(const Parameters& p, const AircraftMotion& aircraft)
-    : p_(p), ac_(aircraft), sizes_(body_sizes(p)), u_A_(model::rail_axis_A(sizes_)),
-      R_AM0_(model::R_AM_seated(sizes_.rail_aft_rad)), q_AM0_(R_AM0_), harness_M_(model::harness_M(sizes_)),
-      tie_R_(model::tie_point_R(sizes_)), rocket_areas_(p.ACDR1, p.ACDR2, p.ACDR3),
-      crew_areas_(p.ACDM1, p.ACDM2, p.ACDM3), J_R_(p.XJR1, p.XJR2, p.XJR3), J_M_(p.XJM1, p.XJM2, p.XJM3),
+    : p_(p),
+      ac_(aircraft),
+      sizes_(body_sizes(p)),
+      u_A_(model::rail_axis_A(sizes_)),
+      R_AM0_(model::R_AM_seated(sizes_.rail_aft_rad)),
+      q_AM0_(R_AM0_),
+      harness_M_(model::harness_M(sizes_)),
+      tie_R_(model::tie_point_R(sizes_)),
+      rocket_areas_(p.ACDR1, p.ACDR2, p.ACDR3),
+      crew_areas_(p.ACDM1, p.ACDM2, p.ACDM3),
+      J_R_(p.XJR1, p.XJR2, p.XJR3),
+      J_M_(p.XJM1, p.XJM2, p.XJM3),
       s_emerge_(emergence_travel_ft(p)) {}
 
 State EscapeSystem::initial_state() const {
@@ -136,8 +144,8 @@ inline EscapeSystem::LineForces EscapeSystem::line_forces(const Phase& ph, bool 
   const Vec3 w_R_E = o.R_ER * o.w_R_B;
   const Vec3 r_tie_E = model::tie_offset(o.R_ER.col(0), sizes_);
   const Vec3 r_harness_E = o.R_EM * harness_M_;
-  o.line = line_geometry(o.p_R_E + r_tie_E, o.v_R_E + w_R_E.cross(r_tie_E),
-                         o.p_M_E + r_harness_E, o.v_M_E + o.w_M_E.cross(r_harness_E));
+  o.line = line_geometry(o.p_R_E + r_tie_E, o.v_R_E + w_R_E.cross(r_tie_E), o.p_M_E + r_harness_E,
+                         o.v_M_E + o.w_M_E.cross(r_harness_E));
   o.tension_lbf = line_tension_lbf(p_, ph.line, ph.taut, o.line);
   Vec3 F_wind_E = Vec3::Zero();
   if (attached) {
@@ -167,8 +175,9 @@ inline EscapeSystem::AeroLoads EscapeSystem::aero_loads(const CrewFrame& c, Snap
   if (p_.CREW_AERO == AeroLaw::cg) {
     a.drag_M_B = exposure * body_drag_B(o.rho_M, crew_areas_, v_air_M_B);
   } else {
-    const AeroLoad load = distributed_drag_B(o.rho_M, crew_areas_, v_air_M_B, c.free ? c.M.w_B : Vec3(o.R_EM.transpose() * o.w_M_E), 1,
-                                             -p_.HMA, p_.HMH + p_.HMF);
+    const AeroLoad load =
+        distributed_drag_B(o.rho_M, crew_areas_, v_air_M_B, c.free ? c.M.w_B : Vec3(o.R_EM.transpose() * o.w_M_E), 1,
+                           -p_.HMA, p_.HMH + p_.HMF);
     a.drag_M_B = exposure * load.F_B;
     a.moment_M_B = exposure * load.M_B;
   }
@@ -204,13 +213,19 @@ inline void EscapeSystem::crew_motion(const Phase& ph, const CrewFrame& c, const
   }
   const AircraftState& A = o.aircraft;
   const Vec3& w = A.w_EA_E;
-  const Vec3 a_frame = A.a_EA_E + A.alpha_EA_E.cross(c.rho_E) + w.cross(w.cross(c.rho_E)) +
-                       2.0 * w.cross(o.sdot_ft_s * c.u_E);
+  const Vec3 a_frame =
+      A.a_EA_E + A.alpha_EA_E.cross(c.rho_E) + w.cross(w.cross(c.rho_E)) + 2.0 * w.cross(o.sdot_ft_s * c.u_E);
   o.rail = rail_forces(p_, F_M_E - o.mass_M_slug * a_frame, c.u_E);
   switch (ph.rail) {
-    case RailMotion::stopped: o.sddot_ft_s2 = 0.0; break;
-    case RailMotion::up: o.sddot_ft_s2 = (o.rail.along_lbf - o.rail.friction_lbf) / o.mass_M_slug; break;
-    case RailMotion::down: o.sddot_ft_s2 = (o.rail.along_lbf + o.rail.friction_lbf) / o.mass_M_slug; break;
+    case RailMotion::stopped:
+      o.sddot_ft_s2 = 0.0;
+      break;
+    case RailMotion::up:
+      o.sddot_ft_s2 = (o.rail.along_lbf - o.rail.friction_lbf) / o.mass_M_slug;
+      break;
+    case RailMotion::down:
+      o.sddot_ft_s2 = (o.rail.along_lbf + o.rail.friction_lbf) / o.mass_M_slug;
+      break;
   }
   o.dy(kCrew) = o.sdot_ft_s;
   o.dy(kCrew + 1) = o.sddot_ft_s2;
@@ -225,18 +240,18 @@ void EscapeSystem::evaluate(double t, const State& y, const Phase& ph, Snapshot&
   const Quat q_EA = aircraft_kinematics(t, y, ph, launch_E, o);                      // 1.
   const BodyView R = rocket_kinematics(t, y, ph, launch_E, half_line_mass, o);       // 2.
   const CrewFrame crew = crew_kinematics(y, ph, q_EA, launch_E, half_line_mass, o);  // 3.
-  const LineForces line = line_forces(ph, attached, o);                    // 4.
-  const AeroLoads aero = aero_loads(crew, o);                              // 5.
-  rocket_motion(R, line, aero, o);                                         // 6.
-  crew_motion(ph, crew, line, aero, o);                                    // 7.
+  const LineForces line = line_forces(ph, attached, o);                              // 4.
+  const AeroLoads aero = aero_loads(crew, o);                                        // 5.
+  rocket_motion(R, line, aero, o);                                                   // 6.
+  crew_motion(ph, crew, line, aero, o);                                              // 7.
 }
 
 State EscapeSystem::emerge(double t, const State& y, const Phase& phase) const {
   Snapshot s;
   evaluate(t, y, phase, s);
   State out = y;
-  out.segment<13>(kCrew) = pack_body(s.p_M_E - Vec3(0.0, ac_.altitude_ft, 0.0), s.v_M_E,
-                                     s.q_EM, s.R_EM.transpose() * s.aircraft.w_EA_E);
+  out.segment<13>(kCrew) =
+      pack_body(s.p_M_E - Vec3(0.0, ac_.altitude_ft, 0.0), s.v_M_E, s.q_EM, s.R_EM.transpose() * s.aircraft.w_EA_E);
   return out;
 }
 

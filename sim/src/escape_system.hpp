@@ -30,13 +30,13 @@ enum class RailMotion { stopped = 0, up = 1, down = -1 };
 
 /// The discrete state: what holds between events.
 struct Phase {
-  std::size_t segment = 0;         ///< aircraft table interval
+  std::size_t segment = 0;  ///< aircraft table interval
   LineMode line = LineMode::payout;
-  bool taut = false;               ///< deployed line currently taut
+  bool taut = false;  ///< deployed line currently taut
   CrewMode crew = CrewMode::seated;
   RailMotion rail = RailMotion::stopped;
-  std::optional<Burn> burn;        ///< known from ignition on
-  bool inside_box = true;          ///< crewman CG inside the aircraft's grown box
+  std::optional<Burn> burn;  ///< known from ignition on
+  bool inside_box = true;    ///< crewman CG inside the aircraft's grown box
 };
 
 /// Everything derived at one instant: forces, accelerations, outputs.
@@ -44,7 +44,7 @@ struct Snapshot {
   AircraftState aircraft;
   double rho_R = 0, rho_M = 0;
   // rocket
-  Vec3 p_R_E, v_R_E;     ///< absolute E
+  Vec3 p_R_E, v_R_E;  ///< absolute E
   Mat3 R_ER;
   Quat q_ER;
   Vec3 w_R_B;
@@ -104,11 +104,11 @@ class EscapeSystem {
   Parameters p_;
   AircraftMotion ac_;
   model::BodySizes sizes_;  // the body points' sizes (tres/model/body.hpp)
-  Vec3 u_A_;           // rail axis
-  Mat3 R_AM0_;         // seated attitude
+  Vec3 u_A_;                // rail axis
+  Mat3 R_AM0_;              // seated attitude
   Quat q_AM0_;
-  Vec3 harness_M_;     // harness point in M axes
-  Vec3 tie_R_;         // tie point in R axes
+  Vec3 harness_M_;  // harness point in M axes
+  Vec3 tie_R_;      // tie point in R axes
   Vec3 rocket_areas_, crew_areas_, J_R_, J_M_;
   double s_emerge_;
 };

@@ -31,7 +31,8 @@ const std::array kTable{
     ParameterInfo{"TKL", &P::TKL, {dim::stiffness, "lbf/ft"}, "line stiffness (both strands)", false, 0.0, 1e7, true},
     ParameterInfo{"TVL", &P::TVL, {dim::damping, "lbf/(ft/s)"}, "line damping", false, 0.0, 1e6, false},
     ParameterInfo{"TBYO", &P::TBYO, kLbf, "payout resistance", false, 0.0, 1e5, false},
-    ParameterInfo{"TBYD", &P::TBYD, {dim::stiffness, "lbf/ft"}, "payout resistance rate with length", false, 0.0, 1e5, false},
+    ParameterInfo{
+        "TBYD", &P::TBYD, {dim::stiffness, "lbf/ft"}, "payout resistance rate with length", false, 0.0, 1e5, false},
     ParameterInfo{"CROPE", &P::CROPE, kOne, "line drag coefficient", false, 0.0, 10.0, false},
     ParameterInfo{"WROPE", &P::WROPE, kLbfW, "line weight", true, 0.0, 100.0, false},
     ParameterInfo{"RL", &P::RL, kFt, "rocket length", false, 0.0, 50.0, true},
@@ -49,7 +50,8 @@ const std::array kTable{
     ParameterInfo{"TTB", &P::TTB, kS, "thrust build-up time constant", false, 0.0, 10.0, true},
     ParameterInfo{"TTD", &P::TTD, kS, "thrust tail-off time constant", true, 0.0, 10.0, true},
     ParameterInfo{"LJTMAX", &P::LJTMAX, kLbf, "maximum thrust", false, 0.0, 1e6, false},
-    ParameterInfo{"RELEASE_FRACTION", &P::RELEASE_FRACTION, kOne, "line released when the thrust falls to this fraction of LJTMAX", true, 0.0, 1.0, true},
+    ParameterInfo{"RELEASE_FRACTION", &P::RELEASE_FRACTION, kOne,
+                  "line released when the thrust falls to this fraction of LJTMAX", true, 0.0, 1.0, true},
     ParameterInfo{"WTM", &P::WTM, kLbfW, "crewman with equipment", false, 0.0, 2000.0, true},
     ParameterInfo{"XJM1", &P::XJM1, kInertia, "crewman moment about m1 (perpendicular)", false, 0.0, 1e4, true},
     ParameterInfo{"XJM2", &P::XJM2, kInertia, "crewman moment about m2 (axial)", false, 0.0, 1e4, true},
@@ -63,7 +65,8 @@ const std::array kTable{
     ParameterInfo{"XLM1", &P::XLM1, kFt, "harness forward of the crewman CG", true, -20.0, 20.0, false},
     ParameterInfo{"XLM2", &P::XLM2, kFt, "harness above the crewman CG", true, -20.0, 20.0, false},
     ParameterInfo{"GAMM", &P::GAMM, kDeg, "seat-back rail aft of vertical", false, -80.0, 80.0, false},
-    ParameterInfo{"THARV", &P::THARV, kDeg, "launcher elevation above the aircraft's 1-3 plane", false, -90.0, 90.0, false},
+    ParameterInfo{"THARV", &P::THARV, kDeg, "launcher elevation above the aircraft's 1-3 plane", false, -90.0, 90.0,
+                  false},
     ParameterInfo{"THARB", &P::THARB, kDeg, "launcher bearing, positive to the right", false, -180.0, 180.0, false},
     ParameterInfo{"VRL", &P::VRL, {dim::speed, "ft/s"}, "catapult velocity", false, 0.0, 5000.0, false},
     ParameterInfo{"DR1", &P::DR1, kFt, "rocket forward of the crewman, A axes", false, -100.0, 100.0, false},
@@ -75,18 +78,24 @@ const std::array kTable{
     ParameterInfo{"TMAX", &P::TMAX, kS, "longest run", false, 0.0, 600.0, true},
     ParameterInfo{"BOX_MARGIN", &P::BOX_MARGIN, kFt, "growth of the aircraft's bounding box", true, 0.0, 1000.0, false},
     ParameterInfo{"CREW_RADIUS", &P::CREW_RADIUS, kFt, "radius of the crewman's capsule", true, 0.0, 10.0, true},
-    ParameterInfo{"CLEAR_MARGIN", &P::CLEAR_MARGIN, kFt, "least clearance that counts as clear", true, -10.0, 100.0, false},
-    ParameterInfo{"CHIMNEY_HEIGHT", &P::CHIMNEY_HEIGHT, kFt, "height of the egress chimney above HTSTR", true, 0.0, 20.0, true},
-    ParameterInfo{"SNATCH_WINDOW", &P::SNATCH_WINDOW, kS, "the snatch window after the line first comes taut", true, 0.0, 0.5, true},
+    ParameterInfo{"CLEAR_MARGIN", &P::CLEAR_MARGIN, kFt, "least clearance that counts as clear", true, -10.0, 100.0,
+                  false},
+    ParameterInfo{"CHIMNEY_HEIGHT", &P::CHIMNEY_HEIGHT, kFt, "height of the egress chimney above HTSTR", true, 0.0,
+                  20.0, true},
+    ParameterInfo{"SNATCH_WINDOW", &P::SNATCH_WINDOW, kS, "the snatch window after the line first comes taut", true,
+                  0.0, 0.5, true},
 };
 
 const std::array kNamedTable{
     NamedParameterInfo{"ignition", "deploy", "", "deploy (at deployment + TDB) or timer (at TRF)", false},
     NamedParameterInfo{"TRF", "-", "s", "timer ignition time, with ignition: timer", false},
-    NamedParameterInfo{"JUDGE_HORIZON", "exit", "", "strikes decide until the first box exit (exit) or to the run's end (end)", true},
-    NamedParameterInfo{"ROCKET_AERO", "cg", "", "rocket lateral drag at the CG (cg) or at four stations along it (distributed)", true},
+    NamedParameterInfo{"JUDGE_HORIZON", "exit", "",
+                       "strikes decide until the first box exit (exit) or to the run's end (end)", true},
+    NamedParameterInfo{"ROCKET_AERO", "cg", "",
+                       "rocket lateral drag at the CG (cg) or at four stations along it (distributed)", true},
     NamedParameterInfo{"CREW_AERO", "cg", "",
-                       "crewman frontal and lateral drag at the centre of pressure (cg) or at four stations along his body (distributed)",
+                       "crewman frontal and lateral drag at the centre of pressure (cg) or at four stations along his "
+                       "body (distributed)",
                        true},
 };
 }  // namespace
@@ -109,18 +118,21 @@ double initial_tie_distance_ft(const Parameters& p) {
 }
 
 std::string parameter_problem(const ParameterInfo& info, double value) {
-  return checks::range_problem(value / bare_scale(info.unit), info.min, info.max, info.min_exclusive, info.unit.bare_unit);
+  return checks::range_problem(value / bare_scale(info.unit), info.min, info.max, info.min_exclusive,
+                               info.unit.bare_unit);
 }
 
 std::vector<tres::Problem> consistency_problems(const Parameters& p) {
   std::vector<tres::Problem> out;
   if (p.DWTR * p.TBR >= p.WTR)
     out.push_back({"DWTR", fmt::format("burning {} lb/s for TBR = {} s consumes the whole rocket weight WTR = {} lb; "
-                                       "expected DWTR * TBR < WTR", p.DWTR, p.TBR, p.WTR)});
+                                       "expected DWTR * TBR < WTR",
+                                       p.DWTR, p.TBR, p.WTR)});
   const double d0 = initial_tie_distance_ft(p);
   if (p.TL <= d0)
     out.push_back({"TL", fmt::format("{} ft is not greater than the initial distance between the tie points, "
-                                     "{:.3f} ft; expected a longer line", p.TL, d0)});
+                                     "{:.3f} ft; expected a longer line",
+                                     p.TL, d0)});
   if (p.ignition == Ignition::timer && !p.TRF)
     out.push_back({"TRF", "ignition is 'timer' but no TRF (the timer ignition time) is given"});
   if (p.ignition == Ignition::timer && p.TRF && *p.TRF > p.TMAX)

@@ -23,7 +23,7 @@ std::string history_csv(const History& h) {
   }
   out += '\n';
   // Each row is laid out in a buffer of its own and appended once.
-  std::array<char, kColumnCount * (kShortestMaxChars + 1) + 1> line{};
+  std::array<char, kColumnCount*(kShortestMaxChars + 1) + 1> line{};
   for (const auto& row : h.rows) {
     char* p = line.data();
     for (std::size_t c = 0; c < kColumnCount; ++c) {
@@ -66,7 +66,8 @@ nlohmann::ordered_json aircraft_at_launch(const Scenario& s, const RunResult& r)
     row = r.history.rows.front();
   } else {
     const AircraftMotion m = s.motion();
-    const AttitudeAngles a = angles_from_R_EA(m.launch_R_EA ? *m.launch_R_EA : R_EA_from_angles(m.heading_rad, m.pitch_rad, m.bank_rad));
+    const AttitudeAngles a =
+        angles_from_R_EA(m.launch_R_EA ? *m.launch_R_EA : R_EA_from_angles(m.heading_rad, m.pitch_rad, m.bank_rad));
     row[PA2] = m.altitude_ft;
     for (int i = 0; i < 3; ++i) {
       row[static_cast<std::size_t>(DPA1 + i)] = m.v_EA_E(i);
@@ -120,9 +121,12 @@ nlohmann::ordered_json summary_ordered(const Scenario& s, const RunResult& r) {
 }
 }  // namespace
 
-nlohmann::json summary_json(const Scenario& s, const RunResult& r) { return nlohmann::json::parse(summary_ordered(s, r).dump()); }
+nlohmann::json summary_json(const Scenario& s, const RunResult& r) {
+  return nlohmann::json::parse(summary_ordered(s, r).dump());
+}
 
-void write_run_directory(const std::filesystem::path& dir, const Scenario& s, const RunResult& r, const nlohmann::json& outcome) {
+void write_run_directory(const std::filesystem::path& dir, const Scenario& s, const RunResult& r,
+                         const nlohmann::json& outcome) {
   // Every file's text first: summary.json lists the others' sizes, rows and hashes, then its own
   // hash over its bytes with that hash zeroed (docs/file-format.md, "files" and "self_hash").
   nlohmann::ordered_json u;

@@ -7,12 +7,12 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "input_checks.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
 #include "tres/common/input_file.hpp"
 #include "tres/common/numfmt.hpp"
 #include "tres/common/yaml_reader.hpp"
-#include "input_checks.hpp"
 #include "tres/sim/constants.hpp"
 #include "tres/sim/validate.hpp"
 
@@ -34,8 +34,9 @@ constexpr double kMaxOutputDt_s = 1.0;
 constexpr double kMaxOutputIntervals = 1'000'000;
 
 constexpr std::string_view kTopKeys[] = {"title", "meta", "aircraft", "parameters", "output"};
-constexpr std::string_view kAircraftKeys[] = {"PA2", "airspeed", "flight_path_angle", "DPA", "THAV", "THAB", "THAR",
-                                              "interpolation", "columns", "table", "table_csv", "wind", "start"};
+constexpr std::string_view kAircraftKeys[] = {
+    "PA2",     "airspeed", "flight_path_angle", "DPA",  "THAV", "THAB", "THAR", "interpolation",
+    "columns", "table",    "table_csv",         "wind", "start"};
 constexpr std::string_view kOutputKeys[] = {"dt"};
 constexpr std::string_view kTableColumns[] = {"T", "DVA1", "DVA2", "DVA3", "WA1", "WA2", "WA3"};
 
@@ -47,9 +48,14 @@ constexpr FieldUnit kAccel{dim::acceleration, "ft/s^2"};
 constexpr FieldUnit kRate{dim::angular_rate, "deg/s"};
 
 double read_value(const YamlContext& c, const YAML::Node& n, const std::string& field, const FieldUnit& unit) {
-  if (!n.IsScalar() || n.Tag() == "tag:yaml.org,2002:null" || (n.Scalar() == "~" && n.Tag() == "?") || n.Scalar().empty())
-    c.fail(n, field, fmt::format("expected a number{}, got {}", unit.bare_unit.empty() ? "" : fmt::format(" (in {} or with a unit)", unit.bare_unit),
-                                 n.IsSequence() ? "a list" : n.IsMap() ? "a mapping" : "nothing"));
+  if (!n.IsScalar() || n.Tag() == "tag:yaml.org,2002:null" || (n.Scalar() == "~" && n.Tag() == "?") ||
+      n.Scalar().empty())
+    c.fail(n, field,
+           fmt::format("expected a number{}, got {}",
+                       unit.bare_unit.empty() ? "" : fmt::format(" (in {} or with a unit)", unit.bare_unit),
+                       n.IsSequence() ? "a list"
+                       : n.IsMap()    ? "a mapping"
+                                      : "nothing"));
   std::string err;
   const auto v = parse_quantity(n.Scalar(), unit, err);
   if (!v) c.fail(n, field, err);
@@ -60,11 +66,11 @@ double read_value(const YamlContext& c, const YAML::Node& n, const std::string& 
 // scenario file (parse_aircraft) and a setting (apply_setting: --set, a sweep) both read.
 struct AircraftField {
   std::string_view name;
-  FieldUnit unit;                ///< how the value is read
-  double lo, hi;                 ///< its range, in range_unit
-  bool lo_exclusive;             ///< lo itself is not allowed
-  std::string_view range_unit;   ///< the unit the range and its message are in
-  double to_range;               ///< internal value * to_range = the value in range_unit
+  FieldUnit unit;               ///< how the value is read
+  double lo, hi;                ///< its range, in range_unit
+  bool lo_exclusive;            ///< lo itself is not allowed
+  std::string_view range_unit;  ///< the unit the range and its message are in
+  double to_range;              ///< internal value * to_range = the value in range_unit
 };
 
 constexpr AircraftField kAircraftFields[] = {
@@ -106,7 +112,8 @@ Vec3 read_vec3(const YamlContext& c, const YAML::Node& n, const std::string& fie
   if (!n.IsSequence() || n.size() != 3)
     c.fail(n, field, fmt::format("expected a list of three numbers [{0}1, {0}2, {0}3]", field));
   Vec3 v;
-  for (std::size_t i = 0; i < 3; ++i) v(static_cast<int>(i)) = read_value(c, n[i], fmt::format("{}[{}]", field, i + 1), unit);
+  for (std::size_t i = 0; i < 3; ++i)
+    v(static_cast<int>(i)) = read_value(c, n[i], fmt::format("{}[{}]", field, i + 1), unit);
   return v;
 }
 
@@ -129,23 +136,27 @@ void build_table(AircraftInput& ac, const std::vector<std::vector<Cell>>& rows, 
   for (std::size_t i = 0; i < cols.size(); ++i) {
     if (std::find(std::begin(kTableColumns), std::end(kTableColumns), cols[i]) == std::end(kTableColumns)) {
       const std::string hint = nearest_name(cols[i], kTableColumns);
-      throw InputError(where_columns, "columns", fmt::format("unknown column '{}'{}; expected T, DVA1..DVA3, WA1..WA3",
-                                                             cols[i], hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+      throw InputError(where_columns, "columns",
+                       fmt::format("unknown column '{}'{}; expected T, DVA1..DVA3, WA1..WA3", cols[i],
+                                   hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
     }
     if (std::count(cols.begin(), cols.end(), cols[i]) > 1)
       throw InputError(where_columns, "columns", fmt::format("column '{}' appears twice", cols[i]));
   }
-  if (rows.empty()) throw InputError(where_columns, "table", "the table has no rows; expected at least the row at T = 0");
+  if (rows.empty())
+    throw InputError(where_columns, "table", "the table has no rows; expected at least the row at T = 0");
   if (rows.size() > kMaxTableRows)
-    throw InputError(where_columns, "table", fmt::format("{} rows is more than the limit of {}", rows.size(), kMaxTableRows));
+    throw InputError(where_columns, "table",
+                     fmt::format("{} rows is more than the limit of {}", rows.size(), kMaxTableRows));
   ac.table.clear();
   ac.table.reserve(rows.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto& cells = rows[r];
     const std::string field = fmt::format("table row {}", r + 1);
     if (cells.size() != cols.size())
-      throw InputError(cells.empty() ? where_columns : cells.front().where, field,
-                       fmt::format("has {} values; expected {} ({})", cells.size(), cols.size(), fmt::join(cols, ", ")));
+      throw InputError(
+          cells.empty() ? where_columns : cells.front().where, field,
+          fmt::format("has {} values; expected {} ({})", cells.size(), cols.size(), fmt::join(cols, ", ")));
     AircraftRow row;
     for (std::size_t i = 0; i < cols.size(); ++i) {
       std::string err;
@@ -154,17 +165,22 @@ void build_table(AircraftInput& ac, const std::vector<std::vector<Cell>>& rows, 
       const std::string& c = cols[i];
       if (const std::string problem = table_value_problem(c, *v); !problem.empty())
         throw InputError(cells[i].where, fmt::format("{} {}", field, c), problem);
-      if (c == "T") row.t_s = *v;
-      else if (c.starts_with("DVA")) row.DVA_A(c.back() - '1') = *v;
-      else row.w_EA_A(c.back() - '1') = *v;
+      if (c == "T")
+        row.t_s = *v;
+      else if (c.starts_with("DVA"))
+        row.DVA_A(c.back() - '1') = *v;
+      else
+        row.w_EA_A(c.back() - '1') = *v;
     }
-    if (std::string problem = checks::table_time_problem(r, row.t_s, r > 0 ? ac.table.back().t_s : 0.0); !problem.empty())
+    if (std::string problem = checks::table_time_problem(r, row.t_s, r > 0 ? ac.table.back().t_s : 0.0);
+        !problem.empty())
       throw InputError(cells.front().where, field + " T", problem);
     ac.table.push_back(row);
   }
 }
 
-std::vector<std::vector<Cell>> read_csv_table(const fs::path& file, const std::string& label, std::vector<std::string>& columns) {
+std::vector<std::vector<Cell>> read_csv_table(const fs::path& file, const std::string& label,
+                                              std::vector<std::string>& columns) {
   // At most 16 MiB, and only a regular file: /dev/zero (no newline, ever) used to be read forever.
   std::istringstream in(read_input_file(file, "table_csv", FileKinds::regular_only));
   std::vector<std::vector<Cell>> rows;
@@ -184,14 +200,18 @@ std::vector<std::vector<Cell>> read_csv_table(const fs::path& file, const std::s
   while (std::getline(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    if (columns.empty()) { columns = split(line); continue; }
+    if (columns.empty()) {
+      columns = split(line);
+      continue;
+    }
     std::vector<Cell> cells;
     for (auto& c : split(line)) cells.push_back({c, location(label, line_no)});
     rows.push_back(std::move(cells));
     if (rows.size() > kMaxTableRows)
       throw InputError(location(label, line_no), "table", fmt::format("more than the limit of {} rows", kMaxTableRows));
   }
-  if (columns.empty()) throw InputError(location(label, 1), "table_csv", "the file is empty; expected a header line of column names");
+  if (columns.empty())
+    throw InputError(location(label, 1), "table_csv", "the file is empty; expected a header line of column names");
   return rows;
 }
 
@@ -201,15 +221,19 @@ void parse_aircraft(const YamlContext& c, const YAML::Node& a, AircraftInput& ac
   if (!a["PA2"]) c.fail(a, "aircraft.PA2", "missing required field (the altitude, e.g. PA2: 10000 ft)");
   ac.PA2_ft = read_field(c, a, "PA2", "aircraft.PA2");
   if (a["airspeed"] && a["DPA"]) c.fail(a["DPA"], "aircraft.DPA", "give either airspeed or DPA, not both");
-  if (!a["airspeed"] && !a["DPA"]) c.fail(a, "aircraft.airspeed", "missing required field (airspeed, e.g. 110 kt, or DPA: [..] in E)");
+  if (!a["airspeed"] && !a["DPA"])
+    c.fail(a, "aircraft.airspeed", "missing required field (airspeed, e.g. 110 kt, or DPA: [..] in E)");
   if (a["airspeed"]) ac.airspeed_ft_s = read_field(c, a, "airspeed", "aircraft.airspeed");
   if (a["flight_path_angle"]) {
-    if (!a["airspeed"]) c.fail(a["flight_path_angle"], "aircraft.flight_path_angle", "goes with airspeed; with DPA the flight path is DPA itself");
+    if (!a["airspeed"])
+      c.fail(a["flight_path_angle"], "aircraft.flight_path_angle",
+             "goes with airspeed; with DPA the flight path is DPA itself");
     ac.flight_path_angle_rad = read_field(c, a, "flight_path_angle", "aircraft.flight_path_angle");
   }
   if (a["DPA"]) {
     ac.DPA_E_ft_s = read_vec3(c, a["DPA"], "aircraft.DPA", kSpeed);
-    if (ac.DPA_E_ft_s->norm() > 3000.0) c.fail(a["DPA"], "aircraft.DPA", "speed above 3000 ft/s; expected a ground velocity in ft/s");
+    if (ac.DPA_E_ft_s->norm() > 3000.0)
+      c.fail(a["DPA"], "aircraft.DPA", "speed above 3000 ft/s; expected a ground velocity in ft/s");
   }
   if (a["THAV"]) ac.THAV_rad = read_field(c, a, "THAV", "aircraft.THAV");
   if (a["THAB"]) ac.THAB_rad = read_field(c, a, "THAB", "aircraft.THAB");
@@ -217,9 +241,12 @@ void parse_aircraft(const YamlContext& c, const YAML::Node& a, AircraftInput& ac
   if (a["interpolation"]) {
     const auto& n = a["interpolation"];
     const std::string v = n.IsScalar() ? n.Scalar() : "";
-    if (v == "hold") ac.interpolation = Interpolation::hold;
-    else if (v == "linear") ac.interpolation = Interpolation::linear;
-    else c.fail(n, "aircraft.interpolation", fmt::format("'{}' is not an interpolation; expected hold or linear", v));
+    if (v == "hold")
+      ac.interpolation = Interpolation::hold;
+    else if (v == "linear")
+      ac.interpolation = Interpolation::linear;
+    else
+      c.fail(n, "aircraft.interpolation", fmt::format("'{}' is not an interpolation; expected hold or linear", v));
   }
   if (a["wind"]) ac.wind_E_ft_s = read_vec3(c, a["wind"], "aircraft.wind", kSpeed);
   if (a["start"]) {
@@ -247,7 +274,8 @@ void parse_aircraft(const YamlContext& c, const YAML::Node& a, AircraftInput& ac
     return;
   }
   if (!a["table"]) c.fail(a, "aircraft.table", "missing required field (a table of rows, or table_csv)");
-  if (!a["columns"]) c.fail(a, "aircraft.columns", "missing required field (e.g. columns: [T, DVA1, DVA2, DVA3, WA1, WA2, WA3])");
+  if (!a["columns"])
+    c.fail(a, "aircraft.columns", "missing required field (e.g. columns: [T, DVA1, DVA2, DVA3, WA1, WA2, WA3])");
   const auto& cols = a["columns"];
   if (!cols.IsSequence()) c.fail(cols, "aircraft.columns", "expected a list of column names");
   ac.columns.clear();
@@ -260,7 +288,10 @@ void parse_aircraft(const YamlContext& c, const YAML::Node& a, AircraftInput& ac
   std::vector<std::vector<Cell>> rows;
   for (const auto& row : t) {
     if (!row.IsSequence()) c.fail(row, fmt::format("table row {}", rows.size() + 1), "expected a list of numbers");
-    if (row.size() > ac.columns.size()) c.fail(row, fmt::format("table row {}", rows.size() + 1), fmt::format("has {} values; expected {} ({})", row.size(), ac.columns.size(), fmt::join(ac.columns, ", ")));
+    if (row.size() > ac.columns.size())
+      c.fail(
+          row, fmt::format("table row {}", rows.size() + 1),
+          fmt::format("has {} values; expected {} ({})", row.size(), ac.columns.size(), fmt::join(ac.columns, ", ")));
     std::vector<Cell> cells;
     for (const auto& cell : row) {
       if (!cell.IsScalar()) c.fail(cell, fmt::format("table row {}", rows.size() + 1), "expected a number");
@@ -274,28 +305,39 @@ void parse_aircraft(const YamlContext& c, const YAML::Node& a, AircraftInput& ac
   build_table(ac, rows, c.at(cols));
 }
 
-void set_parameter(Parameters& p, const ParameterInfo& info, double value_internal) { p.*(info.field) = value_internal; }
+void set_parameter(Parameters& p, const ParameterInfo& info, double value_internal) {
+  p.*(info.field) = value_internal;
+}
 
 // Reads and checks one parameter given as text.
 void parse_parameter(Parameters& p, const std::string& name, const std::string& text, const std::string& where,
                      const std::string& field) {
   if (name == "ignition") {
-    if (text == "deploy") p.ignition = Ignition::deploy;
-    else if (text == "timer") p.ignition = Ignition::timer;
-    else throw InputError(where, field, fmt::format("'{}' is not an ignition mode; expected deploy or timer", text));
+    if (text == "deploy")
+      p.ignition = Ignition::deploy;
+    else if (text == "timer")
+      p.ignition = Ignition::timer;
+    else
+      throw InputError(where, field, fmt::format("'{}' is not an ignition mode; expected deploy or timer", text));
     return;
   }
   if (name == "JUDGE_HORIZON") {
-    if (text == "exit") p.JUDGE_HORIZON = JudgeHorizon::exit;
-    else if (text == "end") p.JUDGE_HORIZON = JudgeHorizon::end;
-    else throw InputError(where, field, fmt::format("'{}' is not a judging horizon; expected exit or end", text));
+    if (text == "exit")
+      p.JUDGE_HORIZON = JudgeHorizon::exit;
+    else if (text == "end")
+      p.JUDGE_HORIZON = JudgeHorizon::end;
+    else
+      throw InputError(where, field, fmt::format("'{}' is not a judging horizon; expected exit or end", text));
     return;
   }
   if (name == "ROCKET_AERO" || name == "CREW_AERO") {
     AeroLaw& law = name == "ROCKET_AERO" ? p.ROCKET_AERO : p.CREW_AERO;
-    if (text == "cg") law = AeroLaw::cg;
-    else if (text == "distributed") law = AeroLaw::distributed;
-    else throw InputError(where, field, fmt::format("'{}' is not a drag law; expected cg or distributed", text));
+    if (text == "cg")
+      law = AeroLaw::cg;
+    else if (text == "distributed")
+      law = AeroLaw::distributed;
+    else
+      throw InputError(where, field, fmt::format("'{}' is not a drag law; expected cg or distributed", text));
     return;
   }
   if (name == "TRF") {
@@ -312,8 +354,9 @@ void parse_parameter(Parameters& p, const std::string& name, const std::string& 
     for (const auto& i : named_parameter_table()) names.push_back(i.name);
     for (const auto& i : parameter_table()) names.push_back(i.name);
     const std::string hint = nearest_name(name, names);
-    throw InputError(where, field, hint.empty() ? "unknown parameter; `tres params` lists them"
-                                                : fmt::format("unknown parameter; did you mean '{}'?", hint));
+    throw InputError(where, field,
+                     hint.empty() ? "unknown parameter; `tres params` lists them"
+                                  : fmt::format("unknown parameter; did you mean '{}'?", hint));
   }
   std::string err;
   const auto v = parse_quantity(text, info->unit, err);
@@ -380,13 +423,16 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   const YamlContext c{file};
   const YAML::Node root = load_yaml(text, file);  // 16 MiB; UTF-8, as meta and title go into JSON
   if (!root || root.IsNull() || (root.IsScalar() && root.Scalar().empty()))
-    throw InputError(location(file, 1), "", "the file is empty; expected a scenario with aircraft: (and optionally title, meta, parameters, output)");
+    throw InputError(
+        location(file, 1), "",
+        "the file is empty; expected a scenario with aircraft: (and optionally title, meta, parameters, output)");
   if (!root.IsMap()) c.fail(root, "", "expected a mapping of title, meta, aircraft, parameters, output");
   check_keys(c, root, kTopKeys, "");
 
   Scenario s;
   s.source = file;
-  s.title = root["title"] && root["title"].IsScalar() ? utf8_scalar(c, root["title"], "title") : fs::path(file).stem().string();
+  s.title = root["title"] && root["title"].IsScalar() ? utf8_scalar(c, root["title"], "title")
+                                                      : fs::path(file).stem().string();
   if (root["meta"]) {
     if (!root["meta"].IsMap()) c.fail(root["meta"], "meta", "expected a mapping of free-form fields");
     // Free-form, so copied as it is, within the walker's bounds (1 MiB of text: meta labels a
@@ -412,9 +458,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   }
   check_scenario(s, c.at(root["parameters"] ? root["parameters"] : root));
   check_start(s, s.aircraft.start_where.empty() ? c.at(root["aircraft"]) : s.aircraft.start_where);
-  if (root["output"] && root["output"]["dt"]) check_history_rows(s, c.at(root["output"]["dt"]), "output.dt");
-  else if (root["parameters"] && root["parameters"]["TMAX"]) check_history_rows(s, c.at(root["parameters"]["TMAX"]), "parameters.TMAX");
-  else check_history_rows(s, c.at(root), "output.dt");
+  if (root["output"] && root["output"]["dt"])
+    check_history_rows(s, c.at(root["output"]["dt"]), "output.dt");
+  else if (root["parameters"] && root["parameters"]["TMAX"])
+    check_history_rows(s, c.at(root["parameters"]["TMAX"]), "parameters.TMAX");
+  else
+    check_history_rows(s, c.at(root), "output.dt");
   return s;
 }
 
@@ -440,7 +489,8 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     if (std::string problem = field_problem(f, v); !problem.empty()) throw InputError(where, name, problem);
     return v;
   };
-  if (name == "PA2") a.PA2_ft = read_checked(name);
+  if (name == "PA2")
+    a.PA2_ft = read_checked(name);
   else if (name == "airspeed") {
     const double V = read_checked(name);
     if (a.DPA_E_ft_s) {
@@ -451,14 +501,21 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
     } else {
       a.airspeed_ft_s = V;
     }
-  } else if (name == "flight_path_angle") a.flight_path_angle_rad = read_checked(name);
-  else if (name == "THAV") a.THAV_rad = read_checked(name);
-  else if (name == "THAB") a.THAB_rad = read_checked(name);
-  else if (name == "THAR") a.THAR_rad = read_checked(name);
+  } else if (name == "flight_path_angle")
+    a.flight_path_angle_rad = read_checked(name);
+  else if (name == "THAV")
+    a.THAV_rad = read_checked(name);
+  else if (name == "THAB")
+    a.THAB_rad = read_checked(name);
+  else if (name == "THAR")
+    a.THAR_rad = read_checked(name);
   else if (name == "interpolation") {
-    if (value == "hold") a.interpolation = Interpolation::hold;
-    else if (value == "linear") a.interpolation = Interpolation::linear;
-    else throw InputError(where, name, fmt::format("'{}' is not an interpolation; expected hold or linear", value));
+    if (value == "hold")
+      a.interpolation = Interpolation::hold;
+    else if (value == "linear")
+      a.interpolation = Interpolation::linear;
+    else
+      throw InputError(where, name, fmt::format("'{}' is not an interpolation; expected hold or linear", value));
   } else if (name == "start") {
     const auto v = parse_quantity(value, kTime, err);
     if (!v) throw InputError(where, "aircraft.start", err);
@@ -483,10 +540,12 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
 }
 
 void set_table_column(Scenario& s, const std::string& column, double value) {
-  if ((column != "WA1" && column != "WA2" && column != "WA3" && column != "DVA1" && column != "DVA2" && column != "DVA3"))
+  if ((column != "WA1" && column != "WA2" && column != "WA3" && column != "DVA1" && column != "DVA2" &&
+       column != "DVA3"))
     throw InputError("", column, "not a table column; expected WA1..WA3 or DVA1..DVA3");
   // The limits of a table cell (a constant column is a table column).
-  if (const std::string problem = table_value_problem(column, value); !problem.empty()) throw InputError("", column, problem);
+  if (const std::string problem = table_value_problem(column, value); !problem.empty())
+    throw InputError("", column, problem);
   const bool rate = column.starts_with("WA");
   const int i = column.back() - '1';
   for (auto& row : s.aircraft.table) (rate ? row.w_EA_A : row.DVA_A)(i) = value;

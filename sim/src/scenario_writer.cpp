@@ -31,8 +31,8 @@ bool is_alnum(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') 
 /// Characters that never make a plain scalar ambiguous, in block or flow context, after its
 /// first character (an apostrophe inside a word, as in "aircraft's", stays plain).
 bool is_plain_char(char c) {
-  return is_alnum(c) || c == ' ' || c == '_' || c == '.' || c == '/' || c == '(' || c == ')' || c == '^' || c == '+' || c == '-' ||
-         c == '\'';
+  return is_alnum(c) || c == ' ' || c == '_' || c == '.' || c == '/' || c == '(' || c == ')' || c == '^' || c == '+' ||
+         c == '-' || c == '\'';
 }
 
 bool equals_ignoring_case(std::string_view a, std::string_view b) {
@@ -106,7 +106,8 @@ class Writer {
     out.append(static_cast<std::size_t>(indent), ' ');
     const bool plain = !double_quoted && surely_plain(value);
     // The empty string (the source in the hash) is "" in either style.
-    const bool quoted = double_quoted || value.empty() ? value.empty() || surely_quotable(value) : surely_quoted(value, false);
+    const bool quoted =
+        double_quoted || value.empty() ? value.empty() || surely_quotable(value) : surely_quoted(value, false);
     if (plain || quoted) {
       out.append(key).append(": ");
       if (quoted) {
@@ -301,7 +302,8 @@ std::string resolved_text(const Scenario& s, const std::string& source) {
   w.out.append(", default: exit, changed: ");
   w.boolean(s.params.JUDGE_HORIZON != JudgeHorizon::exit);
   w.out.append("}\n");
-  for (const auto& [key, law] : {std::pair{"ROCKET_AERO", s.params.ROCKET_AERO}, std::pair{"CREW_AERO", s.params.CREW_AERO}}) {
+  for (const auto& [key, law] :
+       {std::pair{"ROCKET_AERO", s.params.ROCKET_AERO}, std::pair{"CREW_AERO", s.params.CREW_AERO}}) {
     w.out.append("  ").append(key).append(": {value: ").append(to_string(law)).append(", default: cg, changed: ");
     w.boolean(law != AeroLaw::cg);
     w.out.append(", choice: true}\n");

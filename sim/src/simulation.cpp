@@ -24,11 +24,16 @@ namespace tres::sim {
 
 const char* to_string(EndReason r) {
   switch (r) {
-    case EndReason::apogee: return "apogee";
-    case EndReason::release: return "release";
-    case EndReason::tmax: return "tmax";
-    case EndReason::ground: return "ground";
-    case EndReason::box_exit: return "box_exit";
+    case EndReason::apogee:
+      return "apogee";
+    case EndReason::release:
+      return "release";
+    case EndReason::tmax:
+      return "tmax";
+    case EndReason::ground:
+      return "ground";
+    case EndReason::box_exit:
+      return "box_exit";
   }
   return "?";
 }
@@ -40,8 +45,22 @@ constexpr double kSameInstant_s = 1e-12;
 
 // The event functions. Each is watched only in the phases where it means something, and only
 // in one direction: "rising" fires when it goes from <= 0 to > 0, "falling" from >= 0 to < 0.
-enum class Ev { deploy, slack, taut, slip_up, slip_down, stop_up, stop_down, seat, emerge, box_exit,
-                box_enter, apogee, ground, count };
+enum class Ev {
+  deploy,
+  slack,
+  taut,
+  slip_up,
+  slip_down,
+  stop_up,
+  stop_down,
+  seat,
+  emerge,
+  box_exit,
+  box_enter,
+  apogee,
+  ground,
+  count
+};
 constexpr int kEvCount = static_cast<int>(Ev::count);
 using EventValues = std::array<double, kEvCount>;
 
@@ -80,7 +99,7 @@ class Runner {
   double t_ = 0.0, h_ = 1e-4, err_prev_ = 1e-4;
   State y_, k1_;
   std::vector<double> breakpoints_;  // sorted, future instants where the equations change
-  long next_output_ = 1;              // index of the next regular output row
+  long next_output_ = 1;             // index of the next regular output row
   bool apogee_armed_ = false, end_at_box_exit_ = false, done_ = false;
   long n_events_ = 0;
 
@@ -132,18 +151,36 @@ class Runner {
   Watched watched() const {
     Watched w;
     switch (ph_.line) {
-      case LineMode::payout: w.push_back({Ev::deploy, true}); break;
-      case LineMode::deployed: w.push_back(ph_.taut ? Watch{Ev::slack, false} : Watch{Ev::taut, true}); break;
-      case LineMode::released: break;
+      case LineMode::payout:
+        w.push_back({Ev::deploy, true});
+        break;
+      case LineMode::deployed:
+        w.push_back(ph_.taut ? Watch{Ev::slack, false} : Watch{Ev::taut, true});
+        break;
+      case LineMode::released:
+        break;
     }
     switch (ph_.crew) {
-      case CrewMode::seated: w.push_back({Ev::slip_up, true}); break;
-      case CrewMode::rail:
-        if (ph_.rail == RailMotion::stopped) { w.push_back({Ev::slip_up, true}); w.push_back({Ev::slip_down, true}); }
-        if (ph_.rail == RailMotion::up) { w.push_back({Ev::stop_up, false}); w.push_back({Ev::emerge, true}); }
-        if (ph_.rail == RailMotion::down) { w.push_back({Ev::stop_down, true}); w.push_back({Ev::seat, false}); }
+      case CrewMode::seated:
+        w.push_back({Ev::slip_up, true});
         break;
-      case CrewMode::free: w.push_back(ph_.inside_box ? Watch{Ev::box_exit, true} : Watch{Ev::box_enter, false}); break;
+      case CrewMode::rail:
+        if (ph_.rail == RailMotion::stopped) {
+          w.push_back({Ev::slip_up, true});
+          w.push_back({Ev::slip_down, true});
+        }
+        if (ph_.rail == RailMotion::up) {
+          w.push_back({Ev::stop_up, false});
+          w.push_back({Ev::emerge, true});
+        }
+        if (ph_.rail == RailMotion::down) {
+          w.push_back({Ev::stop_down, true});
+          w.push_back({Ev::seat, false});
+        }
+        break;
+      case CrewMode::free:
+        w.push_back(ph_.inside_box ? Watch{Ev::box_exit, true} : Watch{Ev::box_enter, false});
+        break;
     }
     if (apogee_armed_) w.push_back({Ev::apogee, false});
     w.push_back({Ev::ground, false});
@@ -193,8 +230,14 @@ class Runner {
     bool event_row = false;
     if (ph_.burn) {
       const Burn& b = *ph_.burn;
-      if (std::abs(t - b.t_ignition_s) <= kSameInstant_s) { res_.events.ignition = t; event_row = true; }
-      if (std::abs(t - b.t_burnout_s) <= kSameInstant_s) { res_.events.burnout = t; event_row = true; }
+      if (std::abs(t - b.t_ignition_s) <= kSameInstant_s) {
+        res_.events.ignition = t;
+        event_row = true;
+      }
+      if (std::abs(t - b.t_burnout_s) <= kSameInstant_s) {
+        res_.events.burnout = t;
+        event_row = true;
+      }
       if (std::abs(t - b.t_release_s) <= kSameInstant_s && ph_.line != LineMode::released) {
         // The tail-off has fallen to RELEASE_FRACTION * LJTMAX: the line lets go (docs/model.md §5).
         ph_.line = LineMode::released;
@@ -235,14 +278,16 @@ class Runner {
     if (ph_.crew == CrewMode::free || ph_.rail != RailMotion::stopped) return;
     Snapshot s;
     sys_.evaluate(t, y_, ph_, s);
-    if (s.rail.along_lbf > s.rail.friction_lbf) start_slide(t, RailMotion::up);
+    if (s.rail.along_lbf > s.rail.friction_lbf)
+      start_slide(t, RailMotion::up);
     else if (ph_.crew == CrewMode::rail && -s.rail.along_lbf > s.rail.friction_lbf && s.s_ft > 0.0)
       start_slide(t, RailMotion::down);
   }
 
   void apply(Ev ev, double t) {
     if (++n_events_ > opt_.max_events)
-      throw InternalError(fmt::format("more than {} events by t = {} s (chattering between phases)", opt_.max_events, t));
+      throw InternalError(
+          fmt::format("more than {} events by t = {} s (chattering between phases)", opt_.max_events, t));
     switch (ev) {
       case Ev::deploy:
         // The whole line is out: it latches and becomes the Kelvin-Voigt line (docs/model.md §5).
@@ -263,8 +308,12 @@ class Runner {
         ph_.taut = true;
         res_.events.line.push_back({t, "taut"});
         break;
-      case Ev::slip_up: start_slide(t, RailMotion::up); break;
-      case Ev::slip_down: start_slide(t, RailMotion::down); break;
+      case Ev::slip_up:
+        start_slide(t, RailMotion::up);
+        break;
+      case Ev::slip_down:
+        start_slide(t, RailMotion::down);
+        break;
       case Ev::stop_up:
       case Ev::stop_down:
         y_(kCrew + 1) = 0.0;
@@ -297,19 +346,24 @@ class Runner {
         if (!res_.events.box_exit) res_.events.box_exit = t;
         if (end_at_box_exit_) end(t, EndReason::box_exit);
         break;
-      case Ev::box_enter: ph_.inside_box = true; break;
+      case Ev::box_enter:
+        ph_.inside_box = true;
+        break;
       case Ev::apogee:
         res_.events.apogee = t;
         apogee_armed_ = false;
         // Not while he is still near the aircraft: the clearance judgement must see him leave.
-        if (ph_.inside_box) end_at_box_exit_ = true;
-        else end(t, EndReason::apogee);
+        if (ph_.inside_box)
+          end_at_box_exit_ = true;
+        else
+          end(t, EndReason::apogee);
         break;
       case Ev::ground:
         res_.events.ground = t;
         end(t, EndReason::ground);
         break;
-      case Ev::count: break;
+      case Ev::count:
+        break;
     }
   }
 
@@ -319,8 +373,8 @@ class Runner {
     double h = std::min(h_, t_break - t_);
     const bool to_break = h >= t_break - t_ - kSameInstant_s;
     if (to_break) h = t_break - t_;
-    const double err = rk_.step([this](double t, const State& y, State& dy) { f(t, y, dy); }, t_, y_, k1_, h,
-                                {opt_.rtol, opt_.atol});
+    const double err =
+        rk_.step([this](double t, const State& y, State& dy) { f(t, y, dy); }, t_, y_, k1_, h, {opt_.rtol, opt_.atol});
     if (err > 1.0) {
       ++res_.steps_rejected;
       h_ = Stepper::next_h(h, std::max(err, 1.0));
@@ -352,7 +406,10 @@ class Runner {
             return values(s)[i];
           },
           t_, t1, g0[i], g1[i], kEventTol_s);
-      if (te < t_event) { t_event = te; first = w.ev; }
+      if (te < t_event) {
+        t_event = te;
+        first = w.ev;
+      }
     }
 
     if (first != Ev::count) {
@@ -391,10 +448,13 @@ class Runner {
   }
 
   void check_finite(const State& y, double t) const {
-    static constexpr std::array<std::pair<int, const char*>, 7> parts{{
-        {kAircraft, "aircraft position"}, {kAircraft + 3, "aircraft velocity"}, {kRocket, "rocket position"},
-        {kRocket + 3, "rocket velocity"}, {kRocket + 10, "rocket angular velocity"}, {kCrew, "crewman position"},
-        {kCrew + 3, "crewman velocity"}}};
+    static constexpr std::array<std::pair<int, const char*>, 7> parts{{{kAircraft, "aircraft position"},
+                                                                       {kAircraft + 3, "aircraft velocity"},
+                                                                       {kRocket, "rocket position"},
+                                                                       {kRocket + 3, "rocket velocity"},
+                                                                       {kRocket + 10, "rocket angular velocity"},
+                                                                       {kCrew, "crewman position"},
+                                                                       {kCrew + 3, "crewman velocity"}}};
     if (y.allFinite()) return;
     for (const auto& [i, what] : parts)
       if (!y.segment<3>(i).allFinite()) throw InternalError(fmt::format("NaN in the {} at t = {} s", what, t));
@@ -406,7 +466,8 @@ class Runner {
       const double n = y.segment<4>(i).norm();
       // Drift of order rtol per step is the integrator's; more than that is a bug upstream.
       if (std::abs(n - 1.0) > std::max(1e-6, 10.0 * opt_.rtol))
-        throw InternalError(fmt::format("{}: attitude quaternion norm {} at t = {} s (not a unit quaternion)", body, n, t));
+        throw InternalError(
+            fmt::format("{}: attitude quaternion norm {} at t = {} s (not a unit quaternion)", body, n, t));
       y.segment<4>(i) /= n;
     };
     fix(kAircraft + 6, "aircraft");
@@ -432,7 +493,10 @@ class Runner {
     if (opt_.recording == Recording::none) return;
     const double to = output_time(next_output_);
     if (std::abs(to - t) <= kSameInstant_s) {
-      if (done_) { ++next_output_; return; }  // the end row is already there
+      if (done_) {
+        ++next_output_;
+        return;
+      }               // the end row is already there
       record(t, y_);  // advances next_output_
     }
   }
@@ -443,8 +507,10 @@ class Runner {
     sys_.evaluate(t, y, ph_, s);
     const HistoryRow row = make_row(t, s);
     auto& rows = res_.history.rows;
-    if (!rows.empty() && std::abs(rows.back()[T] - t) <= kSameInstant_s) rows.back() = row;  // right limit wins
-    else rows.push_back(row);
+    if (!rows.empty() && std::abs(rows.back()[T] - t) <= kSameInstant_s)
+      rows.back() = row;  // right limit wins
+    else
+      rows.push_back(row);
     // Output rows at the same instant as an event row would duplicate it: skip ahead.
     while (std::abs(output_time(next_output_) - t) <= kSameInstant_s) ++next_output_;
   }
@@ -480,15 +546,23 @@ class Runner {
     const double gees = specific_M.norm();
     r[GEES] = gees;
     r[GMMV] = gees > 0.0 ? std::acos(std::clamp(specific_M.y() / gees, -1.0, 1.0)) * kRadToDeg : 0.0;
-    r[GMMB] = (specific_M.x() != 0.0 || specific_M.z() != 0.0) ? wrap_pi(std::atan2(specific_M.z(), specific_M.x())) * kRadToDeg : 0.0;
+    r[GMMB] = (specific_M.x() != 0.0 || specific_M.z() != 0.0)
+                  ? wrap_pi(std::atan2(specific_M.z(), specific_M.x())) * kRadToDeg
+                  : 0.0;
     put3(ARA1, R_AE * (s.p_R_E - A.p_EA_E));
     r[TENSION] = s.tension_lbf;
     r[THRUST] = s.thrust_lbf;
     r[S] = ph_.crew == CrewMode::free ? std::numeric_limits<double>::quiet_NaN() : s.s_ft;
     r[LINE] = static_cast<double>(static_cast<int>(ph_.line));
     r[CREW] = static_cast<double>(static_cast<int>(ph_.crew));
-    r[QR0] = s.q_ER.w(); r[QR1] = s.q_ER.x(); r[QR2] = s.q_ER.y(); r[QR3] = s.q_ER.z();
-    r[QM0] = s.q_EM.w(); r[QM1] = s.q_EM.x(); r[QM2] = s.q_EM.y(); r[QM3] = s.q_EM.z();
+    r[QR0] = s.q_ER.w();
+    r[QR1] = s.q_ER.x();
+    r[QR2] = s.q_ER.y();
+    r[QR3] = s.q_ER.z();
+    r[QM0] = s.q_EM.w();
+    r[QM1] = s.q_EM.x();
+    r[QM2] = s.q_EM.y();
+    r[QM3] = s.q_EM.z();
     return r;
   }
 
@@ -498,7 +572,10 @@ class Runner {
         (res_.history.rows.empty() || std::abs(res_.history.rows.back()[T] - t_) > kSameInstant_s))
       record(t_, y_);
     for (const auto& row : res_.history.rows)
-      if (row[GEES] > res_.peak_gees) { res_.peak_gees = row[GEES]; res_.peak_gees_t_s = row[T]; }
+      if (row[GEES] > res_.peak_gees) {
+        res_.peak_gees = row[GEES];
+        res_.peak_gees_t_s = row[T];
+      }
     res_.derivative_evaluations = rk_.evaluations();
   }
 };

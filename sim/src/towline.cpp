@@ -6,11 +6,13 @@ namespace tres::sim {
 
 double line_tension_lbf(const Parameters& p, LineMode mode, bool taut, const LineGeometry& g) {
   switch (mode) {
-    case LineMode::payout: return p.TBYO + p.TBYD * g.d_ft;
+    case LineMode::payout:
+      return p.TBYO + p.TBYD * g.d_ft;
     case LineMode::deployed:
       if (!taut) return 0.0;
       return std::max(0.0, p.TKL * (g.d_ft - p.TL) + p.TVL * g.ddot_ft_s);
-    case LineMode::released: return 0.0;
+    case LineMode::released:
+      return 0.0;
   }
   return 0.0;
 }

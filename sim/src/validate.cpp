@@ -86,8 +86,10 @@ std::string rotation_problem(const Mat3& R) {
   if (!R.allFinite()) return "not finite; expected a rotation matrix";
   const double off = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
   if (off > 1e-9 || R.determinant() < 0.0)
-    return fmt::format("not a rotation (R^T R differs from I by {:.3g}, det {:.6g}); expected an orthonormal matrix of "
-                       "determinant 1", off, R.determinant());
+    return fmt::format(
+        "not a rotation (R^T R differs from I by {:.3g}, det {:.6g}); expected an orthonormal matrix of "
+        "determinant 1",
+        off, R.determinant());
   return {};
 }
 
@@ -150,16 +152,21 @@ std::vector<Problem> validate_start(const AircraftMotion& m, double T0) {
     return one(fmt::format("{} s is at or beyond the table's last row ({} s); expected a start before it", shortest(T0),
                            shortest(last)));
   if (const double pieces = carry_pieces(m, T0); pieces > kMaxCarryPieces)
-    return one(fmt::format("carrying the aircraft to {} s takes {:.3g} steps (10 ms each under hold; 1 ms or 1 mrad "
-                           "of turn under linear); expected at most {:.0f} (an earlier start; README \"Limits\")",
-                           shortest(T0), pieces, kMaxCarryPieces));
+    return one(
+        fmt::format("carrying the aircraft to {} s takes {:.3g} steps (10 ms each under hold; 1 ms or 1 mrad "
+                    "of turn under linear); expected at most {:.0f} (an earlier start; README \"Limits\")",
+                    shortest(T0), pieces, kMaxCarryPieces));
   const CarriedAircraft c = carry_aircraft(m, T0);
   if (c.ground_t_s)
-    return one(fmt::format("the aircraft reaches the ground (altitude 0) at table time {:.4g} s, before the "
-                           "start {} s; expected a start before it reaches the ground", *c.ground_t_s, shortest(T0)));
+    return one(
+        fmt::format("the aircraft reaches the ground (altitude 0) at table time {:.4g} s, before the "
+                    "start {} s; expected a start before it reaches the ground",
+                    *c.ground_t_s, shortest(T0)));
   if (c.p_EA_E.y() > checks::kMaxAltitude_ft)
-    return one(fmt::format("the aircraft is {:.1f} ft up at the start {} s; expected at most 60000 ft (the atmosphere "
-                           "model's range)", c.p_EA_E.y(), shortest(T0)));
+    return one(
+        fmt::format("the aircraft is {:.1f} ft up at the start {} s; expected at most 60000 ft (the atmosphere "
+                    "model's range)",
+                    c.p_EA_E.y(), shortest(T0)));
   return {};
 }
 

@@ -62,7 +62,8 @@ std::string sealed_part(const std::string& fingerprint, const std::string& rows)
 
 /// The rows of the part at `p` when it verifies (one row per run of `c`, in order, and its
 /// hash); otherwise nullopt and, for a part that exists, why in `why`.
-std::optional<std::string> verified_part(const fs::path& p, const Chunk& c, const std::string& fingerprint, std::string& why) {
+std::optional<std::string> verified_part(const fs::path& p, const Chunk& c, const std::string& fingerprint,
+                                         std::string& why) {
   std::error_code ec;
   if (!fs::exists(p, ec)) return std::nullopt;
   const auto text = read_bytes_if_any(p);
@@ -105,11 +106,14 @@ std::string results_problem(const fs::path& dir) {
     const auto j = nlohmann::json::parse(*check).at("results.csv");
     const FileRecord found = file_record("results.csv", *csv);
     const auto rows = j.at("rows").get<std::uint64_t>(), bytes = j.at("bytes").get<std::uint64_t>();
-    if (found.rows != rows) return fmt::format("results.csv: {} rows, results.check.json says {}: truncated or edited", *found.rows, rows);
-    if (found.bytes != bytes) return fmt::format("results.csv: {} bytes, results.check.json says {}: truncated or edited", found.bytes, bytes);
+    if (found.rows != rows)
+      return fmt::format("results.csv: {} rows, results.check.json says {}: truncated or edited", *found.rows, rows);
+    if (found.bytes != bytes)
+      return fmt::format("results.csv: {} bytes, results.check.json says {}: truncated or edited", found.bytes, bytes);
     if (found.hash != j.at("hash").get<std::string>()) {
-      return fmt::format("results.csv: content does not match its hash in results.check.json ({} vs {}): damaged or edited", found.hash,
-                         j.at("hash").get<std::string>());
+      return fmt::format(
+          "results.csv: content does not match its hash in results.check.json ({} vs {}): damaged or edited",
+          found.hash, j.at("hash").get<std::string>());
     }
   } catch (const nlohmann::json::exception&) {
     return "results.check.json: damaged (not the JSON tres writes)";
@@ -142,7 +146,8 @@ const Json& field(const Json& j, const char* key) {
 
 /// A string cell, quoted as in the header when it holds a comma or a quote (RFC 4180).
 void append_text(std::string& out, const std::string& s) {
-  if (s.find_first_of("\r\n") != std::string::npos) throw InternalError(fmt::format("results.csv: a line break in the cell '{}'", s));
+  if (s.find_first_of("\r\n") != std::string::npos)
+    throw InternalError(fmt::format("results.csv: a line break in the cell '{}'", s));
   if (s.find_first_of(",\"") == std::string::npos) {
     out += s;
     return;
@@ -157,17 +162,23 @@ void append_text(std::string& out, const std::string& s) {
 void append_cell(std::string& out, const Json& v, const char* column) {
   out += ',';
   if (v.is_null()) return;
-  if (v.is_boolean()) out += v.get<bool>() ? "true" : "false";
-  else if (v.is_number()) append_shortest(out, v.get<double>());
-  else if (v.is_string()) append_text(out, v.get<std::string>());
-  else throw InternalError(fmt::format("results.csv: {}: the outcome holds {}, expected a number, a boolean or a string", column, v.dump()));
+  if (v.is_boolean())
+    out += v.get<bool>() ? "true" : "false";
+  else if (v.is_number())
+    append_shortest(out, v.get<double>());
+  else if (v.is_string())
+    append_text(out, v.get<std::string>());
+  else
+    throw InternalError(fmt::format("results.csv: {}: the outcome holds {}, expected a number, a boolean or a string",
+                                    column, v.dump()));
 }
 
 }  // namespace
 
 // Every cell comes from the outcome object written to summary.json (docs/model.md §10), so a row and
 // its run's summary cannot disagree; docs/sweeps.md lists the columns.
-std::string result_row(const Sweep& sw, std::int64_t index, const pipeline::Outcome& o, const sim::RunResult& /*result*/) {
+std::string result_row(const Sweep& sw, std::int64_t index, const pipeline::Outcome& o,
+                       const sim::RunResult& /*result*/) {
   const Json& j = o.json;
   std::string row = std::to_string(index);
   const std::vector<double> values = run_values(sw, index);
@@ -179,8 +190,8 @@ std::string result_row(const Sweep& sw, std::int64_t index, const pipeline::Outc
     else
       append_text(row, sw.variables[v].cell(values[v]));
   }
-  for (const char* key : {"extracted", "clear", "success", "clearance_ft", "peak_gees", "dri", "emergence_s", "egress_s", "miss_ft",
-                          "miss_part", "tail_clearance_ft", "envelope_ft", "inside_envelope"}) {
+  for (const char* key : {"extracted", "clear", "success", "clearance_ft", "peak_gees", "dri", "emergence_s",
+                          "egress_s", "miss_ft", "miss_part", "tail_clearance_ft", "envelope_ft", "inside_envelope"}) {
     append_cell(row, field(j, key), key);
   }
   append_cell(row, field(field(j, "snatch"), "peak_g"), "snatch_peak_g");
@@ -222,8 +233,7 @@ std::vector<std::string> claim_folder(const Sweep& sw, const fs::path& dir, cons
     } else {
       damaged = !j.is_object() || !j.contains("fingerprint");
     }
-  } catch (const nlohmann::json::exception&) {
-  }
+  } catch (const nlohmann::json::exception&) {}
   if (!damaged) throw InputError(dir.string(), "--out", why + "; give another --out or remove the folder");
   std::error_code ec;
   fs::remove(dir / "results.csv", ec);  // not to be trusted beside a damaged record
@@ -280,14 +290,15 @@ std::string chunk_rows(const Sweep& sw, const Chunk& c, const fs::path& dir, con
 /// Runs the pending chunks on options.jobs threads (the one worker pool), each recorded in its
 /// part as it finishes, with progress about twice a second. Returns how many chunks were
 /// recorded; the first failure stops the others, mid-chunk too, and is rethrown.
-std::int64_t run_chunks(const Sweep& sw, const std::vector<Chunk>& pending, const fs::path& dir, const pipeline::Judge& judge,
-                        const RunOptions& options, const std::string& fingerprint, RunReport& rep,
-                        const std::function<double()>& seconds) {
+std::int64_t run_chunks(const Sweep& sw, const std::vector<Chunk>& pending, const fs::path& dir,
+                        const pipeline::Judge& judge, const RunOptions& options, const std::string& fingerprint,
+                        RunReport& rep, const std::function<double()>& seconds) {
   std::atomic<std::int64_t> done{rep.resumed};
   std::atomic<std::int64_t> finished_chunks{0};
   std::atomic<bool> stop{false};  // the pool stops taking chunks; this stops the runs of those begun
-  const auto limit = options.stop_after_chunks >= 0 ? std::min<std::int64_t>(options.stop_after_chunks, static_cast<std::int64_t>(pending.size()))
-                                                    : static_cast<std::int64_t>(pending.size());
+  const auto limit = options.stop_after_chunks >= 0
+                         ? std::min<std::int64_t>(options.stop_after_chunks, static_cast<std::int64_t>(pending.size()))
+                         : static_cast<std::int64_t>(pending.size());
   parallel_for_watched(
       static_cast<int>(limit), std::max(1, options.jobs), [] { return 0; },
       [&](int, int k) {
@@ -318,7 +329,9 @@ void join_parts(const Sweep& sw, const std::vector<Chunk>& all, const fs::path& 
     std::string why;
     const auto part = verified_part(c.record(dir), c, fingerprint, why);
     // Damaged between its writing and now (someone else's hand): say so; a rerun redoes it.
-    if (!part) throw InputError(c.record(dir).string(), "", (why.empty() ? "missing" : why) + " after its run; run the sweep again");
+    if (!part)
+      throw InputError(c.record(dir).string(), "",
+                       (why.empty() ? "missing" : why) + " after its run; run the sweep again");
     csv += *part;
   }
   write_results(dir, csv);
@@ -330,7 +343,9 @@ void join_parts(const Sweep& sw, const std::vector<Chunk>& all, const fs::path& 
 
 RunReport run_sweep(const Sweep& sw, const fs::path& dir, const pipeline::Judge& judge, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::function<double()> seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const std::function<double()> seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   fs::create_directories(dir / "parts");
   const std::string fingerprint = sweep_fingerprint(sw);
   RunReport rep;
@@ -410,7 +425,8 @@ void merge_shards(const std::vector<fs::path>& dirs, const fs::path& out) {
       } catch (const std::exception&) {
         throw InputError(location((d / "results.csv").string(), line_no), "run", "expected a run index");
       }
-      if (idx < 0 || idx >= runs) throw InputError(location((d / "results.csv").string(), line_no), "run", "run index out of range");
+      if (idx < 0 || idx >= runs)
+        throw InputError(location((d / "results.csv").string(), line_no), "run", "run index out of range");
       if (rows.count(idx))
         throw InputError(location((d / "results.csv").string(), line_no), "run",
                          fmt::format("run {} is also in {}", idx, owner[idx].string()));
@@ -421,8 +437,9 @@ void merge_shards(const std::vector<fs::path>& dirs, const fs::path& out) {
   if (static_cast<std::int64_t>(rows.size()) != runs) {
     std::int64_t missing = 0;
     while (rows.count(missing)) ++missing;
-    throw InputError("sweep merge", "DIR", fmt::format("the shards hold {} of {} runs; run {} is missing (is a shard left out?)",
-                                                       rows.size(), runs, missing));
+    throw InputError("sweep merge", "DIR",
+                     fmt::format("the shards hold {} of {} runs; run {} is missing (is a shard left out?)", rows.size(),
+                                 runs, missing));
   }
   std::string csv = header + "\n";
   for (const auto& [i, line] : rows) csv += line + "\n";

@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 namespace tres::sweep {
 namespace {
 
-constexpr std::string_view kTopKeys[] = {"title", "base", "set", "grid", "latin_hypercube", "monte_carlo",
-                                         "one_at_a_time", "plot"};
+constexpr std::string_view kTopKeys[] = {"title",           "base",        "set",           "grid",
+                                         "latin_hypercube", "monte_carlo", "one_at_a_time", "plot"};
 constexpr std::string_view kSampleKeys[] = {"runs", "seed", "vary"};
 constexpr std::string_view kOneAtATimeKeys[] = {"vary"};
 // The model-variant choices one_at_a_time may vary, with their levels in sim::AeroLaw's order.
@@ -42,7 +42,8 @@ std::optional<sim::FieldUnit> variable_unit(std::string_view name) {
   using namespace sim;
   if (name == "PA2") return FieldUnit{dim::length, "ft"};
   if (name == "airspeed") return FieldUnit{dim::speed, "ft/s"};
-  if (name == "flight_path_angle" || name == "THAV" || name == "THAB" || name == "THAR") return FieldUnit{dim::angle, "deg"};
+  if (name == "flight_path_angle" || name == "THAV" || name == "THAB" || name == "THAR")
+    return FieldUnit{dim::angle, "deg"};
   if (name == "WA1" || name == "WA2" || name == "WA3") return FieldUnit{dim::angular_rate, "deg/s"};
   if (name == "DVA1" || name == "DVA2" || name == "DVA3") return FieldUnit{dim::acceleration, "ft/s^2"};
   if (name == "TRF" || name == "start") return FieldUnit{dim::time, "s"};
@@ -51,8 +52,9 @@ std::optional<sim::FieldUnit> variable_unit(std::string_view name) {
 }
 
 std::vector<std::string_view> variable_names() {
-  std::vector<std::string_view> names{"PA2", "airspeed", "flight_path_angle", "THAV", "THAB", "THAR",
-                                      "WA1", "WA2", "WA3", "DVA1", "DVA2", "DVA3", "TRF", "start"};
+  std::vector<std::string_view> names{
+      "PA2", "airspeed", "flight_path_angle", "THAV", "THAB", "THAR", "WA1", "WA2", "WA3", "DVA1", "DVA2", "DVA3",
+      "TRF", "start"};
   for (const auto& p : sim::parameter_table()) names.push_back(p.name);
   return names;
 }
@@ -72,7 +74,9 @@ struct Quantity {
 
 Quantity read_quantity(const YamlContext& c, const YAML::Node& n, const std::string& field, const sim::FieldUnit& fu) {
   if (!n.IsScalar() || n.Scalar().empty())
-    c.fail(n, field, fmt::format("expected a number, bare in {} or with a unit", fu.bare_unit.empty() ? "no unit" : fu.bare_unit));
+    c.fail(
+        n, field,
+        fmt::format("expected a number, bare in {} or with a unit", fu.bare_unit.empty() ? "no unit" : fu.bare_unit));
   const std::string text = trim(n.Scalar());
   std::string err;
   if (!sim::parse_quantity(text, fu, err)) c.fail(n, field, err);
@@ -88,16 +92,19 @@ Quantity read_quantity(const YamlContext& c, const YAML::Node& n, const std::str
   return q;
 }
 
-void same_unit(const YamlContext& c, const YAML::Node& n, const std::string& field, Variable& v, const Quantity& q, bool first) {
+void same_unit(const YamlContext& c, const YAML::Node& n, const std::string& field, Variable& v, const Quantity& q,
+               bool first) {
   if (first) {
     v.unit = q.unit;
     return;
   }
   if (q.unit != v.unit)
-    c.fail(n, field, fmt::format("mixed units '{}' and '{}'; give every value of one variable in the same unit", v.unit, q.unit));
+    c.fail(n, field,
+           fmt::format("mixed units '{}' and '{}'; give every value of one variable in the same unit", v.unit, q.unit));
 }
 
-std::int64_t read_int(const YamlContext& c, const YAML::Node& n, const std::string& field, std::int64_t lo, std::int64_t hi) {
+std::int64_t read_int(const YamlContext& c, const YAML::Node& n, const std::string& field, std::int64_t lo,
+                      std::int64_t hi) {
   std::int64_t v = 0;
   const std::string text = n.IsScalar() ? trim(n.Scalar()) : std::string{};
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -151,8 +158,11 @@ Variable read_grid_axis(const YamlContext& c, const YAML::Node& key, const YAML:
     }
     // v_k = from + (to - from) k / (steps - 1); the last is `to` exactly.
     for (std::int64_t k = 0; k < steps; ++k) {
-      if (k == steps - 1 && steps > 1) v.values.push_back(to.number);
-      else v.values.push_back(from.number + (to.number - from.number) * static_cast<double>(k) / static_cast<double>(std::max<std::int64_t>(1, steps - 1)));
+      if (k == steps - 1 && steps > 1)
+        v.values.push_back(to.number);
+      else
+        v.values.push_back(from.number + (to.number - from.number) * static_cast<double>(k) /
+                                             static_cast<double>(std::max<std::int64_t>(1, steps - 1)));
     }
   } else if (n.IsScalar()) {
     const Quantity q = read_quantity(c, n, field, fu);
@@ -238,8 +248,9 @@ Variable read_factor(const YamlContext& c, const YAML::Node& key, const YAML::No
       const auto it = n[i].IsScalar() ? std::find(std::begin(kAeroLevels), std::end(kAeroLevels), trim(n[i].Scalar()))
                                       : std::end(kAeroLevels);
       if (it == std::end(kAeroLevels))
-        c.fail(n[i], field, fmt::format("'{}' is not a drag law; expected cg or distributed",
-                                        n[i].IsScalar() ? n[i].Scalar() : "?"));
+        c.fail(
+            n[i], field,
+            fmt::format("'{}' is not a drag law; expected cg or distributed", n[i].IsScalar() ? n[i].Scalar() : "?"));
       v.values.push_back(static_cast<double>(it - std::begin(kAeroLevels)));
     } else {
       const Quantity q = read_quantity(c, n[i], field, info->unit);
@@ -295,7 +306,8 @@ void apply_variable(sim::Scenario& s, const Variable& v, double value, const std
   try {
     sim::apply_setting(s, v.name, v.text(value), v.where);
   } catch (const InputError& e) {
-    throw InputError(v.where, e.field() == v.name ? v.field : e.field(), what.empty() ? e.message() : fmt::format("{}: {}", what, e.message()));
+    throw InputError(v.where, e.field() == v.name ? v.field : e.field(),
+                     what.empty() ? e.message() : fmt::format("{}: {}", what, e.message()));
   }
 }
 
@@ -303,10 +315,14 @@ void apply_variable(sim::Scenario& s, const Variable& v, double value, const std
 
 const char* to_string(Sampling s) {
   switch (s) {
-    case Sampling::grid: return "grid";
-    case Sampling::latin_hypercube: return "latin_hypercube";
-    case Sampling::monte_carlo: return "monte_carlo";
-    case Sampling::one_at_a_time: return "one_at_a_time";
+    case Sampling::grid:
+      return "grid";
+    case Sampling::latin_hypercube:
+      return "latin_hypercube";
+    case Sampling::monte_carlo:
+      return "monte_carlo";
+    case Sampling::one_at_a_time:
+      return "one_at_a_time";
   }
   return "?";
 }
@@ -329,7 +345,8 @@ namespace {
 /// applied to it, each refused at its key.
 void read_base(const YamlContext& c, const YAML::Node& root, const fs::path& file, Sweep& sw) {
   if (!root["base"] || !root["base"].IsScalar() || root["base"].Scalar().empty())
-    c.fail(root["base"] ? root["base"] : root, "base", "missing; expected the base scenario file, relative to this file");
+    c.fail(root["base"] ? root["base"] : root, "base",
+           "missing; expected the base scenario file, relative to this file");
   sw.base_file = file.parent_path() / root["base"].Scalar();
   // A device or a pipe here is a mistake (base: /dev/stdin used to wait for ever).
   if (const std::string problem = input_file_problem(sw.base_file, FileKinds::regular_only); problem == "not found")
@@ -383,7 +400,8 @@ void read_sampling(const YamlContext& c, const YAML::Node& root, bool lhs, Sweep
   if (!m["runs"]) c.fail(m, section + ".runs", "missing; the number of runs");
   sw.runs = read_int(c, m["runs"], section + ".runs", 1, lhs ? 10'000'000 : kMaxRuns);
   if (!m["seed"]) c.fail(m, section + ".seed", "missing; an integer, so the sample can be reproduced");
-  sw.seed = static_cast<std::uint64_t>(read_int(c, m["seed"], section + ".seed", 0, std::numeric_limits<std::int64_t>::max()));
+  sw.seed = static_cast<std::uint64_t>(
+      read_int(c, m["seed"], section + ".seed", 0, std::numeric_limits<std::int64_t>::max()));
   if (!m["vary"] || !m["vary"].IsMap() || m["vary"].size() == 0)
     c.fail(m["vary"] ? m["vary"] : m, section + ".vary", "expected a mapping of variables to distributions");
   for (const auto& kv : m["vary"]) {
@@ -441,9 +459,12 @@ Sweep parse_sweep(const std::string& text, const fs::path& file) {
     c.fail(root, sections == 0 ? "grid" : "monte_carlo",
            sections == 0 ? "missing; give one of grid:, latin_hypercube:, monte_carlo:, one_at_a_time:"
                          : "give only one of grid:, latin_hypercube:, monte_carlo:, one_at_a_time:");
-  if (const auto& g = root["grid"]) read_grid(c, g, sw);
-  else if (const auto& o = root["one_at_a_time"]) read_one_at_a_time(c, o, sw);
-  else read_sampling(c, root, static_cast<bool>(root["latin_hypercube"]), sw);
+  if (const auto& g = root["grid"])
+    read_grid(c, g, sw);
+  else if (const auto& o = root["one_at_a_time"])
+    read_one_at_a_time(c, o, sw);
+  else
+    read_sampling(c, root, static_cast<bool>(root["latin_hypercube"]), sw);
   check_every_run(sw);
   return sw;
 }
@@ -513,7 +534,8 @@ Shard parse_shard(const std::string& text) {
   };
   if (slash == std::string::npos || !num(std::string_view(text).substr(0, slash), s.index) ||
       !num(std::string_view(text).substr(slash + 1), s.count) || s.count < 1 || s.index < 1 || s.index > s.count)
-    throw InputError("", "shard", (text.empty() ? "" : text + ": ") + "expected I/N with 1 <= I <= N, e.g. --shard 3/8");
+    throw InputError("", "shard",
+                     (text.empty() ? "" : text + ": ") + "expected I/N with 1 <= I <= N, e.g. --shard 3/8");
   return s;
 }
 
@@ -536,8 +558,10 @@ nlohmann::ordered_json sweep_json(const Sweep& sw, const Shard& shard) {
   j["sampling"] = to_string(sw.sampling);
   j["runs"] = sw.runs;
   const bool random = sw.sampling == Sampling::latin_hypercube || sw.sampling == Sampling::monte_carlo;
-  if (!random) j["seed"] = nullptr;
-  else j["seed"] = sw.seed;
+  if (!random)
+    j["seed"] = nullptr;
+  else
+    j["seed"] = sw.seed;
   j["random"] = !random ? nlohmann::ordered_json(nullptr)
                         : nlohmann::ordered_json(
                               "xoshiro256** per run, keyed by mix64(mix64(seed) ^ mix64(0x9E3779B97F4A7C15 (i + 1))); "

@@ -51,8 +51,10 @@ bool have(const char* tool) {
 
 /// "N,W,H" from ffprobe: frames decoded, width, height.
 std::string probe(const fs::path& mp4) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=nb_read_frames,width,height -of csv=p=0 '" + mp4.string() + "'";
+  const std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height -of csv=p=0 '" +
+      mp4.string() + "'";
   std::string out;
   if (FILE* p = ::popen(cmd.c_str(), "r")) {
     char buf[256];
@@ -155,7 +157,10 @@ TEST(Frame, GoldenFrame) {
   if (!image::pixels_equal(img, want)) {
     int differ = 0;
     for (std::size_t i = 0; i + 3 < img.rgba.size() && img.rgba.size() == want.rgba.size(); i += 4) {
-      differ += (img.rgba[i] != want.rgba[i] || img.rgba[i + 1] != want.rgba[i + 1] || img.rgba[i + 2] != want.rgba[i + 2]) ? 1 : 0;
+      differ +=
+          (img.rgba[i] != want.rgba[i] || img.rgba[i + 1] != want.rgba[i + 1] || img.rgba[i + 2] != want.rgba[i + 2])
+              ? 1
+              : 0;
     }
     const fs::path actual = fs::path(TRES_BINARY_DIR) / ("golden-actual-" + name);
     image::write_png(actual, img, {{"stack_fingerprint", fingerprint}});
@@ -190,7 +195,8 @@ TEST(Animate, TinyClipFramesAndMp4) {
   EXPECT_EQ(png.metadata.at("t_s"), "0.150000");
   EXPECT_EQ(png.metadata.at("stack_fingerprint"), maker().fingerprint());
   EXPECT_FALSE(any_partial(out));
-  if (!have("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed: the MP4 half of this test is skipped (" << r.note << ")";
+  if (!have("ffmpeg"))
+    GTEST_SKIP() << "ffmpeg is not installed: the MP4 half of this test is skipped (" << r.note << ")";
   EXPECT_TRUE(r.video_written) << r.note;
   ASSERT_TRUE(fs::exists(out / "animation.mp4"));
   if (!have("ffprobe")) GTEST_SKIP() << "ffprobe is not installed: cannot count the MP4's frames";
@@ -290,7 +296,7 @@ TEST(Animate, CommandLineExitCodes) {
     const int s = std::system((cmd + " >/dev/null 2>&1").c_str());
     return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
   };
-  EXPECT_EQ(status(exe + " animate '" + run.string() + "' -o '" + out.string() + "' --size 100x" ), 2);
+  EXPECT_EQ(status(exe + " animate '" + run.string() + "' -o '" + out.string() + "' --size 100x"), 2);
   EXPECT_EQ(status(exe + " animate '" + run.string() + "' -o '" + out.string() + "' --camera orbit"), 2);
   EXPECT_EQ(status(exe + " animate '" + run.string() + "' -o '" + out.string() +
                    "' --size 160x90 --start 0.1 --end 0.12 --fps 50 --slowmo 1 --no-video"),

@@ -25,11 +25,10 @@ void expect_near(const Eigen::Vector3d& got, const Eigen::Vector3d& want, const 
 // the aircraft (R_EM = Rx(90 deg), so R_AM = I), rocket axis along the aircraft's up axis
 // (R_ER = Rx(90 deg) Rz(90 deg), q = (0.5, 0.5, -0.5, 0.5), so R_AR = Rz(90 deg), r1 = a2).
 History hand_checked_row(double thrust = 1000.0, double line = 1.0) {
-  return make_history({{"T", {0.2}},     {"PA1", {100.0}},   {"PA2", {10000.0}}, {"THAR", {90.0}},
-                       {"AMA1", {1.0}},  {"AMA2", {2.0}},    {"AMA3", {3.0}},    {"ARA1", {-1.7}},
-                       {"ARA2", {2.6}},  {"ARA3", {0.0}},    {"THRUST", {thrust}}, {"GEES", {8.0}},
-                       {"S", {1.25}},    {"LINE", {line}},   {"CREW", {1.0}},    {"QM0", {kHalf}},
-                       {"QM1", {kHalf}}, {"QR0", {0.5}},     {"QR1", {0.5}},     {"QR2", {-0.5}},
+  return make_history({{"T", {0.2}},         {"PA1", {100.0}}, {"PA2", {10000.0}}, {"THAR", {90.0}}, {"AMA1", {1.0}},
+                       {"AMA2", {2.0}},      {"AMA3", {3.0}},  {"ARA1", {-1.7}},   {"ARA2", {2.6}},  {"ARA3", {0.0}},
+                       {"THRUST", {thrust}}, {"GEES", {8.0}},  {"S", {1.25}},      {"LINE", {line}}, {"CREW", {1.0}},
+                       {"QM0", {kHalf}},     {"QM1", {kHalf}}, {"QR0", {0.5}},     {"QR1", {0.5}},   {"QR2", {-0.5}},
                        {"QR3", {0.5}}});
 }
 
@@ -138,7 +137,8 @@ TEST(Scene, SlackLineSagsDownwardWithItsLength) {
   expect_near(line->points_W.front(), {-1.7, 1.4, 0.0}, "slack line starts at the tie point");
   expect_near(line->points_W.back(), {1.0, 3.5, 3.0}, "slack line ends at the harness");
   double length = 0.0;
-  for (std::size_t i = 0; i + 1 < line->points_W.size(); ++i) length += (line->points_W[i + 1] - line->points_W[i]).norm();
+  for (std::size_t i = 0; i + 1 < line->points_W.size(); ++i)
+    length += (line->points_W[i + 1] - line->points_W[i]).norm();
   EXPECT_NEAR(length, 10.0, 1e-6) << "the drawn line is TL long";
   const Eigen::Vector3d mid = line->points_W[line->points_W.size() / 2];
   const Eigen::Vector3d chord_mid = 0.5 * (line->points_W.front() + line->points_W.back());
@@ -256,8 +256,9 @@ TEST(Sampling, MissingColumnIsAnInputErrorNamingIt) {
 
 TEST(Scene, HudCarriesTheVerdictInLinesOfAtMostSixtyCharacters) {
   Outcome o;
-  o.text = "Extracted at 0.26 s; egress 0.33 s; miss 8.2 ft (wing_left at 0.36 s); tail +31 ft; snatch 24.7 g, "
-           "pull 9.1 g; DRI 17.1";
+  o.text =
+      "Extracted at 0.26 s; egress 0.33 s; miss 8.2 ft (wing_left at 0.36 s); tail +31 ft; snatch 24.7 g, "
+      "pull 9.1 g; DRI 17.1";
   EXPECT_EQ(hud_verdict(o), o.text);  // success unknown: the line alone
   o.success = true;
   const std::string verdict = hud_verdict(o);

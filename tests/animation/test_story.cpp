@@ -11,9 +11,9 @@
 #include "anim_fixture.hpp"
 #include "tres/image/image.hpp"
 #include "tres/render/animation.hpp"
-#include "tres/render/sheets.hpp"
 #include "tres/render/plot.hpp"
 #include "tres/render/schedule.hpp"
+#include "tres/render/sheets.hpp"
 #include "tres/render/story.hpp"
 #include "tres/test_support/synthetic_run.hpp"
 
@@ -62,8 +62,11 @@ struct Framed {
   BoxScene box;
   Story story;
   Framed(const fs::path& dir, const std::string& camera, Layout layout, int w, int h)
-      : run(read_run(dir)), track(run.history), box(camera),
-        story(make_story(run, track, BodySizes::from(run.scenario), &box.aircraft, track.t_first(), track.t_last(), layout, w, h)) {}
+      : run(read_run(dir)),
+        track(run.history),
+        box(camera),
+        story(make_story(run, track, BodySizes::from(run.scenario), &box.aircraft, track.t_first(), track.t_last(),
+                         layout, w, h)) {}
   Scene scene(double t_s, const FrameTime& f) const {
     const SceneState s = track.at(t_s);
     Scene sc = build_scene(s, box.setup);
@@ -227,14 +230,15 @@ TEST(Story, FollowCameraShowsTheCrewmanAtLeast48PxTall) {
   // extent on screen is at least 48 px.
   const fs::path dir = fs::path(TRES_BINARY_DIR) / "tests_tmp" / "story_cond1";
   fs::remove_all(dir);
-  const std::string cmd = std::string(TRES_EXE) + " run " + TRES_SOURCE_DIR + "/report/conditions/condition-01.yaml -o " +
-                          dir.string() + " -q";
+  const std::string cmd = std::string(TRES_EXE) + " run " + TRES_SOURCE_DIR +
+                          "/report/conditions/condition-01.yaml -o " + dir.string() + " -q";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const RunData run = read_run(dir);
   const StateTrack track(run.history);
   const BodySizes sizes = BodySizes::from(run.scenario);
   const tres::assets::Model aircraft = box_aircraft();
-  const Story story = make_story(run, track, sizes, &aircraft, track.t_first(), track.t_last(), Layout::kSingle, 960, 540);
+  const Story story =
+      make_story(run, track, sizes, &aircraft, track.t_first(), track.t_last(), Layout::kSingle, 960, 540);
   ASSERT_TRUE(story.key);
   EXPECT_FALSE(story.key->strike);
   BoxScene box("follow");
@@ -243,8 +247,10 @@ TEST(Story, FollowCameraShowsTheCrewmanAtLeast48PxTall) {
   Scene scene = build_scene(s, box.setup);
   tell_story(scene, s, story, {s.t_s, 16.0, true, 3.0}, "follow");
   const Eigen::Vector3d up_A = s.R_AM().col(1);
-  const Eigen::Vector3d head = scene.camera.to_pixel(scene.T_WA * tres::model::head_point(s.p_AM_A, up_A, sizes), 960, 540);
-  const Eigen::Vector3d feet = scene.camera.to_pixel(scene.T_WA * tres::model::feet_point(s.p_AM_A, up_A, sizes), 960, 540);
+  const Eigen::Vector3d head =
+      scene.camera.to_pixel(scene.T_WA * tres::model::head_point(s.p_AM_A, up_A, sizes), 960, 540);
+  const Eigen::Vector3d feet =
+      scene.camera.to_pixel(scene.T_WA * tres::model::feet_point(s.p_AM_A, up_A, sizes), 960, 540);
   const double extent = std::hypot(head.x() - feet.x(), head.y() - feet.y());
   std::printf("crewman on screen at the nearest approach (%.3f s): %.1f px\n", story.key->t_s, extent);
   EXPECT_GE(extent, 48.0);

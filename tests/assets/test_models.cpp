@@ -160,8 +160,8 @@ constexpr std::array<const char*, 4> kHalves = {"wing_left", "wing_right", "tail
 TEST(AssetsAircraft, NamedPartsUnderTheRoot) {
   const Model m = tres::assets::load_aircraft();
   EXPECT_EQ(m.name, "aircraft");
-  for (const char* name : {"fuselage", "canopy", "wing_left", "wing_right", "tailplane_left", "tailplane_right", "fin",
-                           "propeller"}) {
+  for (const char* name :
+       {"fuselage", "canopy", "wing_left", "wing_right", "tailplane_left", "tailplane_right", "fin", "propeller"}) {
     const MeshPart* p = m.find(name);
     ASSERT_NE(p, nullptr) << name;
     EXPECT_EQ(p->parent, "aircraft") << name;
@@ -199,9 +199,9 @@ TEST(AssetsAircraft, BoundingBoxMatchesPublishedDimensions) {
   EXPECT_NEAR(fin_box.min().x(), -24.85, kPosTol);
   // Each half spans from its root at the fuselage's side (|z| under 2.5, the fuselage's widest
   // half-width) to its tip: the wing's at |z| = 25, the tailplane's at 8.5; left at z < 0.
-  for (const auto& [name, tip, sign] : {std::tuple{"wing_left", 25.0, -1.0}, std::tuple{"wing_right", 25.0, 1.0},
-                                        std::tuple{"tailplane_left", 8.5, -1.0},
-                                        std::tuple{"tailplane_right", 8.5, 1.0}}) {
+  for (const auto& [name, tip, sign] :
+       {std::tuple{"wing_left", 25.0, -1.0}, std::tuple{"wing_right", 25.0, 1.0},
+        std::tuple{"tailplane_left", 8.5, -1.0}, std::tuple{"tailplane_right", 8.5, 1.0}}) {
     const MeshPart* p = m.find(name);
     ASSERT_NE(p, nullptr) << name;
     double inner = 1e300;
@@ -221,9 +221,9 @@ TEST(AssetsAircraft, TriangleCounts) {
   // Exact counts of the committed generator (regression: a change to the generator updates
   // these on purpose). Low poly: a few thousand in total.
   const std::map<std::string, std::size_t> expected = {
-      {"fuselage", 1360},       {"wing_left", 296},        {"wing_right", 296},       {"tailplane_left", 136},
-      {"tailplane_right", 136}, {"fin", 192},              {"propeller", 32},         {"propeller_blades", 128},
-      {"canopy", 180}};
+      {"fuselage", 1360},      {"wing_left", 296},        {"wing_right", 296},
+      {"tailplane_left", 136}, {"tailplane_right", 136},  {"fin", 192},
+      {"propeller", 32},       {"propeller_blades", 128}, {"canopy", 180}};
   std::size_t total = 0;
   for (const auto& [name, n] : expected) {
     ASSERT_NE(m.find(name), nullptr) << name;
@@ -321,7 +321,8 @@ TEST(AssetsAircraft, LeftAndRightHalvesMirrorEachOther) {
   // The left half is the right one mirrored in z (x and y the same, z negated, the winding
   // reversed), to 1e-9 ft.
   const Model m = tres::assets::load_aircraft();
-  for (const auto& [left, right] : {std::pair{"wing_left", "wing_right"}, std::pair{"tailplane_left", "tailplane_right"}}) {
+  for (const auto& [left, right] :
+       {std::pair{"wing_left", "wing_right"}, std::pair{"tailplane_left", "tailplane_right"}}) {
     ASSERT_NE(m.find(left), nullptr);
     ASSERT_NE(m.find(right), nullptr);
     const std::vector<Tri9> l = canonical_triangles(*m.find(left), true);
@@ -376,7 +377,7 @@ TEST(AssetsRocket, SizesAndTiePoint) {
   const Eigen::AlignedBox3d box = m.bounds_ft();
   EXPECT_NEAR(box.min().x(), -1.18, kPosTol);  // RL = 2.36 ft centred on the CG
   EXPECT_NEAR(box.max().x(), 1.18, kPosTol);
-  EXPECT_NEAR(box.max().y(), 0.2, kPosTol);    // radius 0.2 ft (docs/model.md §10)
+  EXPECT_NEAR(box.max().y(), 0.2, kPosTol);  // radius 0.2 ft (docs/model.md §10)
   const tres::assets::Marker* tie = m.find_marker("tie_point");
   ASSERT_NE(tie, nullptr);
   // assimp holds node transforms in float32: kPosTol.
@@ -388,12 +389,21 @@ TEST(AssetsRocket, SizesAndTiePoint) {
 
 TEST(AssetsCrewman, JointedFigureSizes) {
   const Model m = tres::assets::load_crewman();
-  const std::map<std::string, std::string> parent_of = {
-      {"torso", "crewman"}, {"head", "torso"}, {"visor", "head"},
-      {"upper_arm_left", "torso"}, {"upper_arm_right", "torso"}, {"forearm_left", "upper_arm_left"},
-      {"forearm_right", "upper_arm_right"}, {"hand_left", "forearm_left"}, {"hand_right", "forearm_right"},
-      {"thigh_left", "torso"}, {"thigh_right", "torso"}, {"shin_left", "thigh_left"},
-      {"shin_right", "thigh_right"}, {"foot_left", "shin_left"}, {"foot_right", "shin_right"}};
+  const std::map<std::string, std::string> parent_of = {{"torso", "crewman"},
+                                                        {"head", "torso"},
+                                                        {"visor", "head"},
+                                                        {"upper_arm_left", "torso"},
+                                                        {"upper_arm_right", "torso"},
+                                                        {"forearm_left", "upper_arm_left"},
+                                                        {"forearm_right", "upper_arm_right"},
+                                                        {"hand_left", "forearm_left"},
+                                                        {"hand_right", "forearm_right"},
+                                                        {"thigh_left", "torso"},
+                                                        {"thigh_right", "torso"},
+                                                        {"shin_left", "thigh_left"},
+                                                        {"shin_right", "thigh_right"},
+                                                        {"foot_left", "shin_left"},
+                                                        {"foot_right", "shin_right"}};
   for (const auto& [name, parent] : parent_of) {
     ASSERT_NE(m.find(name), nullptr) << name;
     EXPECT_EQ(m.find(name)->parent, parent) << name;
@@ -435,7 +445,8 @@ TEST(AssetsGenerator, RegeneratesTheCommittedFilesByteForByte) {
   const std::filesystem::path src = TRES_SOURCE_DIR;
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "tres_test_assets_regen";
   std::filesystem::remove_all(out);
-  const std::string cmd = "python3 '" + (src / "assets" / "generate_models.py").string() + "' --out '" + out.string() + "'";
+  const std::string cmd =
+      "python3 '" + (src / "assets" / "generate_models.py").string() + "' --out '" + out.string() + "'";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   for (const char* f : {"aircraft.gltf", "rocket.gltf", "crewman.gltf"}) {
     const std::string fresh = slurp(out / f);

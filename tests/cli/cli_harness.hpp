@@ -47,8 +47,8 @@ struct TempDir {
 /// (shell words: quote them yourself); stdout and stderr captured, no stdin.
 inline Invocation run_tres_with(const std::string& env, const std::string& args, const TempDir& tmp) {
   const auto out = tmp / ".stdout", err = tmp / ".stderr";
-  const std::string cmd = env + " '" + std::string(TRES_EXE) + "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
-                          "' </dev/null";
+  const std::string cmd =
+      env + " '" + std::string(TRES_EXE) + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   Invocation r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -62,7 +62,8 @@ inline Invocation run_tres(const std::string& args, const TempDir& tmp) { return
 /// With LD_DEBUG=libs the loader prints "find library=libX.so.N [0]; searching", then "trying
 /// file=/lib/.../libX.so.N" for every library it opens, before main or by dlopen.
 inline bool opens(const std::string& loader_log, const std::string& library) {
-  return loader_log.find("library=" + library) != std::string::npos || loader_log.find("/" + library) != std::string::npos;
+  return loader_log.find("library=" + library) != std::string::npos ||
+         loader_log.find("/" + library) != std::string::npos;
 }
 
 inline std::string source_path(const std::string& rel) { return std::string(TRES_SOURCE_DIR) + "/" + rel; }

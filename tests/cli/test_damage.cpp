@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 TEST(CliDamage, SummaryListsTheOtherFilesAndHashesItself) {
   TempDir tmp("damage_files");
-  const auto r = run_tres("run " + source_path("report/conditions/condition-01.yaml") + " -q -o " + (tmp / "out").string(), tmp);
+  const auto r =
+      run_tres("run " + source_path("report/conditions/condition-01.yaml") + " -q -o " + (tmp / "out").string(), tmp);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = slurp(tmp / "out" / "summary.json");
   const auto summary = nlohmann::json::parse(text);
@@ -31,7 +32,8 @@ TEST(CliDamage, SummaryListsTheOtherFilesAndHashesItself) {
     EXPECT_EQ(rec["bytes"].get<std::size_t>(), content.size());
     EXPECT_EQ(rec["hash"], xxh3_hex(content));
     if (std::string(name).ends_with(".csv")) {
-      EXPECT_EQ(rec["rows"].get<std::size_t>(), static_cast<std::size_t>(std::count(content.begin(), content.end(), '\n')) - 1);
+      EXPECT_EQ(rec["rows"].get<std::size_t>(),
+                static_cast<std::size_t>(std::count(content.begin(), content.end(), '\n')) - 1);
     } else {
       EXPECT_FALSE(rec.contains("rows"));
     }
@@ -48,10 +50,11 @@ TEST(CliDamage, SummaryListsTheOtherFilesAndHashesItself) {
 TEST(CliDamage, EveryHelpFooterListsTheExitCodes) {
   TempDir tmp("damage_help");
   const std::string footer =
-      "Exit codes: 0 success, 1 differences (compare), 2 bad input or damaged input, 3 internal error, 4 the environment "
+      "Exit codes: 0 success, 1 differences (compare), 2 bad input or damaged input, 3 internal error, 4 the "
+      "environment "
       "failed (disk full, file-size limit, unwritable path).";
-  for (const char* cmd : {"", "run", "validate", "params", "plot sheet", "plot conditions", "animate", "report", "compare", "sweep",
-                          "sweep merge"}) {
+  for (const char* cmd : {"", "run", "validate", "params", "plot sheet", "plot conditions", "animate", "report",
+                          "compare", "sweep", "sweep merge"}) {
     SCOPED_TRACE(cmd);
     const auto r = run_tres(std::string(cmd) + " --help", tmp);
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -62,7 +65,8 @@ TEST(CliDamage, EveryHelpFooterListsTheExitCodes) {
 TEST(CliDamage, AFailedWriteIsExitFourNamingTheFile) {
   TempDir tmp("damage_write");
   const auto blocker = tmp.write("blocker", "a file\n");
-  const auto r = run_tres("run " + source_path("report/conditions/condition-01.yaml") + " -q -o " + (blocker / "out").string(), tmp);
+  const auto r = run_tres(
+      "run " + source_path("report/conditions/condition-01.yaml") + " -q -o " + (blocker / "out").string(), tmp);
   EXPECT_EQ(r.exit_code, 4);
   EXPECT_EQ(r.err, blocker.string() + ": cannot create the output folder: Not a directory\n");
 }

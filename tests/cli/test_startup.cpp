@@ -14,11 +14,11 @@
 
 using namespace tres::test;
 
-
 TEST(CliStartup, VersionAndValidateOpenNoModelOrGlLibrary) {
   TempDir tmp("startup_light");
-  for (const std::string& args : {std::string("--version"), "validate '" + source_path("examples/condition-01.yaml") + "'",
-                                  std::string("params")}) {
+  for (const std::string& args :
+       {std::string("--version"), "validate '" + source_path("examples/condition-01.yaml") + "'",
+        std::string("params")}) {
     const auto r = run_tres_with("LD_DEBUG=libs", args, tmp);
     EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
     ASSERT_TRUE(opens(r.err, "libc.so")) << "LD_DEBUG=libs printed nothing: the checks below would be vacuous";

@@ -26,16 +26,19 @@ std::string message_of(auto&& f) {
 }
 
 TEST(YamlReader, SyntaxErrorNamesTheLine) {
-  EXPECT_EQ(message_of([] { (void)load_yaml("a: 1\nb: [1, 2\n", "f.yaml"); }).substr(0, 27), "f.yaml:3: YAML syntax error");
+  EXPECT_EQ(message_of([] { (void)load_yaml("a: 1\nb: [1, 2\n", "f.yaml"); }).substr(0, 27),
+            "f.yaml:3: YAML syntax error");
 }
 
 TEST(YamlReader, UnknownKeyNamesItAndTheAllowedOnes) {
   const YamlContext c{"f.yaml"};
   constexpr std::string_view allowed[] = {"title", "output"};
   const YAML::Node root = load_yaml("title: x\noutptu: 1\n", c.file);
-  EXPECT_EQ(message_of([&] { check_keys(c, root, allowed, "top."); }), "f.yaml:2: top.outptu: unknown key; did you mean 'output'?");
+  EXPECT_EQ(message_of([&] { check_keys(c, root, allowed, "top."); }),
+            "f.yaml:2: top.outptu: unknown key; did you mean 'output'?");
   const YAML::Node far = load_yaml("zzzzzzzz: 1\n", c.file);
-  EXPECT_EQ(message_of([&] { check_keys(c, far, allowed, ""); }), "f.yaml:1: zzzzzzzz: unknown key; expected one of: title, output");
+  EXPECT_EQ(message_of([&] { check_keys(c, far, allowed, ""); }),
+            "f.yaml:1: zzzzzzzz: unknown key; expected one of: title, output");
 }
 
 TEST(YamlReader, NearestName) {
@@ -59,15 +62,19 @@ TEST(YamlReader, AliasesAreBounded) {
   std::string text = "a0: &a0 [x, x]\n";
   for (int i = 1; i <= 30; ++i) text += fmt::format("a{0}: &a{0} [*a{1}, *a{1}]\n", i, i - 1);
   const YAML::Node n = load_yaml(text, c.file);
-  EXPECT_NE(message_of([&] { (void)yaml_to_json<nlohmann::json>(c, n, "meta", YamlScalars::typed); })
-                .find(": meta: more than 100000 values (YAML aliases expanding?); expected a small mapping"),
+  EXPECT_NE(message_of([&] {
+              (void)yaml_to_json<nlohmann::json>(c, n, "meta", YamlScalars::typed);
+            }).find(": meta: more than 100000 values (YAML aliases expanding?); expected a small mapping"),
             std::string::npos);
   const YAML::Node self = load_yaml("p: &p {x: *p}\n", c.file);
-  EXPECT_NE(message_of([&] { (void)yaml_to_json<nlohmann::ordered_json>(c, self, "plot", YamlScalars::strings); })
-                .find("plot: nested more than 64 levels deep"),
+  EXPECT_NE(message_of([&] {
+              (void)yaml_to_json<nlohmann::ordered_json>(c, self, "plot", YamlScalars::strings);
+            }).find("plot: nested more than 64 levels deep"),
             std::string::npos);
   const std::string long_text = fmt::format("a: &s {}\nb: [*s, *s]\n", std::string(600000, 'x'));
-  EXPECT_EQ(message_of([&] { (void)yaml_to_json<nlohmann::json>(c, load_yaml(long_text, c.file), "meta", YamlScalars::typed); }),
+  EXPECT_EQ(message_of([&] {
+              (void)yaml_to_json<nlohmann::json>(c, load_yaml(long_text, c.file), "meta", YamlScalars::typed);
+            }),
             "f.yaml:1: meta: more than 1 MiB of text (YAML aliases expanding?); expected a small mapping");
 }
 
@@ -78,7 +85,8 @@ TEST(YamlReader, Utf8IsCheckedBeforeTheTextBound) {
   const YamlContext c{"f.yaml"};
   const YAML::Node n = load_yaml(fmt::format("a: \"\\_{}\"\n", std::string(1100000, 'x')), c.file);
   const std::string expected = fmt::format("f.yaml:1: plot: {}", kNotUtf8AfterYaml);
-  EXPECT_EQ(message_of([&] { (void)yaml_to_json<nlohmann::ordered_json>(c, n, "plot", YamlScalars::strings); }), expected);
+  EXPECT_EQ(message_of([&] { (void)yaml_to_json<nlohmann::ordered_json>(c, n, "plot", YamlScalars::strings); }),
+            expected);
   EXPECT_EQ(message_of([&] { (void)utf8_scalar(c, n["a"], "plot"); }), expected);
 }
 

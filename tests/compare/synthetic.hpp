@@ -23,22 +23,33 @@ inline void blend(image::Image& img, int x, int y, std::array<std::uint8_t, 3> r
   if (x < 0 || y < 0 || x >= img.width || y >= img.height || coverage <= 0.0) return;
   std::uint8_t* p = img.at(x, y);
   const double c = std::min(1.0, coverage);
-  for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(p[k] + (rgb[static_cast<std::size_t>(k)] - p[k]) * c));
+  for (int k = 0; k < 3; ++k)
+    p[k] = static_cast<std::uint8_t>(std::lround(p[k] + (rgb[static_cast<std::size_t>(k)] - p[k]) * c));
 }
 
 /// 5x7 bitmaps, one row per byte, bit 4 = leftmost.
 inline std::array<std::uint8_t, 7> glyph(char c) {
   switch (c) {
-    case '0': return {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E};
-    case '1': return {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E};
-    case '5': return {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E};
-    case '6': return {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E};
-    case '7': return {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08};
-    case '9': return {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C};
-    case 'T': return {0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04};
-    case 'S': return {0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E};
-    case '.': return {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C};
-    default: return {};
+    case '0':
+      return {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E};
+    case '1':
+      return {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E};
+    case '5':
+      return {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E};
+    case '6':
+      return {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E};
+    case '7':
+      return {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08};
+    case '9':
+      return {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C};
+    case 'T':
+      return {0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04};
+    case 'S':
+      return {0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E};
+    case '.':
+      return {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C};
+    default:
+      return {};
   }
 }
 
@@ -46,10 +57,18 @@ inline image::Image make_figure(const FigureSpec& s = {}) {
   image::Image img(s.width, s.height);
   const std::array<std::uint8_t, 3> black{0, 0, 0}, grid{220, 220, 220}, text{40, 40, 40};
   const int x0 = 40, x1 = s.width - 20, y0 = 40, y1 = s.height - 40;
-  for (int x = x0; x <= x1; x += 40) for (int y = y0; y <= y1; ++y) blend(img, x, y, grid, 1.0);
-  for (int y = y0; y <= y1; y += 40) for (int x = x0; x <= x1; ++x) blend(img, x, y, grid, 1.0);
-  for (int x = x0; x <= x1; ++x) { blend(img, x, y0, black, 1.0); blend(img, x, y1, black, 1.0); }
-  for (int y = y0; y <= y1; ++y) { blend(img, x0, y, black, 1.0); blend(img, x1, y, black, 1.0); }
+  for (int x = x0; x <= x1; x += 40)
+    for (int y = y0; y <= y1; ++y) blend(img, x, y, grid, 1.0);
+  for (int y = y0; y <= y1; y += 40)
+    for (int x = x0; x <= x1; ++x) blend(img, x, y, grid, 1.0);
+  for (int x = x0; x <= x1; ++x) {
+    blend(img, x, y0, black, 1.0);
+    blend(img, x, y1, black, 1.0);
+  }
+  for (int y = y0; y <= y1; ++y) {
+    blend(img, x0, y, black, 1.0);
+    blend(img, x1, y, black, 1.0);
+  }
   // The curve y(x) = mid + A sin(x / 30), 1.5 px wide, coverage = clamp(0.75 + 0.5 - distance).
   const double mid = 0.5 * (y0 + y1) + s.curve_shift_px;
   for (int x = x0 + 1; x < x1; ++x) {

@@ -21,7 +21,9 @@ class CompareCli : public ::testing::Test {
       std::ofstream(tmp / d / "history.csv") << "T,PM1\n0,1\n0.005,1.1\n";
     }
   }
-  std::string dirs() const { return (tmp / "a").string() + " " + (tmp / "b").string() + " -o " + (tmp / "diff").string(); }
+  std::string dirs() const {
+    return (tmp / "a").string() + " " + (tmp / "b").string() + " -o " + (tmp / "diff").string();
+  }
 };
 
 TEST_F(CompareCli, IdenticalTreesExitZero) {
@@ -47,7 +49,8 @@ TEST_F(CompareCli, ChangesExitOneAndToleranceOverrides) {
 }
 
 TEST_F(CompareCli, BadInputExitsTwo) {
-  auto r = run_tres("compare " + (tmp / "a").string() + " " + (tmp / "nope").string() + " -o " + (tmp / "diff").string(), tmp);
+  auto r = run_tres(
+      "compare " + (tmp / "a").string() + " " + (tmp / "nope").string() + " -o " + (tmp / "diff").string(), tmp);
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("nope"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(tmp / "diff"));

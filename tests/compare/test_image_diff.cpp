@@ -19,7 +19,9 @@ constexpr PixelDiffOptions kPerceptual{.level = PixelLevel::kPerceptual};
 
 /// Reference SSIM: every window evaluated from scratch in doubles on the same 8-bit luma.
 double brute_min_ssim(const image::Image& a, const image::Image& b, int win) {
-  auto luma = [](const std::uint8_t* p) { return static_cast<double>((77 * p[0] + 150 * p[1] + 29 * p[2] + 128) >> 8); };
+  auto luma = [](const std::uint8_t* p) {
+    return static_cast<double>((77 * p[0] + 150 * p[1] + 29 * p[2] + 128) >> 8);
+  };
   const double c1 = (0.01 * 255) * (0.01 * 255), c2 = (0.03 * 255) * (0.03 * 255);
   double best = 1.0;
   for (int y = 0; y + win <= a.height; ++y) {
@@ -28,7 +30,11 @@ double brute_min_ssim(const image::Image& a, const image::Image& b, int win) {
       for (int j = 0; j < win; ++j)
         for (int i = 0; i < win; ++i) {
           const double u = luma(a.at(x + i, y + j)), v = luma(b.at(x + i, y + j));
-          sx += u; sy += v; sxx += u * u; syy += v * v; sxy += u * v;
+          sx += u;
+          sy += v;
+          sxx += u * u;
+          syy += v * v;
+          sxy += u * v;
         }
       const double n = win * win, mx = sx / n, my = sy / n;
       const double vx = sxx / n - mx * mx, vy = syy / n - my * my, cxy = sxy / n - mx * my;
@@ -98,8 +104,8 @@ TEST(PixelDiff, ChangedLabel) {
   const auto a = make_figure(), b = make_figure({.label = "T 0.61 S"});
   const PixelDiff p = diff_pixels(a, b, kPerceptual);
   EXPECT_GT(p.differing, 40);
-  EXPECT_GT(p.largest_cluster, 25);      // beyond the default sheet limit
-  EXPECT_GE(p.bbox.y0, 12);               // inside the label's rows
+  EXPECT_GT(p.largest_cluster, 25);  // beyond the default sheet limit
+  EXPECT_GE(p.bbox.y0, 12);          // inside the label's rows
   EXPECT_LE(p.bbox.y1, 12 + 14);
 }
 
@@ -178,7 +184,8 @@ TEST(DiffImage, IndexedPictureDecodesToTheSamePixels) {
     const PixelDiff d = diff_pixels(a, b, kExact, &mask);
     const image::Image rgba = diff_image(a, mask, d.cluster_bbox);
     const image::IndexedImage indexed = diff_image_indexed(a, mask, d.cluster_bbox);
-    const image::DecodedPng back = image::decode_png(image::encode_png(indexed, {}, {.filter = image::PngFilter::kNone}));
+    const image::DecodedPng back =
+        image::decode_png(image::encode_png(indexed, {}, {.filter = image::PngFilter::kNone}));
     EXPECT_TRUE(image::pixels_equal(back.image, rgba)) << (band ? "band" : "two pixels");
   }
 }

@@ -38,7 +38,8 @@ std::string history(double pm1_bump = 0.0, int bump_row = -1, double extra_event
 }
 
 const ColumnDiff& column(const TableDiff& d, const std::string& name) {
-  for (const auto& c : d.columns) if (c.column == name) return c;
+  for (const auto& c : d.columns)
+    if (c.column == name) return c;
   throw std::runtime_error("no column " + name);
 }
 
@@ -145,19 +146,21 @@ TEST(JsonDiff, SummaryFieldByField) {
     "events":{"deploy":0.0901,"ground":null,"rail":[{"t":0.0,"event":"slip"},{"t":0.02,"event":"stick"}]},
     "outcome":{"clearance_ft":3.4,"dri":14.2}})");
   auto next = base;
-  next["tres_version"] = "0.2.0";                  // ignored
-  next["events"]["deploy"] = 0.0901 + 1e-12;       // within 1e-9
-  next["events"]["rail"][1]["t"] = 0.025;          // beyond
-  next["extracted"] = false;                       // bool: exact
-  next["outcome"].erase("dri");                    // removed
-  next["outcome"]["clear"] = true;                 // added
+  next["tres_version"] = "0.2.0";             // ignored
+  next["events"]["deploy"] = 0.0901 + 1e-12;  // within 1e-9
+  next["events"]["rail"][1]["t"] = 0.025;     // beyond
+  next["extracted"] = false;                  // bool: exact
+  next["outcome"].erase("dri");               // removed
+  next["outcome"]["clear"] = true;            // added
   const JsonDiff d = diff_json(base, next);
   EXPECT_TRUE(d.changed());
   auto has = [&](const std::string& path) {
-    return std::any_of(d.differences.begin(), d.differences.end(), [&](const JsonDifference& x) { return x.path == path; });
+    return std::any_of(d.differences.begin(), d.differences.end(),
+                       [&](const JsonDifference& x) { return x.path == path; });
   };
   auto find = [&](const std::string& path) -> const JsonDifference& {
-    for (const auto& x : d.differences) if (x.path == path) return x;
+    for (const auto& x : d.differences)
+      if (x.path == path) return x;
     throw std::runtime_error("no difference at " + path);
   };
   EXPECT_FALSE(has("tres_version"));

@@ -26,7 +26,8 @@ void put_png(const fs::path& p, const image::Image& img, const std::string& stac
 }
 
 const FileResult& file(const CompareResult& r, const std::string& path) {
-  for (const auto& f : r.files) if (f.path == path) return f;
+  for (const auto& f : r.files)
+    if (f.path == path) return f;
   throw std::runtime_error("no file " + path);
 }
 
@@ -56,9 +57,9 @@ TEST_F(Figures, EachKnownDifferenceIsClassifiedAtBothLevels) {
   for (const auto& c : cases) {
     const std::string name = std::string("sheets/") + c.name + "-sheet.png";
     put_png(base / name, make_figure(), kStackA);
-    put_png(next / name, make_figure(c.spec), kStackA);                      // exact
+    put_png(next / name, make_figure(c.spec), kStackA);  // exact
     put_png(base / ("p-" + name), make_figure(), kStackA);
-    put_png(next / ("p-" + name), make_figure(c.spec), kStackB);             // perceptual
+    put_png(next / ("p-" + name), make_figure(c.spec), kStackB);  // perceptual
   }
   put_png(base / "sheets/one-pixel-sheet.png", make_figure(), kStackA);
   put_png(next / "sheets/one-pixel-sheet.png", one_pixel, kStackA);

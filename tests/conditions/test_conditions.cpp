@@ -32,9 +32,7 @@ std::string read_all(const fs::path& path) {
 }
 
 /// "5 deg", "10000 ft" or a bare number: the number.
-double leading_number(const YAML::Node& node) {
-  return std::stod(node.as<std::string>());
-}
+double leading_number(const YAML::Node& node) { return std::stod(node.as<std::string>()); }
 
 struct Expected {
   int figure;             // result sheet
@@ -48,14 +46,14 @@ struct Expected {
 /// 7 = {18}, 8 = {19}, 9 = {20, 21}; 24 and 25 have none. Failures: 8, 9, 5b, 8b.
 const std::map<std::string, Expected>& expected_runs() {
   static const std::map<std::string, Expected> runs = {
-      {"1", {10, 2, true}},   {"2", {11, 3, true}},   {"3", {12, 3, true}},   {"4", {13, 3, true}},
-      {"5", {14, 3, true}},   {"8", {15, 4, false}},  {"9", {16, 4, false}},  {"10", {17, 4, true}},
-      {"11", {18, 4, true}},  {"12", {19, 5, true}},  {"13", {20, 5, true}},  {"14", {21, 5, true}},
-      {"15", {22, 5, true}},  {"16", {23, 5, true}},  {"17", {24, 6, true}},  {"18", {25, 7, true}},
-      {"19", {26, 8, true}},  {"20", {27, 9, true}},  {"21", {28, 9, true}},  {"22", {29, 2, true}},
-      {"23", {30, 2, true}},  {"24", {31, 0, true}},  {"25", {32, 0, true}},  {"1b", {33, 2, true}},
-      {"2b", {34, 3, true}},  {"3b", {35, 3, true}},  {"4b", {36, 3, true}},  {"5b", {37, 3, false}},
-      {"8b", {38, 4, false}}, {"9b", {39, 4, true}},  {"10b", {40, 4, true}},
+      {"1", {10, 2, true}},   {"2", {11, 3, true}},  {"3", {12, 3, true}},   {"4", {13, 3, true}},
+      {"5", {14, 3, true}},   {"8", {15, 4, false}}, {"9", {16, 4, false}},  {"10", {17, 4, true}},
+      {"11", {18, 4, true}},  {"12", {19, 5, true}}, {"13", {20, 5, true}},  {"14", {21, 5, true}},
+      {"15", {22, 5, true}},  {"16", {23, 5, true}}, {"17", {24, 6, true}},  {"18", {25, 7, true}},
+      {"19", {26, 8, true}},  {"20", {27, 9, true}}, {"21", {28, 9, true}},  {"22", {29, 2, true}},
+      {"23", {30, 2, true}},  {"24", {31, 0, true}}, {"25", {32, 0, true}},  {"1b", {33, 2, true}},
+      {"2b", {34, 3, true}},  {"3b", {35, 3, true}}, {"4b", {36, 3, true}},  {"5b", {37, 3, false}},
+      {"8b", {38, 4, false}}, {"9b", {39, 4, true}}, {"10b", {40, 4, true}},
   };
   return runs;
 }
@@ -76,7 +74,8 @@ TEST(Conditions, RegenerationIsByteIdentical) {
   std::string tmpl = (fs::temp_directory_path() / "tres-conditions-XXXXXX").string();
   ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
   const fs::path out = tmpl;
-  const std::string cmd = "python3 \"" + (kConditionsDir / "generate.py").string() + "\" --out \"" + out.string() + "\"";
+  const std::string cmd =
+      "python3 \"" + (kConditionsDir / "generate.py").string() + "\" --out \"" + out.string() + "\"";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
 
   std::set<std::string> generated, committed;
@@ -107,16 +106,22 @@ TEST(Conditions, FigureNumbersAndOutcomesMatchConditionsMd) {
     }
     EXPECT_EQ(meta["reference_outcome"].as<std::string>(), want.success ? "success" : "failure");
     EXPECT_TRUE(meta["reconstruction"].as<bool>());
-    EXPECT_NE(meta["reconstruction_note"].as<std::string>().find("reconstruction, not the test data"), std::string::npos);
+    EXPECT_NE(meta["reconstruction_note"].as<std::string>().find("reconstruction, not the test data"),
+              std::string::npos);
   }
 }
 
 TEST(Conditions, GroupsJsonMatchesConditionsMd) {
   // groups.json is JSON, which yaml-cpp reads as YAML.
   const YAML::Node doc = YAML::LoadFile((kConditionsDir / "groups.json").string());
-  const std::map<int, std::vector<std::string>> want_groups = {
-      {2, {"1", "22", "23"}}, {3, {"2", "3", "4", "5"}}, {4, {"8", "9", "10", "11"}},
-      {5, {"12", "13", "14", "15", "16"}}, {6, {"17"}}, {7, {"18"}}, {8, {"19"}}, {9, {"20", "21"}}};
+  const std::map<int, std::vector<std::string>> want_groups = {{2, {"1", "22", "23"}},
+                                                               {3, {"2", "3", "4", "5"}},
+                                                               {4, {"8", "9", "10", "11"}},
+                                                               {5, {"12", "13", "14", "15", "16"}},
+                                                               {6, {"17"}},
+                                                               {7, {"18"}},
+                                                               {8, {"19"}},
+                                                               {9, {"20", "21"}}};
   std::map<int, std::vector<std::string>> got_groups;
   for (const YAML::Node& g : doc["flight_condition_figures"]) {
     const int fig = g["figure"].as<int>();
@@ -195,7 +200,8 @@ TEST(Conditions, ScenariosAreBuiltAsConditionsMdSays) {
 
     const YAML::Node table = ac["table"];
     // 0 to TMAX + P at 0.1 s (docs/conditions.md: a start anywhere in the first period still has TMAX).
-    ASSERT_EQ(table.size(), static_cast<std::size_t>(std::lround((6.0 + period_s) / 0.1)) + 1) << "0 to 6.0 s + P at 0.1 s";
+    ASSERT_EQ(table.size(), static_cast<std::size_t>(std::lround((6.0 + period_s) / 0.1)) + 1)
+        << "0 to 6.0 s + P at 0.1 s";
     EXPECT_NEAR(table[table.size() - 1][0].as<double>(), 6.0 + period_s, 1e-12);
     for (std::size_t k = 0; k < table.size(); ++k) {
       const auto row = table[k].as<std::vector<double>>();
@@ -207,7 +213,8 @@ TEST(Conditions, ScenariosAreBuiltAsConditionsMdSays) {
       EXPECT_EQ(row[3], 0.0);
       for (int i = 0; i < 3; ++i) {
         const auto ui = static_cast<std::size_t>(i);
-        EXPECT_NEAR(row[4 + ui], mean[ui] + amp[ui] * std::sin(2.0 * std::numbers::pi * t_s / period_s + phase[ui]), kTol)
+        EXPECT_NEAR(row[4 + ui], mean[ui] + amp[ui] * std::sin(2.0 * std::numbers::pi * t_s / period_s + phase[ui]),
+                    kTol)
             << "WA" << i + 1 << " at " << t_s << " s";
       }
     }
@@ -274,7 +281,9 @@ TEST_P(SpinAxis, MeanRotationAxisWithin20DegOfVertical) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SpinRows, SpinAxis, ::testing::Values("3", "4", "5", "8", "9", "10", "11", "12", "13", "14"),
-                         [](const ::testing::TestParamInfo<const char*>& param_info) { return std::string("condition_") + param_info.param; });
+                         [](const ::testing::TestParamInfo<const char*>& param_info) {
+                           return std::string("condition_") + param_info.param;
+                         });
 
 TEST(Conditions, ErectSpinsTurnRight) {
   // docs/conditions.md: the erect spins turn to the right (WA1 > 0, WA2 < 0), i.e. the axis points

@@ -38,15 +38,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kRefusalHint = "(the run directory is damaged: run it again, or give --accept-damaged to draw it anyway)\n";
+const std::string kRefusalHint =
+    "(the run directory is damaged: run it again, or give --accept-damaged to draw it anyway)\n";
 
 /// Cases tried and how they ended, printed at the end of each test.
 struct Counts {
   const char* what;
   int tried = 0, redone = 0, refused = 0, failed_writes = 0, skipped = 0;
   ~Counts() {
-    std::printf("faults: %s: %d cases tried, %d redone, %d refused (exit 2), %d failed writes (exit 4), %d skipped\n", what,
-                tried, redone, refused, failed_writes, skipped);
+    std::printf("faults: %s: %d cases tried, %d redone, %d refused (exit 2), %d failed writes (exit 4), %d skipped\n",
+                what, tried, redone, refused, failed_writes, skipped);
   }
 };
 
@@ -74,12 +75,14 @@ std::vector<Damage> damages() {
       {"cut to one byte", [](const std::string& s) { return s.substr(0, 1); }},
       {"cut in half", [](const std::string& s) { return s.substr(0, s.size() / 2); }},
       {"cut by one byte", [](const std::string& s) { return s.substr(0, s.size() - 1); }},
-      {"a byte flipped", [](const std::string& s) {
+      {"a byte flipped",
+       [](const std::string& s) {
          std::string t = s;
          t[from_middle(t, [](char c) { return c != '\n' && c != '\x0b'; })] ^= 0x01;
          return t;
        }},
-      {"a digit changed", [](const std::string& s) {
+      {"a digit changed",
+       [](const std::string& s) {
          std::string t = s;
          char& c = t[from_middle(t, [](char x) { return x >= '0' && x <= '9'; })];
          c = c == '9' ? '8' : static_cast<char>(c + 1);
@@ -93,8 +96,10 @@ std::vector<Damage> damages() {
 /// Applies `d` to `file`; returns the damaged content (nullopt: deleted).
 std::optional<std::string> damage(const fs::path& file, const Damage& d) {
   const auto content = d.apply(slurp(file));
-  if (content) std::ofstream(file, std::ios::binary | std::ios::trunc) << *content;
-  else fs::remove(file);
+  if (content)
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << *content;
+  else
+    fs::remove(file);
   return content;
 }
 
@@ -110,7 +115,8 @@ std::uint64_t rows_of(const std::string& csv) {
 
 /// What the check says of run-directory file `name` whose pristine content and record in the
 /// pristine summary.json are given and whose content is now `now` (nullopt: deleted).
-std::string expected_problem(const std::string& name, const std::optional<std::string>& now, const nlohmann::json& summary) {
+std::string expected_problem(const std::string& name, const std::optional<std::string>& now,
+                             const nlohmann::json& summary) {
   if (name == "summary.json") {
     if (!now) return "summary.json: missing: the folder cannot be checked";
     if (!nlohmann::json::accept(*now)) {
@@ -121,28 +127,32 @@ std::string expected_problem(const std::string& name, const std::optional<std::s
     const std::size_t at = zeroed.find(key) + key.size();
     const std::string stated = zeroed.substr(at, 16);
     zeroed.replace(at, 16, std::string(kZeroHash));
-    return fmt::format("summary.json: its content does not match its self_hash ({} vs {}): damaged or edited", xxh3_hex(zeroed),
-                       stated);
+    return fmt::format("summary.json: its content does not match its self_hash ({} vs {}): damaged or edited",
+                       xxh3_hex(zeroed), stated);
   }
   const auto& rec = summary.at("files").at(name);
   const auto bytes = rec.at("bytes").get<std::uint64_t>();
   if (!now) return name + ": missing (summary.json lists it): deleted";
   if (now->empty()) return fmt::format("{}: empty, summary.json says {} bytes: emptied", name, bytes);
   if (rec.contains("rows") && rows_of(*now) != rec.at("rows").get<std::uint64_t>()) {
-    return fmt::format("{}: {} rows, summary.json says {}: truncated or edited", name, rows_of(*now), rec.at("rows").get<std::uint64_t>());
+    return fmt::format("{}: {} rows, summary.json says {}: truncated or edited", name, rows_of(*now),
+                       rec.at("rows").get<std::uint64_t>());
   }
-  if (now->size() != bytes) return fmt::format("{}: {} bytes, summary.json says {}: truncated or edited", name, now->size(), bytes);
-  return fmt::format("{}: content does not match its hash in summary.json ({} vs {}): damaged or edited", name, xxh3_hex(*now),
-                     rec.at("hash").get<std::string>());
+  if (now->size() != bytes)
+    return fmt::format("{}: {} bytes, summary.json says {}: truncated or edited", name, now->size(), bytes);
+  return fmt::format("{}: content does not match its hash in summary.json ({} vs {}): damaged or edited", name,
+                     xxh3_hex(*now), rec.at("hash").get<std::string>());
 }
 
-const std::vector<std::string> kRunFiles = {"history.csv", "history.units.json", "scenario.resolved.yaml", "summary.json"};
+const std::vector<std::string> kRunFiles = {"history.csv", "history.units.json", "scenario.resolved.yaml",
+                                            "summary.json"};
 
 /// One run of condition 1 (725 rows), made once per test program.
 const fs::path& pristine_run() {
   static const TempDir dir("faults_run");
   static const fs::path run = [] {
-    const auto r = run_tres("run " + source_path("report/conditions/condition-01.yaml") + " -o " + (dir / "run").string() + " -q", dir);
+    const auto r = run_tres(
+        "run " + source_path("report/conditions/condition-01.yaml") + " -o " + (dir / "run").string() + " -q", dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return dir / "run";
   }();
@@ -223,14 +233,16 @@ TEST(FaultsRunDirectory, TruncatedAtARowBoundaryIsSaidInRows) {
   std::size_t cut = 0;
   for (int line = 0; line < 1 + 311; ++line) cut = csv.find('\n', cut) + 1;  // the header and 311 rows
   std::ofstream(w / "history.csv", std::ios::binary | std::ios::trunc) << csv.substr(0, cut);
-  for (const std::string& cmd : {"plot sheet " + w.string() + " -o " + (tmp / "a.png").string(),
-                                 "animate " + w.string() + " -o " + (tmp / "anim").string() + " --size 64x36 --fps 2 --no-video",
-                                 "compare " + run.string() + " " + w.string() + " -o " + (tmp / "diff").string()}) {
+  for (const std::string& cmd :
+       {"plot sheet " + w.string() + " -o " + (tmp / "a.png").string(),
+        "animate " + w.string() + " -o " + (tmp / "anim").string() + " --size 64x36 --fps 2 --no-video",
+        "compare " + run.string() + " " + w.string() + " -o " + (tmp / "diff").string()}) {
     SCOPED_TRACE(cmd);
     const auto r = run_tres(cmd, tmp);
     ++counts.tried;
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_EQ(r.err, fmt::format("{}/history.csv: 311 rows, summary.json says {}: truncated or edited\n{}", w.string(), rows, kRefusalHint));
+    EXPECT_EQ(r.err, fmt::format("{}/history.csv: 311 rows, summary.json says {}: truncated or edited\n{}", w.string(),
+                                 rows, kRefusalHint));
     if (r.exit_code == 2) ++counts.refused;
   }
   EXPECT_FALSE(fs::exists(tmp / "a.png"));
@@ -248,8 +260,9 @@ TEST(FaultsRunDirectory, AnimateAndCompareRefuseADigitChangedInPlace) {
     const fs::path w = tmp / "w";
     copy_tree(run, w);
     const auto now = damage(w / name, digit);
-    for (const std::string& cmd : {"animate " + w.string() + " -o " + (tmp / "anim").string() + " --size 64x36 --fps 2 --no-video",
-                                   "compare " + run.string() + " " + w.string() + " -o " + (tmp / "diff").string()}) {
+    for (const std::string& cmd :
+         {"animate " + w.string() + " -o " + (tmp / "anim").string() + " --size 64x36 --fps 2 --no-video",
+          "compare " + run.string() + " " + w.string() + " -o " + (tmp / "diff").string()}) {
       SCOPED_TRACE(name + ": " + cmd);
       const auto r = run_tres(cmd, tmp);
       ++counts.tried;
@@ -285,7 +298,8 @@ TEST(FaultsRunDirectory, CompareRewritesDamagedDiffPages) {
 TEST(FaultsRunDirectory, ByteIdenticalRunToRun) {
   TempDir tmp("faults_twice");
   const fs::path& run = pristine_run();
-  const auto r = run_tres("run " + source_path("report/conditions/condition-01.yaml") + " -o " + (tmp / "again").string() + " -q", tmp);
+  const auto r = run_tres(
+      "run " + source_path("report/conditions/condition-01.yaml") + " -o " + (tmp / "again").string() + " -q", tmp);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const auto& name : kRunFiles) EXPECT_EQ(slurp(tmp / "again" / name), slurp(run / name)) << name;
   // The self hash is over the file with its 16 digits set to '0'; XXH3-64 of "" is its published value.
@@ -301,12 +315,15 @@ TEST(FaultsRunDirectory, AcceptDamagedDrawsWithAWarningOnTheFigure) {
   const fs::path w = tmp / "w";
   copy_tree(run, w);
   const std::string csv = slurp(run / "history.csv");
-  std::ofstream(w / "history.csv", std::ios::binary | std::ios::trunc) << csv.substr(0, csv.size() / 2 + 1 + csv.substr(csv.size() / 2).find('\n'));
-  const auto rows = nlohmann::json::parse(slurp(run / "summary.json"))["files"]["history.csv"]["rows"].get<std::uint64_t>();
+  std::ofstream(w / "history.csv", std::ios::binary | std::ios::trunc)
+      << csv.substr(0, csv.size() / 2 + 1 + csv.substr(csv.size() / 2).find('\n'));
+  const auto rows =
+      nlohmann::json::parse(slurp(run / "summary.json"))["files"]["history.csv"]["rows"].get<std::uint64_t>();
   const std::string warning =
-      fmt::format("DAMAGED, drawn anyway: {}/history.csv: {} rows, summary.json says {}: truncated or edited", w.string(),
-                  rows_of(slurp(w / "history.csv")), rows);
-  const auto r = run_tres("plot sheet " + w.string() + " -o " + (tmp / "a.png").string() + " --dpi 50 --accept-damaged", tmp);
+      fmt::format("DAMAGED, drawn anyway: {}/history.csv: {} rows, summary.json says {}: truncated or edited",
+                  w.string(), rows_of(slurp(w / "history.csv")), rows);
+  const auto r =
+      run_tres("plot sheet " + w.string() + " -o " + (tmp / "a.png").string() + " --dpi 50 --accept-damaged", tmp);
   ++counts.tried;
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("warning: " + warning + "\n"), std::string::npos) << r.err;
@@ -333,10 +350,10 @@ TEST(FaultsRunDirectory, AcceptDamagedDrawsWithAWarningOnTheFigure) {
 // --- The report: a rerun checks the manifest's hashes and redoes what does not match -------
 
 struct ReportCase {
-  std::string file;                 ///< relative to the report folder
-  std::size_t damage;               ///< index into damages(); npos: the whole folder removed
-  std::string note;                 ///< expected "note: ..." line ("" for none); {W} is the folder
-  std::string simulated, drawn;     ///< expected "(N simulated)", "(N drawn)"
+  std::string file;              ///< relative to the report folder
+  std::size_t damage;            ///< index into damages(); npos: the whole folder removed
+  std::string note;              ///< expected "note: ..." line ("" for none); {W} is the folder
+  std::string simulated, drawn;  ///< expected "(N simulated)", "(N drawn)"
 };
 
 TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
@@ -357,14 +374,20 @@ TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
   const auto sum = nlohmann::json::parse(slurp(base / "runs/1/summary.json"));
   std::vector<ReportCase> cases = {
       {"", 0, "", "(0 simulated)", "(0 drawn)"},  // nothing damaged: nothing redone
-      {"runs/1/history.csv", 1, "run 1: redone: history.csv: {ROWS} rows, summary.json says {ALL}: truncated or edited", "(1 simulated)", "(0 drawn)"},
-      {"runs/1/summary.json", 4, "run 1: redone: summary.json: its content does not match its self_hash", "(1 simulated)", "(0 drawn)"},
-      {"runs/1/scenario.resolved.yaml", 6, "run 1: redone: scenario.resolved.yaml: missing (summary.json lists it): deleted", "(1 simulated)", "(0 drawn)"},
+      {"runs/1/history.csv", 1, "run 1: redone: history.csv: {ROWS} rows, summary.json says {ALL}: truncated or edited",
+       "(1 simulated)", "(0 drawn)"},
+      {"runs/1/summary.json", 4, "run 1: redone: summary.json: its content does not match its self_hash",
+       "(1 simulated)", "(0 drawn)"},
+      {"runs/1/scenario.resolved.yaml", 6,
+       "run 1: redone: scenario.resolved.yaml: missing (summary.json lists it): deleted", "(1 simulated)", "(0 drawn)"},
       {"runs/1", std::string::npos, "run 1: redone: {W}/runs/1 is missing", "(1 simulated)", "(0 drawn)"},
-      {fig, 1, "figures " + fig + ": redone: " + fig + ": does not match its hash in manifest.json", "(0 simulated)", "(1 drawn)"},
+      {fig, 1, "figures " + fig + ": redone: " + fig + ": does not match its hash in manifest.json", "(0 simulated)",
+       "(1 drawn)"},
       {"thumbs/" + fig, 6, "figures " + fig + ": redone: thumbs/" + fig + ": missing", "(0 simulated)", "(1 drawn)"},
       {"manifest.json", 1, "{W}/manifest.json: damaged (not valid JSON", "(0 simulated)", all_drawn},
-      {"manifest.json", 5, "{W}/manifest.json: damaged (not valid JSON (0 bytes)): rebuilt from the run directories that verify; the rest is redone",
+      {"manifest.json", 5,
+       "{W}/manifest.json: damaged (not valid JSON (0 bytes)): rebuilt from the run directories that verify; the rest "
+       "is redone",
        "(0 simulated)", all_drawn},
       {"report.json", 4, "", "(0 simulated)", "(0 drawn)"},
       {"index.html", 5, "", "(0 simulated)", "(0 drawn)"},
@@ -373,8 +396,10 @@ TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
   for (auto c : cases) {
     SCOPED_TRACE(c.file + " " + (c.damage < damages().size() ? damages()[c.damage].name : "removed"));
     copy_tree(base, w);
-    if (c.damage == std::string::npos) fs::remove_all(w / c.file);
-    else if (!c.file.empty()) (void)damage(w / c.file, damages()[c.damage]);
+    if (c.damage == std::string::npos)
+      fs::remove_all(w / c.file);
+    else if (!c.file.empty())
+      (void)damage(w / c.file, damages()[c.damage]);
     const auto replace = [&](std::string s, const std::string& key, const std::string& value) {
       if (const auto at = s.find(key); at != std::string::npos) s.replace(at, key.size(), value);
       return s;
@@ -385,14 +410,17 @@ TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
     const auto r = run_tres("report --no-animations -o " + w.string() + args, tmp);
     ++counts.tried;
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    if (c.note.empty()) EXPECT_EQ(r.err.find("note: "), std::string::npos) << r.err;
-    else EXPECT_NE(r.err.find("note: " + c.note), std::string::npos) << r.err;
+    if (c.note.empty())
+      EXPECT_EQ(r.err.find("note: "), std::string::npos) << r.err;
+    else
+      EXPECT_NE(r.err.find("note: " + c.note), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(c.simulated), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(c.drawn), std::string::npos) << r.err;
     if (c.simulated != "(0 simulated)" || c.drawn != "(0 drawn)" || !c.file.empty()) ++counts.redone;
     // What was redone is what was there before, byte for byte.
-    for (const std::string& f : {std::string("runs/1/history.csv"), std::string("runs/1/summary.json"), std::string("manifest.json"),
-                                 std::string("report.json"), std::string("index.html"), fig, "thumbs/" + fig}) {
+    for (const std::string& f :
+         {std::string("runs/1/history.csv"), std::string("runs/1/summary.json"), std::string("manifest.json"),
+          std::string("report.json"), std::string("index.html"), fig, "thumbs/" + fig}) {
       EXPECT_EQ(slurp(w / f), slurp(base / f)) << f;
     }
   }
@@ -403,8 +431,9 @@ TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
 TEST(FaultsSweep, AResumeRedoesDamagedResultsAndParts) {
   Counts counts{"tres sweep resume on damaged results and parts"};
   TempDir tmp("faults_sweep");
-  const auto file = tmp.write("s.yaml", "base: " + source_path("report/conditions/condition-01.yaml") +
-                                            "\ngrid:\n  LJTMAX: [1000 lbf, 2000 lbf]\n  TMAX: {from: 0.20 s, to: 0.34 s, steps: 2}\n");
+  const auto file = tmp.write(
+      "s.yaml", "base: " + source_path("report/conditions/condition-01.yaml") +
+                    "\ngrid:\n  LJTMAX: [1000 lbf, 2000 lbf]\n  TMAX: {from: 0.20 s, to: 0.34 s, steps: 2}\n");
   const fs::path base = tmp / "base";
   ASSERT_EQ(run_tres("sweep " + file.string() + " --out " + base.string() + " -j 1", tmp).exit_code, 0);
   const std::string results = slurp(base / "results.csv");
@@ -415,10 +444,13 @@ TEST(FaultsSweep, AResumeRedoesDamagedResultsAndParts) {
     std::string note;  // {W} is the folder
   };
   const std::vector<Case> cases = {
-      {"results.csv", 1, "{W}/results.csv: {ROWS} rows, results.check.json says 4: truncated or edited: the sweep is run again"},
+      {"results.csv", 1,
+       "{W}/results.csv: {ROWS} rows, results.check.json says 4: truncated or edited: the sweep is run again"},
       {"results.csv", 4, "{W}/results.csv: content does not match its hash in results.check.json"},
-      {"results.csv", 5, "{W}/results.csv: 0 rows, results.check.json says 4: truncated or edited: the sweep is run again"},
-      {"results.check.json", 6, "{W}/results.check.json: missing: results.csv cannot be checked: the sweep is run again"},
+      {"results.csv", 5,
+       "{W}/results.csv: 0 rows, results.check.json says 4: truncated or edited: the sweep is run again"},
+      {"results.check.json", 6,
+       "{W}/results.check.json: missing: results.csv cannot be checked: the sweep is run again"},
       {"results.check.json", 1, "{W}/results.check.json: damaged (not the JSON tres writes): the sweep is run again"},
       {"sweep.json", 1, "{W}/sweep.json: damaged or edited: rewritten"},
       {"sweep.json", 5, "{W}/sweep.json: damaged or edited: rewritten"},
@@ -430,7 +462,8 @@ TEST(FaultsSweep, AResumeRedoesDamagedResultsAndParts) {
     (void)damage(w / c.file, damages()[c.damage]);
     std::string note = c.note;
     note.replace(note.find("{W}"), 3, w.string());
-    if (const auto at = note.find("{ROWS}"); at != std::string::npos) note.replace(at, 6, std::to_string(rows_of(slurp(w / c.file))));
+    if (const auto at = note.find("{ROWS}"); at != std::string::npos)
+      note.replace(at, 6, std::to_string(rows_of(slurp(w / c.file))));
     if (c.file == "results.csv") {  // merge refuses it too
       const auto m = run_tres("sweep merge " + w.string() + " -o " + (tmp / "m").string(), tmp);
       ++counts.tried;
@@ -449,7 +482,8 @@ TEST(FaultsSweep, AResumeRedoesDamagedResultsAndParts) {
   }
 
   // Parts: a whole one is resumed; a damaged one is run again.
-  const std::string fingerprint = nlohmann::json::parse(slurp(base / "sweep.json")).at("fingerprint").get<std::string>();
+  const std::string fingerprint =
+      nlohmann::json::parse(slurp(base / "sweep.json")).at("fingerprint").get<std::string>();
   const std::string rows = results.substr(results.find('\n') + 1);
   const std::string part = rows + "#xxh3 " + xxh3_hex(fingerprint + "\n" + rows) + "\n";
   const std::string part_name = "parts/0000000000-0000000004.csv";
@@ -495,15 +529,19 @@ TEST(FaultsWrites, FileSizeLimitEndsWithExitFourAndARerunCompletes) {
   };
   const fs::path o = tmp / "o";
   const std::vector<Case> cases = {
-      {"run", "run " + scenario + " -o " + o.string() + " -q", o, 100000, o.string() + "/history.csv: cannot write: File too large\n", false},
-      {"report", "report --no-animations --only 1 --jobs 1 --conditions " + source_path("report/conditions") + " -o " + o.string(), o, 100000,
-       o.string() + "/runs/1/history.csv: cannot write: File too large\n", false},
-      {"sweep", "sweep " + sweep_file.string() + " --out " + o.string() + " -j 1", o, 100, o.string() + "/sweep.json: cannot write: File too large\n",
-       false},
-      {"compare", "compare " + run.string() + " " + run.string() + " -o " + o.string() + " -q", o, 1000, o.string() + "/", true},
+      {"run", "run " + scenario + " -o " + o.string() + " -q", o, 100000,
+       o.string() + "/history.csv: cannot write: File too large\n", false},
+      {"report",
+       "report --no-animations --only 1 --jobs 1 --conditions " + source_path("report/conditions") + " -o " +
+           o.string(),
+       o, 100000, o.string() + "/runs/1/history.csv: cannot write: File too large\n", false},
+      {"sweep", "sweep " + sweep_file.string() + " --out " + o.string() + " -j 1", o, 100,
+       o.string() + "/sweep.json: cannot write: File too large\n", false},
+      {"compare", "compare " + run.string() + " " + run.string() + " -o " + o.string() + " -q", o, 1000,
+       o.string() + "/", true},
 #ifdef TRES_TEST_HAVE_RENDER
-      {"animate", "animate " + run.string() + " -o " + o.string() + " --size 64x36 --fps 2 --slowmo 1 --no-video", o, 1000,
-       o.string() + "/frame-00000.png: cannot write: File too large\n", false},
+      {"animate", "animate " + run.string() + " -o " + o.string() + " --size 64x36 --fps 2 --slowmo 1 --no-video", o,
+       1000, o.string() + "/frame-00000.png: cannot write: File too large\n", false},
 #endif
   };
   for (const auto& c : cases) {
@@ -536,8 +574,9 @@ TEST(FaultsWrites, AFileInPlaceOfAFolderAndAFullDisk) {
   TempDir tmp("faults_paths");
   const std::string scenario = source_path("report/conditions/condition-01.yaml");
   const auto blocker = tmp.write("blocker", "a file, not a folder\n");
-  for (const std::string& cmd : {"run " + scenario + " -q -o " + (blocker / "r").string(),
-                                 "compare " + pristine_run().string() + " " + pristine_run().string() + " -q -o " + (blocker / "d").string()}) {
+  for (const std::string& cmd :
+       {"run " + scenario + " -q -o " + (blocker / "r").string(),
+        "compare " + pristine_run().string() + " " + pristine_run().string() + " -q -o " + (blocker / "d").string()}) {
     SCOPED_TRACE(cmd);
     const auto r = run_tres(cmd, tmp);
     ++counts.tried;

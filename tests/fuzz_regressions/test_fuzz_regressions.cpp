@@ -49,6 +49,12 @@ void replay(const std::string& target, F&& entry) {
 
 }  // namespace
 
-TEST(FuzzRegressions, Scenario) { replay("scenario", [](const std::string& d) { tres::fuzz::scenario(d); }); }
-TEST(FuzzRegressions, Sweep) { replay("sweep", [](const std::string& d) { tres::fuzz::sweep(d); }); }
-TEST(FuzzRegressions, History) { replay("history", [](const std::string& d) { tres::fuzz::history(d); }); }
+TEST(FuzzRegressions, Scenario) {
+  replay("scenario", [](const std::string& d) { tres::fuzz::scenario(d); });
+}
+TEST(FuzzRegressions, Sweep) {
+  replay("sweep", [](const std::string& d) { tres::fuzz::sweep(d); });
+}
+TEST(FuzzRegressions, History) {
+  replay("history", [](const std::string& d) { tres::fuzz::history(d); });
+}

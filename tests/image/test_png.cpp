@@ -42,7 +42,8 @@ TEST(Png, RoundTripsPixelsMetadataAndDpi) {
     const tres::image::Metadata meta = {
         {"tres_version", "0.1.0"}, {"figure", "10"}, {"caption", "θ = 63° and −5 g"}, {"Software", "tres"}};
     const fs::path file = dir / (alpha ? "rgba.png" : "rgb.png");
-    tres::image::write_png(file, img, meta, {.compression_level = 2, .filter = tres::image::PngFilter::kSub, .dpi = 200});
+    tres::image::write_png(file, img, meta,
+                           {.compression_level = 2, .filter = tres::image::PngFilter::kSub, .dpi = 200});
     const auto decoded = tres::image::read_png(file);
     EXPECT_TRUE(tres::image::pixels_equal(decoded.image, img)) << "alpha " << alpha;
     EXPECT_EQ(decoded.metadata, meta);
@@ -68,7 +69,8 @@ TEST(Png, SameInputSameBytes) {
   const tres::image::Metadata meta = {{"a", "1"}, {"b", "2"}};
   EXPECT_EQ(tres::image::encode_png(img, meta), tres::image::encode_png(img, meta));
   // Settings change bytes but never pixels.
-  const auto none = tres::image::encode_png(img, meta, {.compression_level = 3, .filter = tres::image::PngFilter::kNone});
+  const auto none =
+      tres::image::encode_png(img, meta, {.compression_level = 3, .filter = tres::image::PngFilter::kNone});
   EXPECT_TRUE(tres::image::pixels_equal(tres::image::decode_png(none).image, img));
 }
 

@@ -56,13 +56,14 @@ TEST(ClearancePrimitives, SegmentTriangleDistanceMatchesSampling) {
       const Vector3d p = p0 + (p1 - p0) * (static_cast<double>(i) / kSeg);
       for (int a = 0; a <= kTri; ++a) {
         for (int b = 0; a + b <= kTri; ++b) {
-          const Vector3d q = t.a + (t.b - t.a) * (static_cast<double>(a) / kTri) + (t.c - t.a) * (static_cast<double>(b) / kTri);
+          const Vector3d q =
+              t.a + (t.b - t.a) * (static_cast<double>(a) / kTri) + (t.c - t.a) * (static_cast<double>(b) / kTri);
           sampled = std::min(sampled, (p - q).norm());
         }
       }
     }
-    const double resolution = 0.5 * (p1 - p0).norm() / kSeg +
-                              std::max({(t.b - t.a).norm(), (t.c - t.a).norm(), (t.c - t.b).norm()}) / kTri;
+    const double resolution =
+        0.5 * (p1 - p0).norm() / kSeg + std::max({(t.b - t.a).norm(), (t.c - t.a).norm(), (t.c - t.b).norm()}) / kTri;
     EXPECT_LE(exact.dist, sampled + 1e-12) << trial;
     EXPECT_GE(exact.dist, sampled - resolution) << trial;
     worst_gap = std::max(worst_gap, sampled - exact.dist);

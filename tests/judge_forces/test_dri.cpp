@@ -36,7 +36,8 @@ struct HalfSine {
     const double d = -w2 * amplitude_g * 2.0 * kSigma * big_omega / det;     // cos coefficient
     // Free part e = y − y_p with e(0) = −d, e'(0) = −c Ω (y(0) = y'(0) = 0).
     const auto free = [](double e0, double de0, double tau) {
-      return std::exp(-kSigma * tau) * (e0 * std::cos(kOmegaD * tau) + (de0 + kSigma * e0) / kOmegaD * std::sin(kOmegaD * tau));
+      return std::exp(-kSigma * tau) *
+             (e0 * std::cos(kOmegaD * tau) + (de0 + kSigma * e0) / kOmegaD * std::sin(kOmegaD * tau));
     };
     const auto free_rate = [](double e0, double de0, double tau) {
       return std::exp(-kSigma * tau) * (de0 * std::cos(kOmegaD * tau) -
@@ -59,7 +60,10 @@ struct HalfSine {
     double best_t = 0.0;
     double best = 0.0;
     for (double t = 0.0; t <= end_s; t += step_s) {
-      if (std::abs(y(t)) > best) { best = std::abs(y(t)); best_t = t; }
+      if (std::abs(y(t)) > best) {
+        best = std::abs(y(t));
+        best_t = t;
+      }
     }
     double lo = best_t - step_s;
     double hi = best_t + step_s;
@@ -67,15 +71,17 @@ struct HalfSine {
     for (int it = 0; it < 100; ++it) {
       const double m1 = hi - r * (hi - lo);
       const double m2 = lo + r * (hi - lo);
-      if (std::abs(y(m1)) > std::abs(y(m2))) hi = m2; else lo = m1;
+      if (std::abs(y(m1)) > std::abs(y(m2)))
+        hi = m2;
+      else
+        lo = m1;
     }
     return std::max(best, std::abs(y(0.5 * (lo + hi))));
   }
 };
 
 /// Samples of the half-sine at spacing h up to end_s (Tp a multiple of h).
-void sample_half_sine(const HalfSine& pulse, double h_s, double end_s, std::vector<double>& t,
-                      std::vector<double>& u) {
+void sample_half_sine(const HalfSine& pulse, double h_s, double end_s, std::vector<double>& t, std::vector<double>& u) {
   t.clear();
   u.clear();
   const int n = static_cast<int>(std::lround(end_s / h_s));
@@ -106,7 +112,8 @@ TEST(Dri, StepMatchesClosedFormOvershoot) {
     const std::vector<double> t = {0.0, t0, t0, 1.0};
     const std::vector<double> u = {0.0, 0.0, amplitude_g, amplitude_g};
     const auto r = dynamic_response_index(t, u);
-    const double expected = std::abs(amplitude_g) * (1.0 + std::exp(-kDriZeta * std::numbers::pi / std::sqrt(1.0 - kDriZeta * kDriZeta)));
+    const double expected =
+        std::abs(amplitude_g) * (1.0 + std::exp(-kDriZeta * std::numbers::pi / std::sqrt(1.0 - kDriZeta * kDriZeta)));
     EXPECT_NEAR(r.dri / expected - 1.0, 0.0, 1e-10) << "A = " << amplitude_g;
     EXPECT_NEAR(r.t_s, t0 + std::numbers::pi / kOmegaD, 1e-9);
     std::printf("step A=%g: DRI %.17g expected %.17g rel err %.3g, t err %.3g s\n", amplitude_g, r.dri, expected,
@@ -121,7 +128,10 @@ TEST(Dri, StepDoesNotDependOnSampling) {
   const double amplitude_g = 12.0;
   std::vector<double> t = {0.0, 0.1, 0.1};
   std::vector<double> u = {0.0, 0.0, amplitude_g};
-  for (int k = 1; k <= 180; ++k) { t.push_back(0.1 + 0.005 * k); u.push_back(amplitude_g); }
+  for (int k = 1; k <= 180; ++k) {
+    t.push_back(0.1 + 0.005 * k);
+    u.push_back(amplitude_g);
+  }
   const auto fine = dynamic_response_index(t, u);
   const std::vector<double> t_coarse = {0.0, 0.1, 0.1, t.back()};
   const std::vector<double> u_coarse = {0.0, 0.0, amplitude_g, amplitude_g};
@@ -181,7 +191,8 @@ TEST(Dri, HalfSineOnIrregularTimesStaysWithinInterpolationError) {
     if (t.size() == 40) t.push_back(t.back());  // a repeated time: no jump in a continuous input
   }
   std::vector<double> u;
-  for (const double tk : t) u.push_back(tk <= pulse.duration_s ? pulse.amplitude_g * std::sin(std::numbers::pi * tk / pulse.duration_s) : 0.0);
+  for (const double tk : t)
+    u.push_back(tk <= pulse.duration_s ? pulse.amplitude_g * std::sin(std::numbers::pi * tk / pulse.duration_s) : 0.0);
   const double err = std::abs(dynamic_response_index(t, u).dri / reference - 1.0);
   std::printf("irregular sampling: rel err %.4g\n", err);
   const double big_omega = std::numbers::pi / pulse.duration_s;
@@ -196,14 +207,18 @@ double rk4_max_abs_y(const std::vector<double>& t, const std::vector<double>& u,
     const auto i = static_cast<std::size_t>(it - t.begin());
     return u[i - 1] + (tau - t[i - 1]) / (t[i] - t[i - 1]) * (u[i] - u[i - 1]);
   };
-  const auto accel = [&](double tau, double y, double v) { return kOmega * kOmega * (input(tau) - y) - 2.0 * kSigma * v; };
+  const auto accel = [&](double tau, double y, double v) {
+    return kOmega * kOmega * (input(tau) - y) - 2.0 * kSigma * v;
+  };
   double y = u[0], v = 0.0, best = std::abs(y);
   const int n = static_cast<int>(std::lround((t.back() - t.front()) / step_s));
   for (int k = 0; k < n; ++k) {
     const double tk = t.front() + k * step_s;
     const double k1y = v, k1v = accel(tk, y, v);
-    const double k2y = v + 0.5 * step_s * k1v, k2v = accel(tk + 0.5 * step_s, y + 0.5 * step_s * k1y, v + 0.5 * step_s * k1v);
-    const double k3y = v + 0.5 * step_s * k2v, k3v = accel(tk + 0.5 * step_s, y + 0.5 * step_s * k2y, v + 0.5 * step_s * k2v);
+    const double k2y = v + 0.5 * step_s * k1v,
+                 k2v = accel(tk + 0.5 * step_s, y + 0.5 * step_s * k1y, v + 0.5 * step_s * k1v);
+    const double k3y = v + 0.5 * step_s * k2v,
+                 k3v = accel(tk + 0.5 * step_s, y + 0.5 * step_s * k2y, v + 0.5 * step_s * k2v);
     const double k4y = v + step_s * k3v, k4v = accel(tk + step_s, y + step_s * k3y, v + step_s * k3v);
     y += step_s / 6.0 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y);
     v += step_s / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
@@ -220,7 +235,10 @@ TEST(Dri, RandomPiecewiseLinearInputMatchesFineRk4) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> level(-5.0, 15.0);
   std::vector<double> t, u;
-  for (int k = 0; k <= 60; ++k) { t.push_back(0.005 * k); u.push_back(k == 0 ? 1.0 : level(rng)); }
+  for (int k = 0; k <= 60; ++k) {
+    t.push_back(0.005 * k);
+    u.push_back(k == 0 ? 1.0 : level(rng));
+  }
   const double exact = dynamic_response_index(t, u).dri;
   const double rk4 = rk4_max_abs_y(t, u, 1e-6);
   std::printf("random ramps: closed form %.15g, RK4 %.15g, rel diff %.3g\n", exact, rk4, exact / rk4 - 1.0);

@@ -124,7 +124,10 @@ TEST(ForceOnset, LineSnatchStepIsReportedAsStepOverWindow) {
       const double tk = 0.005 * k;
       t.push_back(tk);
       g.push_back(k < 20 ? 1.0 : 21.0);
-      if (k == 19) { t.push_back(0.005 * 20); g.push_back(1.0); }  // left value at the step time
+      if (k == 19) {
+        t.push_back(0.005 * 20);
+        g.push_back(1.0);
+      }  // left value at the step time
     }
     const auto onset = peak_onset_rate(t, g, window_s);
     std::printf("grid snatch onset %.15g g/s at %.6f s\n", onset.value, onset.t_s);
@@ -143,9 +146,11 @@ TEST(ForceOnset, FallsCountLikeRisesAndShortTracks) {
   // of 20 g reads 20 g / W. A track shorter than the window uses its whole span (10 g over 4 ms
   // = 2500 g/s). Tolerance 1e-9 g/s, measured 0.
   EXPECT_NEAR(peak_onset_rate(std::vector<double>{0.0, 0.5}, std::vector<double>{10.0, 1.0}, 0.01).value, 18.0, 1e-9);
-  EXPECT_NEAR(peak_onset_rate(std::vector<double>{0.0, 0.2, 0.2, 0.4}, std::vector<double>{21.0, 21.0, 1.0, 1.0}, 0.01).value,
-              2000.0, 1e-9);
-  EXPECT_NEAR(peak_onset_rate(std::vector<double>{0.0, 0.004}, std::vector<double>{0.0, 10.0}, 0.01).value, 2500.0, 1e-9);
+  EXPECT_NEAR(
+      peak_onset_rate(std::vector<double>{0.0, 0.2, 0.2, 0.4}, std::vector<double>{21.0, 21.0, 1.0, 1.0}, 0.01).value,
+      2000.0, 1e-9);
+  EXPECT_NEAR(peak_onset_rate(std::vector<double>{0.0, 0.004}, std::vector<double>{0.0, 10.0}, 0.01).value, 2500.0,
+              1e-9);
   EXPECT_EQ(peak_onset_rate(std::vector<double>{0.2}, std::vector<double>{3.0}, 0.01).value, 0.0);
 }
 
@@ -165,7 +170,8 @@ tres::judge::Peak onset_by_binary_search(std::span<const double> t, std::span<co
   tres::judge::Peak best{0.0, t.front()};
   const auto consider = [&](double a, double b) {
     if (a < a_min || a > a_max) return;
-    const double rate = std::max(std::abs(value(b, true) - value(a, true)), std::abs(value(b, false) - value(a, false))) / w;
+    const double rate =
+        std::max(std::abs(value(b, true) - value(a, true)), std::abs(value(b, false) - value(a, false))) / w;
     if (rate > best.value) best = {rate, 0.5 * (a + b)};
   };
   for (const double ti : t) {

@@ -36,7 +36,7 @@ Track step_in_tension(double t_s, double tension_lbf, double weight_lb) {
     const double t = times[k];
     PoseSample s;
     s.t_s = t;
-    s.p_AR_A = Vector3d(0.0, 1.5 + 10.0 + 1.2, 0.0);  // tie point 10 ft above the harness
+    s.p_AR_A = Vector3d(0.0, 1.5 + 10.0 + 1.2, 0.0);                         // tie point 10 ft above the harness
     s.q_AR = Quaterniond(Eigen::AngleAxisd(M_PI / 2.0, Vector3d::UnitZ()));  // rocket axis up
     const bool pulled = t > t_s || (t == t_s && k + 1 < times.size() && times[k + 1] > t_s);
     s.v_EM_E = Vector3d(0.0, pulled ? a * (t - t_s) : 0.0, 0.0);
@@ -126,7 +126,8 @@ TEST(ForceDri, OnTheRailStopsAtEmergence) {
   // 1 g until 0.3 s, then a 15 g step: the whole run's DRI sees the overshoot, the rail's
   // (emergence at 0.2 s, before the step) only the steady 1 g. Tolerance 1e-12.
   Track track;
-  for (const auto& [t, g] : std::vector<std::pair<double, double>>{{0.0, 1.0}, {0.2, 1.0}, {0.3, 1.0}, {0.3, 15.0}, {0.8, 15.0}}) {
+  for (const auto& [t, g] :
+       std::vector<std::pair<double, double>>{{0.0, 1.0}, {0.2, 1.0}, {0.3, 1.0}, {0.3, 15.0}, {0.8, 15.0}}) {
     PoseSample s;
     s.t_s = t;
     s.gmm2_g = g;

@@ -18,7 +18,8 @@ const pipeline::Judge& shared_judge() {
   return j;
 }
 pipeline::JudgedRun run(const std::vector<std::string>& sets) {
-  const sim::Scenario s = sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-01.yaml", sets);
+  const sim::Scenario s =
+      sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-01.yaml", sets);
   return pipeline::run_and_judge(shared_judge(), s, sim::RunOptions{});
 }
 }  // namespace
@@ -140,7 +141,8 @@ TEST(JudgeRuns, Run17sTailplaneStrikeIsALateStrikeRecontact) {
   // Condition 17 (a 3 g pull-out held for 6 s): he leaves the grown box, and the tailplane
   // comes up to him seconds later. With the default horizon that is a recontact with a late
   // strike, reported but not deciding the run.
-  const sim::Scenario s = sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-17.yaml", std::vector<std::string>{});
+  const sim::Scenario s = sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-17.yaml",
+                                             std::vector<std::string>{});
   const auto r = pipeline::run_and_judge(shared_judge(), s, sim::RunOptions{});
   const auto& c = r.outcome.clearance;
   ASSERT_TRUE(r.result.events.box_exit);

@@ -94,8 +94,8 @@ TEST(JudgeHull, UnitCubeByHand) {
   const tres::judge::ConvexHull hull(cube);
   EXPECT_NEAR(hull.signed_distance({0.5, 0.5, 0.5}), -0.5, 1e-12);
   EXPECT_NEAR(hull.signed_distance({0.5, 0.5, 0.9}), -0.1, 1e-12);
-  EXPECT_NEAR(hull.signed_distance({0.5, 0.5, 3.0}), 2.0, 1e-12);              // over a face
-  EXPECT_NEAR(hull.signed_distance({2.0, 2.0, 0.5}), std::sqrt(2.0), 1e-12);   // off an edge
+  EXPECT_NEAR(hull.signed_distance({0.5, 0.5, 3.0}), 2.0, 1e-12);                          // over a face
+  EXPECT_NEAR(hull.signed_distance({2.0, 2.0, 0.5}), std::sqrt(2.0), 1e-12);               // off an edge
   EXPECT_NEAR(hull.signed_distance({2.0, 3.0, -1.0}), std::sqrt(1.0 + 4.0 + 1.0), 1e-12);  // a corner
 }
 

@@ -106,16 +106,17 @@ TEST(JudgeVerdicts, StraightUpAt100FtPerSecond) {
   // emergence. The nearest part but the fuselage is met at egress (every part lies below
   // y = 6.5 and he only rises), so the miss distance is the brute-force distance of the
   // capsule there (within the sweep's 0.05 ft).
-  const Track track = path_track({{kEmergence, {0, kCgAtRim, 0}}, {kEmergence + 0.3, {0, kCgAtRim + 30.0, 0}}}, kEmergence);
+  const Track track =
+      path_track({{kEmergence, {0, kCgAtRim, 0}}, {kEmergence + 0.3, {0, kCgAtRim + 30.0, 0}}}, kEmergence);
   const ClearanceResult r = tres::judge::judge_clearance(surfaces(), track, BodySizes{}, Rules{});
   ASSERT_TRUE(r.egress_s);
   EXPECT_NEAR(*r.egress_s, kEmergence + 6.0 / 100.0, 1e-3);
   const auto [feet, head] = upright({0, kCgAtRim + 6.0, 0});
-  const auto expected = tres::test_support::capsule_brute_force(surfaces(), feet, head, 0.75,
-                                                                tres::judge::kAllParts & ~tres::judge::part_bit(kFuselage));
+  const auto expected = tres::test_support::capsule_brute_force(
+      surfaces(), feet, head, 0.75, tres::judge::kAllParts & ~tres::judge::part_bit(kFuselage));
   ASSERT_TRUE(r.miss);
   EXPECT_NEAR(r.miss->at.distance_ft, expected.distance_ft, kSweepTol);
-  EXPECT_GE(r.miss->at.distance_ft, expected.distance_ft - 1e-9);  // never below the true minimum
+  EXPECT_GE(r.miss->at.distance_ft, expected.distance_ft - 1e-9);       // never below the true minimum
   EXPECT_EQ(r.miss->at.part.rfind("wing_", 0), 0U) << r.miss->at.part;  // the wing roots, below him
   EXPECT_NEAR(r.miss->t_s, *r.egress_s, 2e-3);
   ASSERT_TRUE(r.envelope_ft);
@@ -138,10 +139,9 @@ TEST(JudgeVerdicts, OverTheFinAtAKnownHeight) {
   // miss distance is the same, on the fin (its top is flat at y = 6.5 over the tip chord).
   constexpr double h = 2.0;
   const double y_cg = 6.5 + h + 3.5;
-  const Track track = path_track({{kEmergence, {0, kCgAtRim, 0}},
-                                  {kEmergence + 0.1, {0, y_cg, 0}},
-                                  {kEmergence + 1.1, {-50.0, y_cg, 0}}},
-                                 kEmergence);
+  const Track track = path_track(
+      {{kEmergence, {0, kCgAtRim, 0}}, {kEmergence + 0.1, {0, y_cg, 0}}, {kEmergence + 1.1, {-50.0, y_cg, 0}}},
+      kEmergence);
   const ClearanceResult r = tres::judge::judge_clearance(surfaces(), track, BodySizes{}, Rules{});
   ASSERT_TRUE(r.tail_clearance_ft);
   EXPECT_NEAR(*r.tail_clearance_ft, h - 0.75, kModelTol);
@@ -215,13 +215,14 @@ TEST(JudgeVerdicts, FallingBackIntoTheCockpitIsNoEgress) {
   // Up 2 ft (his feet still below the chimney's top) and back down the rail's line: the chimney
   // has no floor, so he never leaves it; miss, per-part minima and envelope stay null.
   const Track track = path_track(
-      {{kEmergence, {0, kCgAtRim, 0}}, {kEmergence + 0.2, {0, kCgAtRim + 2.0, 0}}, {kEmergence + 0.5, {0, 1.0, 0}}}, kEmergence);
+      {{kEmergence, {0, kCgAtRim, 0}}, {kEmergence + 0.2, {0, kCgAtRim + 2.0, 0}}, {kEmergence + 0.5, {0, 1.0, 0}}},
+      kEmergence);
   const ClearanceResult r = tres::judge::judge_clearance(surfaces(), track, BodySizes{}, Rules{});
   EXPECT_FALSE(r.egress_s);
   EXPECT_FALSE(r.miss);
   EXPECT_FALSE(r.envelope_ft);
   for (const auto& p : r.parts) EXPECT_FALSE(p);
-  ASSERT_TRUE(r.strike);  // the strike test alone speaks, over the whole window
+  ASSERT_TRUE(r.strike);                            // the strike test alone speaks, over the whole window
   EXPECT_LE(r.strike->at.distance_ft, 0.5 + 1e-3);  // no better than the rim at emergence
 }
 
@@ -231,11 +232,8 @@ TEST(JudgeVerdicts, AReEntryAfterTheBoxExitIsARecontact) {
   // fin strike is a late-strike recontact at the instant his CG re-enters the box; with
   // JUDGE_HORIZON end the same strike fails the run.
   const double top = surfaces().bounds_ft().max().y() + 10.0;
-  const Track track = path_track({{0.0, {0, kCgAtRim, 0}},
-                                  {0.3, {0, 30.0, 0}},
-                                  {0.8, {-23.6, 30.0, 0}},
-                                  {1.3, {-23.6, 6.0, 0}}},
-                                 0.0);
+  const Track track =
+      path_track({{0.0, {0, kCgAtRim, 0}}, {0.3, {0, 30.0, 0}}, {0.8, {-23.6, 30.0, 0}}, {1.3, {-23.6, 6.0, 0}}}, 0.0);
   ASSERT_TRUE(track.box_exit_s);
   ClearanceResult r = tres::judge::judge_clearance(surfaces(), track, BodySizes{}, Rules{});
   EXPECT_TRUE(r.clear);

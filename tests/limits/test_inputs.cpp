@@ -1,6 +1,8 @@
 // The other readers' bounds (docs/reliability.md): sweep files (sweep::parse_sweep), a run
 // directory's scenario.resolved.yaml (render::read_run), and the UTF-8 check every text input
 // shares (tres::common). Each case was a crash, an unbounded loop or an uncaught exception.
+#include <sys/stat.h>
+#include <unistd.h>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -8,8 +10,6 @@
 #include <fstream>
 #include <random>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -87,11 +87,26 @@ TEST(Inputs, Utf8CheckAgreesWithJsonDump) {
   // The check stands in for nlohmann::json's dump() (which throws type_error 316), so the two
   // must agree: named cases at each boundary of RFC 3629, then random strings of high bytes.
   const std::pair<std::string, bool> cases[] = {
-      {"plain ASCII", true},           {"\xC3\xA9", true},          {"\xC5", false},           {"\xC0\x80", false},
-      {"\xC1\xBF", false},             {"\xC2\x80", true},          {"\xE0\x9F\xBF", false},   {"\xE0\xA0\x80", true},
-      {"\xED\x9F\xBF", true},          {"\xED\xA0\x80", false},     {"\xEF\xBF\xBF", true},    {"\xF0\x8F\xBF\xBF", false},
-      {"\xF0\x90\x80\x80", true},      {"\xF4\x8F\xBF\xBF", true},  {"\xF4\x90\x80\x80", false}, {"\xF5\x80\x80\x80", false},
-      {"\xE2\x82", false},             {"\x80", false},             {"\xFF", false},           {std::string("a\0b", 3), true},
+      {"plain ASCII", true},
+      {"\xC3\xA9", true},
+      {"\xC5", false},
+      {"\xC0\x80", false},
+      {"\xC1\xBF", false},
+      {"\xC2\x80", true},
+      {"\xE0\x9F\xBF", false},
+      {"\xE0\xA0\x80", true},
+      {"\xED\x9F\xBF", true},
+      {"\xED\xA0\x80", false},
+      {"\xEF\xBF\xBF", true},
+      {"\xF0\x8F\xBF\xBF", false},
+      {"\xF0\x90\x80\x80", true},
+      {"\xF4\x8F\xBF\xBF", true},
+      {"\xF4\x90\x80\x80", false},
+      {"\xF5\x80\x80\x80", false},
+      {"\xE2\x82", false},
+      {"\x80", false},
+      {"\xFF", false},
+      {std::string("a\0b", 3), true},
   };
   for (const auto& [text, valid] : cases) {
     EXPECT_EQ(tres::is_utf8(text), valid) << hex(text);
@@ -116,7 +131,8 @@ TEST(Inputs, SweepTitleThatIsNotUtf8IsRefusedWhenRead) {
   const Folder f;
   std::string field = "?";
   const std::string text = "title: \"Env\xC5lope\"\nbase: base.yaml\ngrid:\n  airspeed: [100 kt]\n";
-  EXPECT_EQ(sweep_refusal(f, text, &field), (f.dir / "sweep.yaml").string() + ":1: the file is not valid UTF-8 text; expected a YAML file in UTF-8");
+  EXPECT_EQ(sweep_refusal(f, text, &field),
+            (f.dir / "sweep.yaml").string() + ":1: the file is not valid UTF-8 text; expected a YAML file in UTF-8");
   EXPECT_EQ(sweep_refusal(f, "title: \"Env\xC3\xA9lope\"\nbase: base.yaml\ngrid:\n  airspeed: [100 kt]\n"), "accepted");
 }
 
@@ -125,7 +141,8 @@ TEST(Inputs, YamlEscapesThatAreNotUtf8AreRefused) {
   // and reads a NUL byte in a plain scalar as the start of an escape. The file is UTF-8, the
   // string is not, and JSON's dump threw (tres run: "internal error", exit 3).
   const std::string scenario_tail =
-      "aircraft:\n  PA2: 10000 ft\n  airspeed: 110 kt\n  columns: [T, DVA1, DVA2, DVA3, WA1, WA2, WA3]\n  table: [[0, 0, 0, 0, 0, 0, 0]]\n";
+      "aircraft:\n  PA2: 10000 ft\n  airspeed: 110 kt\n  columns: [T, DVA1, DVA2, DVA3, WA1, WA2, WA3]\n  table: [[0, "
+      "0, 0, 0, 0, 0, 0]]\n";
   const auto scenario_refusal = [&](const std::string& text, std::string& field) -> std::string {
     try {
       const tres::sim::Scenario s = tres::sim::parse_scenario(text, "s.yaml", ".");
@@ -137,13 +154,17 @@ TEST(Inputs, YamlEscapesThatAreNotUtf8AreRefused) {
     }
   };
   std::string field;
-  EXPECT_EQ(scenario_refusal("title: \"Env\\_lope\"\n" + scenario_tail, field),
-            "s.yaml:1: title: not valid UTF-8 once read (the YAML escapes \\_ and \\N, or a NUL byte); expected UTF-8 text");
-  EXPECT_EQ(scenario_refusal("meta:\n  note: \"next\\N line\"\n" + scenario_tail, field).substr(0, 14), "s.yaml:2: meta");
+  EXPECT_EQ(
+      scenario_refusal("title: \"Env\\_lope\"\n" + scenario_tail, field),
+      "s.yaml:1: title: not valid UTF-8 once read (the YAML escapes \\_ and \\N, or a NUL byte); expected UTF-8 text");
+  EXPECT_EQ(scenario_refusal("meta:\n  note: \"next\\N line\"\n" + scenario_tail, field).substr(0, 14),
+            "s.yaml:2: meta");
   EXPECT_EQ(scenario_refusal("meta:\n  a: x\0_y\n"s + scenario_tail, field).substr(0, 14), "s.yaml:2: meta");
-  EXPECT_EQ(scenario_refusal("title: \"Env\xC2\xA0lope\"\n" + scenario_tail, field), "accepted");  // the character itself
+  EXPECT_EQ(scenario_refusal("title: \"Env\xC2\xA0lope\"\n" + scenario_tail, field),
+            "accepted");  // the character itself
   const Folder f;
-  EXPECT_NE(sweep_refusal(f, "title: \"Env\\_lope\"\nbase: base.yaml\ngrid:\n  airspeed: [100 kt]\n", &field).find(":1: title: not valid UTF-8"),
+  EXPECT_NE(sweep_refusal(f, "title: \"Env\\_lope\"\nbase: base.yaml\ngrid:\n  airspeed: [100 kt]\n", &field)
+                .find(":1: title: not valid UTF-8"),
             std::string::npos);
   (void)sweep_refusal(f, "base: base.yaml\ngrid:\n  airspeed: [100 kt]\nplot:\n  a: x\0_y\n"s, &field);
   EXPECT_EQ(field, "plot");
@@ -154,7 +175,8 @@ TEST(Inputs, SweepPlotAliasesAreBounded) {
   std::string field;
   // Referring to itself: recursed until the stack overflowed (30 bytes).
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string cycle = sweep_refusal(f, "base: base.yaml\nplot: &p {x: *p}\ngrid:\n  airspeed: [100 kt]\n", &field);
+  const std::string cycle =
+      sweep_refusal(f, "base: base.yaml\nplot: &p {x: *p}\ngrid:\n  airspeed: [100 kt]\n", &field);
   EXPECT_EQ(field, "plot");
   EXPECT_NE(cycle.find("nested more than 64 levels"), std::string::npos) << cycle;
   // Nine levels of ten aliases: 10^9 values.
@@ -170,14 +192,16 @@ TEST(Inputs, SweepPlotAliasesAreBounded) {
   EXPECT_EQ(field, "plot");
   EXPECT_NE(many.find("more than 100000 values"), std::string::npos) << many;
   // One 2 KB string aliased 1,000 times: 2 MB.
-  std::string text = "base: base.yaml\ngrid:\n  airspeed: [100 kt]\nplot:\n  a: &a " + std::string(2'000, 'x') + "\n  b: [";
+  std::string text =
+      "base: base.yaml\ngrid:\n  airspeed: [100 kt]\nplot:\n  a: &a " + std::string(2'000, 'x') + "\n  b: [";
   for (int i = 0; i < 1000; ++i) text += i ? ", *a" : "*a";
   const std::string big = sweep_refusal(f, text + "]\n", &field);
   EXPECT_EQ(field, "plot");
   EXPECT_NE(big.find("more than 1 MiB of text"), std::string::npos) << big;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
   // An alias within the bounds is fine.
-  EXPECT_EQ(sweep_refusal(f, "base: base.yaml\ngrid:\n  airspeed: [100 kt]\nplot:\n  x: &x airspeed\n  y: [*x, *x]\n"), "accepted");
+  EXPECT_EQ(sweep_refusal(f, "base: base.yaml\ngrid:\n  airspeed: [100 kt]\nplot:\n  x: &x airspeed\n  y: [*x, *x]\n"),
+            "accepted");
 }
 
 TEST(Inputs, SweepFilesAreReadWithinBounds) {
@@ -188,8 +212,11 @@ TEST(Inputs, SweepFilesAreReadWithinBounds) {
   // Found by fuzzing: a base name too long for the system made std::filesystem::exists throw
   // filesystem_error (uncaught: "internal error").
   const std::pair<std::string, std::string> cases[] = {
-      {"/dev/null", kNotRegular}, {"/dev/zero", kNotRegular}, {"pipe.yaml", kNotRegular},
-      {".", "is a folder"}, {std::string(5000, 'b') + ".yaml", "cannot be read: File name too long"}};
+      {"/dev/null", kNotRegular},
+      {"/dev/zero", kNotRegular},
+      {"pipe.yaml", kNotRegular},
+      {".", "is a folder"},
+      {std::string(5000, 'b') + ".yaml", "cannot be read: File name too long"}};
   for (const auto& [base, why] : cases) {
     std::string field;
     const std::string r = sweep_refusal(f, "base: " + base + "\ngrid:\n  airspeed: [100 kt]\n", &field);

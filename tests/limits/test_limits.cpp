@@ -87,7 +87,8 @@ Cost in_child(F&& work) {
   c.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   c.rss_mib = use.ru_maxrss / 1024;
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("    child: %s, peak RSS %ld MiB, %.2f s\n", c.ok ? "as expected" : "NOT as expected", c.rss_mib, c.seconds);
+  std::printf("    child: %s, peak RSS %ld MiB, %.2f s\n", c.ok ? "as expected" : "NOT as expected", c.rss_mib,
+              c.seconds);
   return c;
 }
 
@@ -137,8 +138,10 @@ TEST(Limits, TmaxOverDtIsBoundedAsHistoryRows) {
   const Outcome o = parse(kHead + kTable + "parameters:\n  TMAX: 600 s\noutput:\n  dt: 1e-4 s\n");
   ASSERT_TRUE(o.refused);
   EXPECT_EQ(o.field, "output.dt");
-  EXPECT_NE(o.text.find("limits.yaml:11: output.dt: TMAX / dt = 600 s / 0.0001 s asks for 6000001 history rows; expected at most 1000000"),
-            std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("limits.yaml:11: output.dt: TMAX / dt = 600 s / 0.0001 s asks for 6000001 history rows; "
+                        "expected at most 1000000"),
+            std::string::npos)
+      << o.text;
   // At the limit: 600 s at 0.6 ms is exactly 1,000,000 intervals; 100 s at the finest dt is 1,000,000.
   EXPECT_FALSE(parse(kHead + kTable + "parameters:\n  TMAX: 600 s\noutput:\n  dt: 0.6 ms\n").refused);
   EXPECT_FALSE(parse(kHead + kTable + "parameters:\n  TMAX: 100 s\noutput:\n  dt: 1e-4 s\n").refused);
@@ -175,15 +178,19 @@ TEST(Limits, ConstantTableColumnsKeepTheTableLimits) {
     }
     return "accepted";
   };
-  EXPECT_EQ(refusal("WA1=1e6deg/s"), "--set: WA1: 1000000 deg/s is out of range; expected at most 10000 deg/s in magnitude");
-  EXPECT_EQ(refusal("WA3=-20000"), "--set: WA3: -20000 deg/s is out of range; expected at most 10000 deg/s in magnitude");
-  EXPECT_EQ(refusal("DVA2=1e6g"), "--set: DVA2: 32174000 ft/s^2 is out of range; expected at most 3217.4 ft/s^2 (100 g) in magnitude");
+  EXPECT_EQ(refusal("WA1=1e6deg/s"),
+            "--set: WA1: 1000000 deg/s is out of range; expected at most 10000 deg/s in magnitude");
+  EXPECT_EQ(refusal("WA3=-20000"),
+            "--set: WA3: -20000 deg/s is out of range; expected at most 10000 deg/s in magnitude");
+  EXPECT_EQ(refusal("DVA2=1e6g"),
+            "--set: DVA2: 32174000 ft/s^2 is out of range; expected at most 3217.4 ft/s^2 (100 g) in magnitude");
   EXPECT_EQ(refusal("WA1=10000deg/s"), "accepted");
   EXPECT_EQ(refusal("DVA1=-100 g"), "accepted");
   // The text a table cell gets for the same value.
   const Outcome cell = parse(kHead + "  columns: [T, WA1]\n  table:\n    - [0, 1e6]\n");
   ASSERT_TRUE(cell.refused);
-  EXPECT_NE(cell.text.find("table row 1 WA1: 1000000 deg/s is out of range; expected at most 10000 deg/s in magnitude"), std::string::npos)
+  EXPECT_NE(cell.text.find("table row 1 WA1: 1000000 deg/s is out of range; expected at most 10000 deg/s in magnitude"),
+            std::string::npos)
       << cell.text;
   // The function itself, for any other caller (internal units: rad/s).
   tres::sim::Scenario s = base;
@@ -233,7 +240,9 @@ TEST(Limits, CsvTableThatIsNotARegularFileIsRefused) {
   ASSERT_EQ(mkfifo((dir / "pipe.csv").c_str(), 0600), 0);
   fs::create_directory(dir / "folder.csv");
   const std::pair<std::string, std::string> cases[] = {
-      {"/dev/zero", kNotRegular}, {"pipe.csv", kNotRegular}, {"folder.csv", "is a folder"},
+      {"/dev/zero", kNotRegular},
+      {"pipe.csv", kNotRegular},
+      {"folder.csv", "is a folder"},
       {std::string(5000, 'x') + ".csv", "cannot be read: File name too long"}};
   for (const auto& kase : cases) {
     const std::string& name = kase.first;
@@ -256,7 +265,8 @@ TEST(Limits, ScenarioFileReadingIsBounded) {
       (void)tres::sim::load_scenario("/dev/zero");
     } catch (const InputError& e) {
       std::printf("    %s\n", e.what());
-      return std::string(e.what()) == "/dev/zero: the file is more than 16 MiB; expected at most 16 MiB (README \"Limits\")";
+      return std::string(e.what()) ==
+             "/dev/zero: the file is more than 16 MiB; expected at most 16 MiB (README \"Limits\")";
     }
     return false;
   }));
@@ -326,7 +336,8 @@ TEST(Limits, HugeStringValueIsBounded) {
   // (the "did you mean" search skips names whose length alone rules them out).
   const std::string big(8'000'000, 'x');
   expect_bounded(in_child([&] {
-    const tres::sim::Scenario s = parse_scenario("title: " + big + "\n" + kHead.substr(kHead.find('\n') + 1) + kTable, "limits.yaml", ".");
+    const tres::sim::Scenario s =
+        parse_scenario("title: " + big + "\n" + kHead.substr(kHead.find('\n') + 1) + kTable, "limits.yaml", ".");
     return s.title.size() == big.size();
   }));
   const auto t0 = std::chrono::steady_clock::now();
@@ -392,6 +403,7 @@ TEST(Limits, LongStringAliasedManyTimesIsBounded) {
     return o.refused && o.field == "meta" && o.text.find("more than 1 MiB of text") != std::string::npos;
   }));
   // A long note without aliases, below the bound, is kept.
-  const tres::sim::Scenario s = parse_scenario(kHead + kTable + "meta:\n  notes: " + std::string(1'000'000, 'n') + "\n", "limits.yaml", ".");
+  const tres::sim::Scenario s =
+      parse_scenario(kHead + kTable + "meta:\n  notes: " + std::string(1'000'000, 'n') + "\n", "limits.yaml", ".");
   EXPECT_EQ(s.meta["notes"].get<std::string>().size(), 1'000'000u);
 }

@@ -8,8 +8,8 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <map>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "tres/common/hash.hpp"
@@ -19,7 +19,10 @@
 
 namespace {
 const std::string kDir = std::string(TRES_SOURCE_DIR) + "/tests/regression/";
-bool updating() { const char* v = std::getenv("TRES_UPDATE_REGRESSION"); return v && std::string(v) == "1"; }
+bool updating() {
+  const char* v = std::getenv("TRES_UPDATE_REGRESSION");
+  return v && std::string(v) == "1";
+}
 
 std::string read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -94,7 +97,10 @@ TEST(Regression, Condition1ReferenceRows) {
     const auto& row = last ? now.back() : now[it->second];
     ASSERT_EQ(row.size(), ref[i].size());
     for (std::size_t c = last ? 0 : 1; c < row.size(); ++c) {
-      if (ref[i][c].empty() || row[c].empty()) { EXPECT_EQ(ref[i][c], row[c]) << ref[0][c] << " at T = " << ref[i][0]; continue; }
+      if (ref[i][c].empty() || row[c].empty()) {
+        EXPECT_EQ(ref[i][c], row[c]) << ref[0][c] << " at T = " << ref[i][0];
+        continue;
+      }
       const double a = std::stod(ref[i][c]), b = std::stod(row[c]);
       EXPECT_NEAR(a, b, 1e-6 + 1e-8 * std::abs(a)) << ref[0][c] << " at T = " << ref[i][0];
       ++compared;

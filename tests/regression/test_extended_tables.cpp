@@ -18,7 +18,8 @@ namespace {
 std::vector<std::filesystem::path> condition_files() {
   std::vector<std::filesystem::path> out;
   for (const auto& e : std::filesystem::directory_iterator(std::string(TRES_SOURCE_DIR) + "/report/conditions"))
-    if (e.path().extension() == ".yaml" && e.path().filename().string().starts_with("condition-")) out.push_back(e.path());
+    if (e.path().extension() == ".yaml" && e.path().filename().string().starts_with("condition-"))
+      out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
 }

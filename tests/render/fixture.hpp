@@ -22,8 +22,8 @@ inline assets::MeshPart box_part(const std::string& name, Eigen::Vector3d lo, Ei
     return Eigen::Vector3d((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
   };
   // Faces as corner indices (counter-clockwise from outside) with their outward normals.
-  const std::array<std::array<int, 4>, 6> faces = {{{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                                                     {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}}};
+  const std::array<std::array<int, 4>, 6> faces = {
+      {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}}};
   const std::array<Eigen::Vector3d, 6> normals = {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0),
                                                   Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 1, 0),
                                                   Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 0, 1)};
@@ -56,7 +56,8 @@ inline assets::Model box_aircraft() {
 }
 
 inline std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("tres_test_render_" + name + "_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tres_test_render_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

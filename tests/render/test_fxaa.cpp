@@ -124,8 +124,7 @@ TEST(FrameWriter, RunsJobsInOrderWithAtMostDepthOutstanding) {
       writer.submit([&, k] {
         const int now = ++running;
         int seen = most.load();
-        while (now > seen && !most.compare_exchange_weak(seen, now)) {
-        }
+        while (now > seen && !most.compare_exchange_weak(seen, now)) {}
         order.push_back(k);
         --running;
       });

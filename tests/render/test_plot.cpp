@@ -103,9 +103,9 @@ TEST(Plot, DashesAlternate) {
   const Point line[2] = {{0, 10.5}, {100, 10.5}};
   list.polyline(line, {.width_px = 2.0, .color = rgb(0x000000), .dash = {10.0, 10.0}});
   const auto img = renderer().render(list, kNoText, {.width_px = 100, .height_px = 20});
-  EXPECT_EQ(img.at(5, 10)[0], 0);    // first dash
-  EXPECT_EQ(img.at(15, 10)[0], 255); // gap
-  EXPECT_EQ(img.at(25, 10)[0], 0);   // second dash
+  EXPECT_EQ(img.at(5, 10)[0], 0);     // first dash
+  EXPECT_EQ(img.at(15, 10)[0], 255);  // gap
+  EXPECT_EQ(img.at(25, 10)[0], 0);    // second dash
 }
 
 TEST(Plot, UnwrapMakesABankThrough180Continuous) {

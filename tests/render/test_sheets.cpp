@@ -76,8 +76,11 @@ void check_golden(const tres::image::Image& image, const std::string& name) {
   ASSERT_EQ(golden.height, image.height);
   std::size_t differing = 0;
   for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-    differing += std::equal(image.rgba.begin() + static_cast<std::ptrdiff_t>(i), image.rgba.begin() + static_cast<std::ptrdiff_t>(i + 4),
-                            golden.rgba.begin() + static_cast<std::ptrdiff_t>(i)) ? 0 : 1;
+    differing += std::equal(image.rgba.begin() + static_cast<std::ptrdiff_t>(i),
+                            image.rgba.begin() + static_cast<std::ptrdiff_t>(i + 4),
+                            golden.rgba.begin() + static_cast<std::ptrdiff_t>(i))
+                     ? 0
+                     : 1;
   }
   if (differing > 0) {
     const fs::path actual = fs::path(TRES_BINARY_DIR) / ("golden-actual-" + name);
@@ -90,9 +93,14 @@ struct Runs {
   fs::path root;
   Runs() : root(test_support::temp_dir("sheets")) {
     write_synthetic_run(root / "c1", {.changed_tharv = true});
-    write_synthetic_run(root / "c22", {.condition = "22", .title = "Condition 22", .speed_ft_s = 337.6, .pitch_deg = 1.0});
-    write_synthetic_run(root / "c23", {.condition = "23", .title = "Condition 23", .speed_ft_s = 439.0, .pitch_deg = -9.0,
-                                       .roll_rate_deg_s = 260.0, .with_outcome = false});
+    write_synthetic_run(root / "c22",
+                        {.condition = "22", .title = "Condition 22", .speed_ft_s = 337.6, .pitch_deg = 1.0});
+    write_synthetic_run(root / "c23", {.condition = "23",
+                                       .title = "Condition 23",
+                                       .speed_ft_s = 439.0,
+                                       .pitch_deg = -9.0,
+                                       .roll_rate_deg_s = 260.0,
+                                       .with_outcome = false});
   }
 };
 const Runs& runs() {

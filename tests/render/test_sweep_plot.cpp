@@ -42,8 +42,9 @@ void write_sweep_json(const fs::path& dir, const std::string& sampling, const st
 /// (its clear, clearance, miss and margin cells empty).
 fs::path grid_sweep(bool with_new_columns) {
   const fs::path dir = tres::render::test_support::temp_dir(with_new_columns ? "sweep_grid_new" : "sweep_grid_old");
-  write_sweep_json(dir, "grid",
-                   R"({"name": "airspeed", "unit": "kt", "column": "airspeed [kt]", "values": [100, 150, 200, 250, 300, 350, 400, 450, 500]},
+  write_sweep_json(
+      dir, "grid",
+      R"({"name": "airspeed", "unit": "kt", "column": "airspeed [kt]", "values": [100, 150, 200, 250, 300, 350, 400, 450, 500]},
                       {"name": "tilt", "unit": "deg", "column": "tilt [deg]", "values": [0, 10, 20, 30, 40]})");
   std::string csv = fmt::format("run,airspeed [kt],tilt [deg],{}{}{}\n", kOldColumns, with_new_columns ? "," : "",
                                 with_new_columns ? kNewColumns : "");
@@ -54,8 +55,8 @@ fs::path grid_sweep(bool with_new_columns) {
       const double margin = (x - 275.0) / 10.0;
       const bool extracted = !(i == 0 && j == 0);
       const bool clear = margin > 0.0;
-      std::string row = fmt::format("{},{},{},{},{},{},", run++, x, y, extracted, extracted ? (clear ? "true" : "false") : "",
-                                    extracted && clear);
+      std::string row = fmt::format("{},{},{},{},{},{},", run++, x, y, extracted,
+                                    extracted ? (clear ? "true" : "false") : "", extracted && clear);
       // The old clearance: the cockpit's constant 0.5 ft when clear, the strike depth otherwise.
       row += extracted ? fmt::format("{}", clear ? 0.5 : margin) : "";
       row += fmt::format(",20,15,{}", extracted ? "0.25" : "");
@@ -183,20 +184,23 @@ TEST(SweepPlot, MonteCarloHistogramIsOfTheMissDistanceWithAFallback) {
   for (const bool with_new : {true, false}) {
     const fs::path dir = tres::render::test_support::temp_dir(with_new ? "mc_new" : "mc_old");
     write_sweep_json(dir, "monte_carlo", R"({"name": "airspeed", "unit": "kt", "column": "airspeed [kt]"})");
-    std::string csv = fmt::format("run,airspeed [kt],{}{}{}\n", kOldColumns, with_new ? "," : "", with_new ? kNewColumns : "");
+    std::string csv =
+        fmt::format("run,airspeed [kt],{}{}{}\n", kOldColumns, with_new ? "," : "", with_new ? kNewColumns : "");
     for (int i = 0; i < 200; ++i) {
       const double x = 100.0 + 2.0 * i;
       const double miss = (x - 175.0) / 20.0;  // 38 struck runs (x <= 174), 162 clear by up to 16.15 ft
       const bool clear = miss > 0.0;
       csv += fmt::format("{},{},true,{},{},{},20,15,0.25", i, x, clear, clear, clear ? 0.5 : miss);
-      if (with_new) csv += fmt::format(",0.33,{},{},30,4,false,24.7,9.1,false,false,{}", clear ? fmt::format("{}", miss) : "",
-                                       clear ? "fin" : "", miss);
+      if (with_new)
+        csv += fmt::format(",0.33,{},{},30,4,false,24.7,9.1,false,false,{}", clear ? fmt::format("{}", miss) : "",
+                           clear ? "fin" : "", miss);
       csv += "\n";
     }
     std::ofstream(dir / "results.csv") << csv;
     const tres::SweepData d = tres::read_sweep_results(dir);
     const Figure fig = sweep_figure(maker(), d);
     EXPECT_EQ(fig.metadata.at("p_success"), "162/200");
-    tres::image::write_png(fs::path(TRES_BINARY_DIR) / (with_new ? "sweep-mc-miss.png" : "sweep-mc-old.png"), fig.image);
+    tres::image::write_png(fs::path(TRES_BINARY_DIR) / (with_new ? "sweep-mc-miss.png" : "sweep-mc-old.png"),
+                           fig.image);
   }
 }

@@ -42,7 +42,8 @@ TEST(Text, GreekDegreeAndMinusAreRealGlyphs) {
   ASSERT_EQ(psi.glyphs.size(), 1U);
   ASSERT_EQ(degree.glyphs.size(), 1U);
   ASSERT_EQ(minus.glyphs.size(), 1U);
-  EXPECT_NE(theta.glyphs[0].atlas_x + 10000 * theta.glyphs[0].atlas_y, psi.glyphs[0].atlas_x + 10000 * psi.glyphs[0].atlas_y);
+  EXPECT_NE(theta.glyphs[0].atlas_x + 10000 * theta.glyphs[0].atlas_y,
+            psi.glyphs[0].atlas_x + 10000 * psi.glyphs[0].atlas_y);
   EXPECT_LT(degree.glyphs[0].height, degree.glyphs[0].width + 3);  // a small ring above the baseline
   EXPECT_LT(degree.glyphs[0].y, -10);
   EXPECT_LE(minus.glyphs[0].height, 3);  // a bar, not a box

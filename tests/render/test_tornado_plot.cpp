@@ -26,7 +26,8 @@ FigureMaker& maker() {
 }
 
 constexpr const char* kHeader =
-    "run,TL [ft],LJTMAX [lbf],ROCKET_AERO,extracted,clear,success,clearance_ft,peak_gees,dri,emergence_s,egress_s,miss_ft,"
+    "run,TL [ft],LJTMAX "
+    "[lbf],ROCKET_AERO,extracted,clear,success,clearance_ft,peak_gees,dri,emergence_s,egress_s,miss_ft,"
     "miss_part,tail_clearance_ft,envelope_ft,inside_envelope,snatch_peak_g,tow_mean_gmm2_g,recontact_late_strike,"
     "line_fouled,margin_ft";
 
@@ -55,8 +56,9 @@ fs::path tornado_sweep() {
     const bool ext = !std::isnan(r.margin);
     const std::string m = ext ? fmt::format("{}", r.margin) : "";
     const std::string em = std::isnan(r.emergence) ? "" : fmt::format("{}", r.emergence);
-    csv += fmt::format("{},{},{},{},{},{},{},{},25,17,{},{},{},{},30,2,false,{},9,,false,{}\n", run++, r.tl, r.lj, r.aero, ext,
-                       ext ? "true" : "", ext, ext ? "0.5" : "", em, ext ? "0.33" : "", m, ext ? "fin" : "", r.snatch, m);
+    csv += fmt::format("{},{},{},{},{},{},{},{},25,17,{},{},{},{},30,2,false,{},9,,false,{}\n", run++, r.tl, r.lj,
+                       r.aero, ext, ext ? "true" : "", ext, ext ? "0.5" : "", em, ext ? "0.33" : "", m,
+                       ext ? "fin" : "", r.snatch, m);
   }
   std::ofstream(dir / "results.csv") << csv;
   return dir;
@@ -64,7 +66,8 @@ fs::path tornado_sweep() {
 
 bool near_colour(const tres::image::Image& img, double x, double y, std::uint32_t hex) {
   const auto* p = img.at(static_cast<int>(x), static_cast<int>(y));
-  const int r = static_cast<int>(hex >> 16 & 0xFF), g = static_cast<int>(hex >> 8 & 0xFF), b = static_cast<int>(hex & 0xFF);
+  const int r = static_cast<int>(hex >> 16 & 0xFF), g = static_cast<int>(hex >> 8 & 0xFF),
+            b = static_cast<int>(hex & 0xFF);
   return std::abs(p[0] - r) <= 6 && std::abs(p[1] - g) <= 6 && std::abs(p[2] - b) <= 6;
 }
 
@@ -91,15 +94,15 @@ TEST(TornadoPlot, RowsSortedByTheSwingAndBarsInProportion) {
   EXPECT_GE(m.x_ticks.hi, 16.0);
   EXPECT_NEAR(m.base_x, m.frame.x0 + (10.0 - m.x_ticks.lo) * px_per_ft, 1e-9);
   const TornadoRow& aero = m.rows[1];
-  EXPECT_NEAR(aero.low_bar.width(), 0.0, 1e-9);                 // cg is the base's own law: no change
-  EXPECT_NEAR(aero.high_bar.width(), 6.0 * px_per_ft, 1e-9);    // 10 -> 4 ft, to the left of the base
+  EXPECT_NEAR(aero.low_bar.width(), 0.0, 1e-9);               // cg is the base's own law: no change
+  EXPECT_NEAR(aero.high_bar.width(), 6.0 * px_per_ft, 1e-9);  // 10 -> 4 ft, to the left of the base
   EXPECT_NEAR(aero.high_bar.x1, m.base_x, 1e-9);
   const TornadoRow& tl = m.rows[2];
-  EXPECT_NEAR(tl.low_bar.width(), 1.0 * px_per_ft, 1e-9);       // 10 -> 9
+  EXPECT_NEAR(tl.low_bar.width(), 1.0 * px_per_ft, 1e-9);  // 10 -> 9
   EXPECT_NEAR(tl.low_bar.x1, m.base_x, 1e-9);
-  EXPECT_NEAR(tl.high_bar.width(), 2.0 * px_per_ft, 1e-9);      // 10 -> 12
+  EXPECT_NEAR(tl.high_bar.width(), 2.0 * px_per_ft, 1e-9);  // 10 -> 12
   EXPECT_NEAR(tl.high_bar.x0, m.base_x, 1e-9);
-  EXPECT_LT(tl.low_bar.y1, tl.high_bar.y0 + 0.5);               // low above high
+  EXPECT_LT(tl.low_bar.y1, tl.high_bar.y0 + 0.5);  // low above high
   const TornadoRow& lj = m.rows[0];
   EXPECT_TRUE(lj.low_na);
   EXPECT_FALSE(lj.high_na);

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <string>
 #include <limits>
 #include <numbers>
+#include <string>
 
 #include "tres/common/error.hpp"
 #include "tres/image/image.hpp"
@@ -68,8 +68,8 @@ std::string fmt_hex(std::uint32_t rgb) {
   const std::uint32_t got = pixel(img, x, y);
   for (const int shift : {16, 8, 0}) {
     if (std::abs(static_cast<int>((got >> shift) & 0xFF) - static_cast<int>((want >> shift) & 0xFF)) > tol) {
-      return ::testing::AssertionFailure() << "pixel (" << x << ", " << y << ") is #" << fmt_hex(got) << ", expected #"
-                                           << fmt_hex(want);
+      return ::testing::AssertionFailure()
+             << "pixel (" << x << ", " << y << ") is #" << fmt_hex(got) << ", expected #" << fmt_hex(want);
     }
   }
   return ::testing::AssertionSuccess();

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <numbers>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "../animation/anim_fixture.hpp"
@@ -74,7 +74,8 @@ int from_background(const image::Image& img, const Eigen::Vector3d& px) {
 }
 
 int status_of(const std::string& cmd, std::string* output = nullptr) {
-  const std::string file = (fs::temp_directory_path() / ("tres_seq_cli_" + std::to_string(::getpid()) + ".txt")).string();
+  const std::string file =
+      (fs::temp_directory_path() / ("tres_seq_cli_" + std::to_string(::getpid()) + ".txt")).string();
   const int s = std::system((cmd + " >'" + file + "' 2>&1").c_str());
   if (output != nullptr) {
     std::ifstream in(file);
@@ -121,7 +122,8 @@ TEST(SequenceTimes, TheSyntheticRunsWindow) {
   EXPECT_EQ(t.back(), end);
   char last[32];
   std::snprintf(last, sizeof(last), "%.6f", end);
-  EXPECT_EQ(still().figure.metadata.at("exposures_s"), std::string("0.000000 0.100000 0.200000 0.300000 0.400000 ") + last);
+  EXPECT_EQ(still().figure.metadata.at("exposures_s"),
+            std::string("0.000000 0.100000 0.200000 0.300000 0.400000 ") + last);
 }
 
 TEST(SequenceTimes, EndFallsBackToTheBoxExitThenTheLastRow) {
@@ -207,7 +209,8 @@ TEST(SequenceStill, BackgroundFarFromEveryExposureAndTheAircraftOnlyAtTheEnds) {
   const auto fuselage_point = [&](double t) {
     const Eigen::Vector3d p_EA_E(column_at(h, "PA1", t), column_at(h, "PA2", t), column_at(h, "PA3", t));
     const double theta = column_at(h, "THAV", t) * std::numbers::pi / 180.0;
-    const Eigen::Vector3d off_E(8.0 * std::cos(theta) + 1.5 * std::sin(theta), 8.0 * std::sin(theta) - 1.5 * std::cos(theta), 0.0);
+    const Eigen::Vector3d off_E(8.0 * std::cos(theta) + 1.5 * std::sin(theta),
+                                8.0 * std::sin(theta) - 1.5 * std::cos(theta), 0.0);
     return l.camera.to_pixel(p_EA_E + off_E - l.p_EW_E, img.width, img.height);
   };
   EXPECT_GT(from_background(img, fuselage_point(0.0)), 20);
@@ -265,7 +268,8 @@ TEST(SequenceCommand, WritesThePngAndRefusesBadInput) {
   const fs::path out = temp_dir("sequence_cli_out") / "seq.png";
   const std::string exe = TRES_EXE;
   std::string said;
-  ASSERT_EQ(status_of(exe + " plot sequence '" + run.string() + "' -o '" + out.string() + "' --size 640x360", &said), 0) << said;
+  ASSERT_EQ(status_of(exe + " plot sequence '" + run.string() + "' -o '" + out.string() + "' --size 640x360", &said), 0)
+      << said;
   const image::DecodedPng png = image::read_png(out);
   EXPECT_EQ(png.image.width, 640);
   EXPECT_EQ(png.image.height, 360);

@@ -26,23 +26,29 @@ struct Expected {
 // order", "33-40 result sheets for 1b, ..., 10b", the conditions table's figure column, and
 // "What the report says came out".
 constexpr Expected kRuns[] = {
-    {"1", 10, 2, 77, "success"},   {"2", 11, 3, 77, "success"},   {"3", 12, 3, 77, "success"},
-    {"4", 13, 3, 77, "success"},   {"5", 14, 3, 77, "success"},   {"8", 15, 4, 77, "failure"},
-    {"9", 16, 4, 77, "failure"},   {"10", 17, 4, 77, "success"},  {"11", 18, 4, 77, "success"},
-    {"12", 19, 5, 77, "success"},  {"13", 20, 5, 77, "success"},  {"14", 21, 5, 77, "success"},
-    {"15", 22, 5, 77, "success"},  {"16", 23, 5, 77, "success"},  {"17", 24, 6, 77, "success"},
-    {"18", 25, 7, 77, "success"},  {"19", 26, 8, 77, "success"},  {"20", 27, 9, 77, "success"},
-    {"21", 28, 9, 77, "success"},  {"22", 29, 2, 77, "success"},  {"23", 30, 2, 77, "success"},
-    {"24", 31, 0, 77, "success"},  {"25", 32, 0, 77, "success"},  {"1b", 33, 2, 63, "success"},
-    {"2b", 34, 3, 63, "success"},  {"3b", 35, 3, 63, "success"},  {"4b", 36, 3, 63, "success"},
-    {"5b", 37, 3, 63, "failure"},  {"8b", 38, 4, 63, "failure"},  {"9b", 39, 4, 63, "success"},
+    {"1", 10, 2, 77, "success"},   {"2", 11, 3, 77, "success"},  {"3", 12, 3, 77, "success"},
+    {"4", 13, 3, 77, "success"},   {"5", 14, 3, 77, "success"},  {"8", 15, 4, 77, "failure"},
+    {"9", 16, 4, 77, "failure"},   {"10", 17, 4, 77, "success"}, {"11", 18, 4, 77, "success"},
+    {"12", 19, 5, 77, "success"},  {"13", 20, 5, 77, "success"}, {"14", 21, 5, 77, "success"},
+    {"15", 22, 5, 77, "success"},  {"16", 23, 5, 77, "success"}, {"17", 24, 6, 77, "success"},
+    {"18", 25, 7, 77, "success"},  {"19", 26, 8, 77, "success"}, {"20", 27, 9, 77, "success"},
+    {"21", 28, 9, 77, "success"},  {"22", 29, 2, 77, "success"}, {"23", 30, 2, 77, "success"},
+    {"24", 31, 0, 77, "success"},  {"25", 32, 0, 77, "success"}, {"1b", 33, 2, 63, "success"},
+    {"2b", 34, 3, 63, "success"},  {"3b", 35, 3, 63, "success"}, {"4b", 36, 3, 63, "success"},
+    {"5b", 37, 3, 63, "failure"},  {"8b", 38, 4, 63, "failure"}, {"9b", 39, 4, 63, "success"},
     {"10b", 40, 4, 63, "success"},
 };
 
 // docs/conditions.md "Figure numbers": 2: 1, 22, 23; 3: 2-5; 4: 8-11; 5: 12-16; 6: 17; 7: 18; 8: 19; 9: 20, 21.
 const std::map<int, std::vector<std::string>> kConditionsFigures = {
-    {2, {"1", "22", "23"}}, {3, {"2", "3", "4", "5"}}, {4, {"8", "9", "10", "11"}}, {5, {"12", "13", "14", "15", "16"}},
-    {6, {"17"}},            {7, {"18"}},               {8, {"19"}},                 {9, {"20", "21"}},
+    {2, {"1", "22", "23"}},
+    {3, {"2", "3", "4", "5"}},
+    {4, {"8", "9", "10", "11"}},
+    {5, {"12", "13", "14", "15", "16"}},
+    {6, {"17"}},
+    {7, {"18"}},
+    {8, {"19"}},
+    {9, {"20", "21"}},
 };
 
 TEST(ReportPlan, RunsMatchConditionsMd) {

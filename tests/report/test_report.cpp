@@ -48,9 +48,10 @@ fs::path copy_conditions(const TempDir& tmp) {
 }
 
 Invocation report(const TempDir& tmp, const fs::path& out, const fs::path& conditions, const std::string& extra = "") {
-  return run_tres(std::string("report --no-animations ") + kSmall + " -o " + out.string() + " --conditions " + conditions.string() + " " + extra, tmp);
+  return run_tres(std::string("report --no-animations ") + kSmall + " -o " + out.string() + " --conditions " +
+                      conditions.string() + " " + extra,
+                  tmp);
 }
-
 
 /// Every final file under `root` is whole: PNGs decode, JSON parses, CSV rows are complete.
 void expect_no_truncated_file(const fs::path& root) {
@@ -75,7 +76,8 @@ void expect_no_truncated_file(const fs::path& root) {
       std::size_t start = 0, lines = 0;
       while (start < text.size()) {
         const auto end = text.find('\n', start);
-        EXPECT_EQ(std::count(text.begin() + static_cast<long>(start), text.begin() + static_cast<long>(end), ','), commas)
+        EXPECT_EQ(std::count(text.begin() + static_cast<long>(start), text.begin() + static_cast<long>(end), ','),
+                  commas)
             << "line " << lines + 1;
         start = end + 1;
         ++lines;
@@ -112,12 +114,13 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
     const auto s = read_json(out / "runs" / kSmallRuns[i] / "summary.json");
     EXPECT_EQ(r["scenario_hash"], s["scenario_hash"]);
     EXPECT_EQ(r["title"], s["title"]);
-    for (const char* key : {"extracted", "clear", "success", "emergence_s", "clearance_ft", "clearance_part", "peak_gees", "dri", "text"}) {
+    for (const char* key : {"extracted", "clear", "success", "emergence_s", "clearance_ft", "clearance_part",
+                            "peak_gees", "dri", "text"}) {
       EXPECT_EQ(r[key], s["outcome"][key]) << key;
     }
     // The keys of docs/model.md §10's format 2, null where this summary does not have them yet.
-    for (const char* key : {"egress_s", "miss_ft", "miss_t_s", "miss_part", "tail_clearance_ft", "envelope_ft", "inside_envelope",
-                            "recontact", "snatch", "tow", "line_fouled", "misalignment"}) {
+    for (const char* key : {"egress_s", "miss_ft", "miss_t_s", "miss_part", "tail_clearance_ft", "envelope_ft",
+                            "inside_envelope", "recontact", "snatch", "tow", "line_fouled", "misalignment"}) {
       ASSERT_TRUE(r.contains(key)) << key;
       EXPECT_EQ(r[key], s["outcome"].contains(key) ? s["outcome"][key] : nlohmann::json(nullptr)) << key;
     }
@@ -139,18 +142,19 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
   {
     const std::string html = slurp(out / "index.html");
     EXPECT_NE(html.find("<table id=\"confusion\">"), std::string::npos);
-    EXPECT_NE(html.find("<td class=\"num\" id=\"both-success\">" + std::to_string(confusion["both_success"]) + "</td>"), std::string::npos);
+    EXPECT_NE(html.find("<td class=\"num\" id=\"both-success\">" + std::to_string(confusion["both_success"]) + "</td>"),
+              std::string::npos);
     EXPECT_NE(html.find("On the diagonal, " + std::to_string(agreements) + " of 3 runs agree"), std::string::npos);
     EXPECT_NE(html.find("<th>miss (part)</th><th>tail clearance</th><th>envelope</th><th>snatch g</th><th>pull g</th>"
                         "<th>recontact</th>"),
               std::string::npos);
   }
   // The summary line gives the confusion matrix, as the page does.
-  EXPECT_NE(first.err.find(fmt::format("against the report's stated outcomes: {} both success, {} both failure, {} we succeed "
-                                       "where it failed, {} we fail where it succeeded",
-                                       confusion["both_success"], confusion["both_failure"],
-                                       confusion["ours_success_report_failure"],
-                                       confusion["ours_failure_report_success"])),
+  EXPECT_NE(first.err.find(
+                fmt::format("against the report's stated outcomes: {} both success, {} both failure, {} we succeed "
+                            "where it failed, {} we fail where it succeeded",
+                            confusion["both_success"], confusion["both_failure"],
+                            confusion["ours_success_report_failure"], confusion["ours_failure_report_success"])),
             std::string::npos)
       << first.err;
 
@@ -175,7 +179,8 @@ TEST_F(Report, EndToEndMatchesSummariesAndIsIncremental) {
   // Fig. 1 first: run 1's sequence still, the same picture as runs/1/sequence.png.
   EXPECT_EQ(rj["figures"][0]["file"], "fig-01.png");
   EXPECT_EQ(rj["figures"][0]["kind"], "sequence still");
-  EXPECT_TRUE(image::pixels_equal(image::read_png(out / "fig-01.png").image, image::read_png(out / "runs/1/sequence.png").image));
+  EXPECT_TRUE(image::pixels_equal(image::read_png(out / "fig-01.png").image,
+                                  image::read_png(out / "runs/1/sequence.png").image));
   for (const auto& r : kSmallRuns) EXPECT_TRUE(fs::exists(out / "runs" / r / "sequence.png")) << r;
   EXPECT_EQ(rj["figures"][2]["conditions"], (nlohmann::json{"8", "9", "10", "11"}));
   EXPECT_EQ(rj["figures"][2]["runs"], (nlohmann::json{"8"}));
@@ -250,7 +255,8 @@ TEST_F(Report, BadOptionsAreInputErrors) {
 bool start_and_kill(const std::string& args, std::chrono::duration<double> delay) {
   const pid_t pid = ::fork();
   if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", (std::string("exec ") + TRES_EXE + " " + args + " >/dev/null 2>&1 </dev/null").c_str(),
+    ::execl("/bin/sh", "sh", "-c",
+            (std::string("exec ") + TRES_EXE + " " + args + " >/dev/null 2>&1 </dev/null").c_str(),
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
@@ -271,7 +277,8 @@ TEST_F(Report, SigkillPartwayLeavesNoTruncatedFileAndARerunCompletes) {
   const std::chrono::duration<double> full = Clock::now() - t0;
 
   const fs::path out = tmp / "out";
-  const std::string args = std::string("report --no-animations ") + kSmall + " -o " + out.string() + " --conditions " + cond.string() + " --jobs 2";
+  const std::string args = std::string("report --no-animations ") + kSmall + " -o " + out.string() + " --conditions " +
+                           cond.string() + " --jobs 2";
   int killed = 0;
   for (const double fraction : {0.2, 0.5, 0.8}) {
     killed += start_and_kill(args, full * fraction) ? 1 : 0;
@@ -298,7 +305,8 @@ std::string find_chromium() {
 TEST_F(Report, IndexLoadsInHeadlessChromium) {
   const std::string chromium = find_chromium();
   if (chromium.empty()) {
-    GTEST_SKIP() << "chromium not found on PATH (Debian: apt-get install chromium; scripts/setup.sh --test installs it)";
+    GTEST_SKIP()
+        << "chromium not found on PATH (Debian: apt-get install chromium; scripts/setup.sh --test installs it)";
   }
   const TempDir tmp("report_browser");
   const fs::path out = tmp / "out";
@@ -309,10 +317,12 @@ TEST_F(Report, IndexLoadsInHeadlessChromium) {
   const std::string common = chromium +
                              " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
                              " --disable-background-networking --disable-component-update --disable-sync"
-                             " --user-data-dir=" + profile.string();
+                             " --user-data-dir=" +
+                             profile.string();
   const std::string url = "file://" + fs::absolute(out / "index.html").string();
   const fs::path dom = tmp / "dom.html";
-  const std::string dump = "timeout 120 " + common + " --dump-dom " + url + " >" + dom.string() + " 2>" + (tmp / "chromium.err").string();
+  const std::string dump =
+      "timeout 120 " + common + " --dump-dom " + url + " >" + dom.string() + " 2>" + (tmp / "chromium.err").string();
   ASSERT_EQ(std::system(dump.c_str()), 0) << slurp(tmp / "chromium.err");
   const std::string text = slurp(dom);
 
@@ -321,7 +331,8 @@ TEST_F(Report, IndexLoadsInHeadlessChromium) {
   EXPECT_EQ(m[1].str(), "tres report: Three-Dimensional Tractor Rocket Ejection Studies");
   EXPECT_NE(text.find("representative reconstructions, not the test data"), std::string::npos);
   std::size_t rows = 0;
-  for (std::size_t at = text.find("<tr id=\"run-"); at != std::string::npos; at = text.find("<tr id=\"run-", at + 1)) ++rows;
+  for (std::size_t at = text.find("<tr id=\"run-"); at != std::string::npos; at = text.find("<tr id=\"run-", at + 1))
+    ++rows;
   EXPECT_EQ(rows, kSmallRuns.size());
   EXPECT_EQ(text.find("<script"), std::string::npos);
 
@@ -339,8 +350,8 @@ TEST_F(Report, IndexLoadsInHeadlessChromium) {
 #endif
 
   const fs::path shot = tmp / "screenshot.png";
-  const std::string screenshot = "timeout 120 " + common + " --window-size=1280,1600 --screenshot=" + shot.string() + " " + url +
-                                 " >/dev/null 2>" + (tmp / "chromium.err").string();
+  const std::string screenshot = "timeout 120 " + common + " --window-size=1280,1600 --screenshot=" + shot.string() +
+                                 " " + url + " >/dev/null 2>" + (tmp / "chromium.err").string();
   ASSERT_EQ(std::system(screenshot.c_str()), 0) << slurp(tmp / "chromium.err");
   const auto png = image::read_png(shot);
   EXPECT_EQ(png.image.width, 1280);

@@ -30,14 +30,17 @@ std::string capture(const std::string& cmd) {
   return out;
 }
 
-bool have(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
+bool have(const char* tool) {
+  return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
 
 #ifdef TRES_TEST_HAVE_RENDER
 TEST(ReportAnimations, VideosPostersGalleryIncrementalAndRedoneWhenDamaged) {
   if (!have("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed: the report makes no videos";
   const TempDir tmp("report_animations");
   const fs::path out = tmp / "out";
-  const std::string args = "report --only 1,8b --jobs 2 -o " + out.string() + " --conditions " + source_path("report/conditions");
+  const std::string args =
+      "report --only 1,8b --jobs 2 -o " + out.string() + " --conditions " + source_path("report/conditions");
   const auto first = run_tres(args, tmp);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_NE(first.err.find("2 animations (2 made)"), std::string::npos) << first.err;
@@ -47,8 +50,10 @@ TEST(ReportAnimations, VideosPostersGalleryIncrementalAndRedoneWhenDamaged) {
     ASSERT_TRUE(fs::exists(mp4));
     EXPECT_TRUE(fs::exists(out / "animations" / run / "poster.png"));
     if (have("ffprobe")) {
-      const std::string probe = capture("ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,pix_fmt,width,height,"
-                                        "r_frame_rate -of csv=p=0 '" + mp4.string() + "'");
+      const std::string probe = capture(
+          "ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,pix_fmt,width,height,"
+          "r_frame_rate -of csv=p=0 '" +
+          mp4.string() + "'");
       EXPECT_EQ(probe, "h264,960,540,yuv420p,30/1\n");
     }
     const std::string bytes = slurp(mp4);
@@ -67,9 +72,11 @@ TEST(ReportAnimations, VideosPostersGalleryIncrementalAndRedoneWhenDamaged) {
   // MP4 source; 8b (a strike) before 1 (a success); no script.
   std::string page = slurp(out / "index.html");
   if (have("chromium")) {
-    const std::string dom = capture("timeout 120 chromium --headless --no-sandbox --disable-gpu --no-first-run "
-                                    "--disable-background-networking --user-data-dir=" + (tmp / "profile").string() +
-                                    " --dump-dom file://" + fs::absolute(out / "index.html").string() + " 2>/dev/null");
+    const std::string dom = capture(
+        "timeout 120 chromium --headless --no-sandbox --disable-gpu --no-first-run "
+        "--disable-background-networking --user-data-dir=" +
+        (tmp / "profile").string() + " --dump-dom file://" + fs::absolute(out / "index.html").string() +
+        " 2>/dev/null");
     ASSERT_FALSE(dom.empty());
     page = dom;
   }

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -80,7 +80,7 @@ TEST(LaunchStudy, MissMinimumMedianAndMarginAndTheFileRoundTrip) {
   for (int k = 0; k < 4; ++k) s.points.push_back({k * 0.5, true, true, true, miss[k], 0.4});
   s.points.push_back({2.0, true, false, false, std::nullopt, -0.7});  // struck: no miss
   EXPECT_DOUBLE_EQ(*s.miss_min_ft(), 1.5);
-  EXPECT_DOUBLE_EQ(*s.miss_median_ft(), 2.5);  // of 1.5, 2, 3, 4
+  EXPECT_DOUBLE_EQ(*s.miss_median_ft(), 2.5);        // of 1.5, 2, 3, 4
   EXPECT_DOUBLE_EQ(*s.points[0].margin_ft(), 4.0);   // clear: the miss distance
   EXPECT_DOUBLE_EQ(*s.points[4].margin_ft(), -0.7);  // struck: the clearance
   EXPECT_FALSE(LaunchPoint{}.margin_ft());           // not judged: none
@@ -88,9 +88,11 @@ TEST(LaunchStudy, MissMinimumMedianAndMarginAndTheFileRoundTrip) {
   EXPECT_EQ(j["n"], 5);
   EXPECT_EQ(j["successes"], 4);
   EXPECT_DOUBLE_EQ(j["p_success"].get<double>(), 0.8);
-  const auto back = report::detail::launch_study_from_json(nlohmann::json::parse(report::detail::to_json(s).dump()), "x.json");
+  const auto back =
+      report::detail::launch_study_from_json(nlohmann::json::parse(report::detail::to_json(s).dump()), "x.json");
   EXPECT_EQ(report::detail::to_json(back).dump(), report::detail::to_json(s).dump());
-  EXPECT_THROW((void)report::detail::launch_study_from_json(nlohmann::json::parse(R"({"run": "8"})"), "x.json"), InputError);
+  EXPECT_THROW((void)report::detail::launch_study_from_json(nlohmann::json::parse(R"({"run": "8"})"), "x.json"),
+               InputError);
 }
 
 /// An appendix folder with a two-run grid and a five-run one-at-a-time sweep (a tornado chart);
@@ -101,7 +103,8 @@ fs::path small_appendix(const TempDir& tmp) {
   std::ofstream(dir / "appendix.txt") << "two.yaml\ntornado-t.yaml\n";
   std::ofstream(dir / "two.yaml") << "base: " << source_path("report/conditions/condition-01.yaml")
                                   << "\ngrid:\n  airspeed: [200 kt, 250 kt]\n";
-  std::ofstream(dir / "tornado-t.yaml") << "title: \"Sensitivity, test\"\nbase: " << source_path("report/conditions/condition-01.yaml")
+  std::ofstream(dir / "tornado-t.yaml") << "title: \"Sensitivity, test\"\nbase: "
+                                        << source_path("report/conditions/condition-01.yaml")
                                         << "\none_at_a_time:\n  vary:\n    LJTMAX: [1600 lbf, 2400 lbf]\n"
                                            "    ROCKET_AERO: [cg, distributed]\n";
   return dir;
@@ -133,8 +136,8 @@ TEST(ReportLaunch, EveryRunAt24InstantsAgreesWithTresRunAndIsIncremental) {
     const double t0 = k * 2.8 / 24.0;
     EXPECT_DOUBLE_EQ(p["start_s"].get<double>(), t0);
     const fs::path dir = tmp / fmt::format("run-{}", k);
-    const auto r = run_tres(fmt::format("run {} --set start={}s -o {}", source_path("report/conditions/condition-08.yaml"), t0,
-                                        dir.string()),
+    const auto r = run_tres(fmt::format("run {} --set start={}s -o {}",
+                                        source_path("report/conditions/condition-08.yaml"), t0, dir.string()),
                             tmp);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto o = read_json(dir / "summary.json")["outcome"];

@@ -99,8 +99,26 @@ std::vector<std::string> row_cells(const std::string& html, const std::string& r
 }
 
 /// The run table's columns, in the page's order.
-enum Col { kRun, kCondition, kTharv, kExtracted, kClearance, kMiss, kTail, kEnvelope, kSnatch, kPull, kRecontact, kDri,
-           kOurs, kReports, kAgreement, kFigures, kAnimation, kColumns };
+enum Col {
+  kRun,
+  kCondition,
+  kTharv,
+  kExtracted,
+  kClearance,
+  kMiss,
+  kTail,
+  kEnvelope,
+  kSnatch,
+  kPull,
+  kRecontact,
+  kDri,
+  kOurs,
+  kReports,
+  kAgreement,
+  kFigures,
+  kAnimation,
+  kColumns
+};
 
 struct Synthetic {
   report::Plan plan;
@@ -118,12 +136,18 @@ Synthetic twelve_runs() {
   auto odd_part = clear_outcome();
   odd_part["miss_part"] = "<b>wing</b> & \"tip\"";
   const std::vector<Spec> specs = {
-      {"1", "success", clear_outcome()},        {"2", "success", format_one_outcome()}, {"3", "success", odd_part},
-      {"4", "failure", struck_outcome()},       {"5", "failure", not_extracted_outcome()},
+      {"1", "success", clear_outcome()},
+      {"2", "success", format_one_outcome()},
+      {"3", "success", odd_part},
+      {"4", "failure", struck_outcome()},
+      {"5", "failure", not_extracted_outcome()},
       {"17", "failure", late_strike_outcome()},
-      {"6", "success", struck_outcome()},       {"7", "success", not_extracted_outcome()},
-      {"8", "success", struck_outcome()},       {"9", "success", struck_outcome()},
-      {"10", "", clear_outcome()},              {"11", "success", nullptr},
+      {"6", "success", struck_outcome()},
+      {"7", "success", not_extracted_outcome()},
+      {"8", "success", struck_outcome()},
+      {"9", "success", struck_outcome()},
+      {"10", "", clear_outcome()},
+      {"11", "success", nullptr},
   };
   Synthetic s;
   s.plan.reconstruction_note = "Representative reconstruction, not the test data.";
@@ -140,7 +164,8 @@ Synthetic twelve_runs() {
   for (std::size_t i = 0; i < specs.size(); ++i) {
     RunPage r;
     r.plan = &s.plan.runs[i];
-    r.summary = specs[i].outcome.is_null() ? nlohmann::json{{"format_version", 2}, {"title", "synthetic"}} : summary_with(specs[i].outcome);
+    r.summary = specs[i].outcome.is_null() ? nlohmann::json{{"format_version", 2}, {"title", "synthetic"}}
+                                           : summary_with(specs[i].outcome);
     s.in.runs.push_back(std::move(r));
   }
   return s;
@@ -212,9 +237,10 @@ TEST(ReportPages, ConfusionMatrixOnThePageAndInReportJson) {
   EXPECT_LT(table.find("id=\"both-success\""), table.find("id=\"ours-success-report-failure\""));
   EXPECT_LT(table.find("id=\"ours-success-report-failure\""), table.find("<th>ours: failure</th>"));
   EXPECT_LT(table.find("<th>ours: failure</th>"), table.find("id=\"ours-failure-report-success\""));
-  EXPECT_NE(html.find("On the diagonal, 5 of 10 runs agree; answering &ldquo;success&rdquo; for every run would agree on 7. "
-                      "Not counted: 2 runs without the report&#39;s outcome or ours."),
-            std::string::npos);
+  EXPECT_NE(
+      html.find("On the diagonal, 5 of 10 runs agree; answering &ldquo;success&rdquo; for every run would agree on 7. "
+                "Not counted: 2 runs without the report&#39;s outcome or ours."),
+      std::string::npos);
   EXPECT_NE(html.find("<p>12 runs: 5 successes (extracted and clear)."), std::string::npos);
   EXPECT_EQ(html.find(" of 10 agree with"), std::string::npos) << "the old wording is replaced by the matrix";
 
@@ -241,14 +267,16 @@ TEST(ReportPages, ReportJsonCarriesTheNewOutcomeKeys) {
   const auto& late = rj["runs"][5];
   ASSERT_EQ(late.at("run"), "17");
   const auto o = late_strike_outcome();
-  for (const char* key : {"miss_ft", "miss_part", "miss_t_s", "egress_s", "tail_clearance_ft", "envelope_ft", "inside_envelope",
-                          "recontact", "snatch", "tow", "line_fouled", "misalignment", "clearance_ft", "dri", "text"}) {
+  for (const char* key :
+       {"miss_ft", "miss_part", "miss_t_s", "egress_s", "tail_clearance_ft", "envelope_ft", "inside_envelope",
+        "recontact", "snatch", "tow", "line_fouled", "misalignment", "clearance_ft", "dri", "text"}) {
     EXPECT_EQ(late.at(key), o.at(key)) << key;
   }
   EXPECT_EQ(late.at("recontact").at("late_strike"), true);
   EXPECT_EQ(late.at("agrees"), false);
   const auto& old = rj["runs"][1];  // format 1: the keys are there, null
-  for (const char* key : {"miss_ft", "recontact", "snatch", "tow", "misalignment"}) EXPECT_TRUE(old.at(key).is_null()) << key;
+  for (const char* key : {"miss_ft", "recontact", "snatch", "tow", "misalignment"})
+    EXPECT_TRUE(old.at(key).is_null()) << key;
   EXPECT_TRUE(rj["runs"][10].at("agrees").is_null()) << "no stated outcome";
   EXPECT_TRUE(rj["runs"][11].at("outcome").is_null()) << "not judged";
 }

@@ -9,8 +9,8 @@
 #include <stdlib.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
@@ -32,7 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 /// A value as the findings write it (up to six significant digits: "180", "0.05").
 std::string fmt_like(double v) {
   char buf[32];
@@ -48,17 +47,20 @@ fs::path write_sweeps(const TempDir& tmp, const std::string& grid_airspeeds = "[
   fs::create_directories(dir);
   const std::string base = "base: " + source_path("report/conditions/condition-01.yaml") + "\n";
   std::ofstream(dir / "appendix.txt") << "# the test's appendix\ngrid.yaml\n\nmc.yaml  # eight runs\n";
-  std::ofstream(dir / "grid.yaml") << "title: \"" << kGridTitle << "\"\n" << base
-                                   << "grid:\n  airspeed: " << grid_airspeeds << "\n  WA1: [0 deg/s, 180 deg/s]\n";
-  std::ofstream(dir / "mc.yaml") << "title: \"Monte Carlo, eight runs\"\n" << base
+  std::ofstream(dir / "grid.yaml") << "title: \"" << kGridTitle << "\"\n"
+                                   << base << "grid:\n  airspeed: " << grid_airspeeds
+                                   << "\n  WA1: [0 deg/s, 180 deg/s]\n";
+  std::ofstream(dir / "mc.yaml") << "title: \"Monte Carlo, eight runs\"\n"
+                                 << base
                                  << "monte_carlo:\n  runs: 8\n  seed: 3\n  vary:\n    WTM: {normal: [200 lb, 15 lb]}\n"
                                     "    VRL: {uniform: [105 ft/s, 125 ft/s]}\n";
   return dir;
 }
 
-Invocation report(const TempDir& tmp, const fs::path& out, const fs::path& sweeps, const std::string& extra = "--jobs 2") {
-  return run_tres("report --no-animations --only 1 -o " + out.string() + " --conditions " + source_path("report/conditions") + " --sweeps --sweeps-dir " +
-                      sweeps.string() + " " + extra,
+Invocation report(const TempDir& tmp, const fs::path& out, const fs::path& sweeps,
+                  const std::string& extra = "--jobs 2") {
+  return run_tres("report --no-animations --only 1 -o " + out.string() + " --conditions " +
+                      source_path("report/conditions") + " --sweeps --sweeps-dir " + sweeps.string() + " " + extra,
                   tmp);
 }
 
@@ -88,7 +90,9 @@ Csv read_csv(const fs::path& p) {
 
 class ReportSweeps : public ::testing::Test {
  protected:
-  void SetUp() override { ::setenv("MESA_SHADER_CACHE_DIR", (std::string(TRES_BINARY_DIR) + "/mesa-shader-cache").c_str(), 0); }
+  void SetUp() override {
+    ::setenv("MESA_SHADER_CACHE_DIR", (std::string(TRES_BINARY_DIR) + "/mesa-shader-cache").c_str(), 0);
+  }
 };
 
 TEST_F(ReportSweeps, AppendixMatchesTheSweepsAndIsIncremental) {
@@ -138,7 +142,8 @@ TEST_F(ReportSweeps, AppendixMatchesTheSweepsAndIsIncremental) {
     EXPECT_EQ(n["variable"], "WA1");
     if (first_fail) {
       EXPECT_EQ(n["lowest_failing"], *first_fail);
-      EXPECT_NE(list[0]["finding"].get<std::string>().find(fmt_like(*first_fail) + "°/s"), std::string::npos) << list[0]["finding"];
+      EXPECT_NE(list[0]["finding"].get<std::string>().find(fmt_like(*first_fail) + "°/s"), std::string::npos)
+          << list[0]["finding"];
     } else {
       EXPECT_TRUE(n["lowest_failing"].is_null());
       EXPECT_NE(list[0]["finding"].get<std::string>().find("no run fails"), std::string::npos) << list[0]["finding"];
@@ -220,8 +225,9 @@ TEST_F(ReportSweeps, AppendixMatchesTheSweepsAndIsIncremental) {
   EXPECT_NE(changed.err.find("appendix: 2 sweeps, 12 runs (4 simulated)"), std::string::npos) << changed.err;
   const auto after = mtimes(out);
   for (const auto& [rel, t] : before_change) {
-    const bool redone = rel.rfind("sweeps/grid/", 0) == 0 || rel == "fig-sweep-grid.png" || rel == "thumbs/fig-sweep-grid.png" ||
-                        rel == "report.json" || rel == "index.html" || rel == "manifest.json";
+    const bool redone = rel.rfind("sweeps/grid/", 0) == 0 || rel == "fig-sweep-grid.png" ||
+                        rel == "thumbs/fig-sweep-grid.png" || rel == "report.json" || rel == "index.html" ||
+                        rel == "manifest.json";
     if (!redone) {
       EXPECT_EQ(after.at(rel), t) << rel << " was rewritten";
     }
@@ -233,7 +239,8 @@ TEST_F(ReportSweeps, AppendixMatchesTheSweepsAndIsIncremental) {
 #endif
 
   // Without --sweeps the page and report.json have no appendix (the folders stay).
-  const auto plain = run_tres("report --no-animations --only 1 -o " + out.string() + " --conditions " + source_path("report/conditions"), tmp);
+  const auto plain = run_tres(
+      "report --no-animations --only 1 -o " + out.string() + " --conditions " + source_path("report/conditions"), tmp);
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_EQ(plain.err.find("appendix"), std::string::npos) << plain.err;
   EXPECT_FALSE(read_json(out / "report.json").contains("appendix"));
@@ -265,7 +272,8 @@ TEST_F(ReportSweeps, BadSweepFilesAreInputErrorsBeforeAnythingRuns) {
   expect_error((sweeps / "appendix.txt").string() + ": cannot be read");
 
   // --sweeps-dir needs --sweeps.
-  const auto alone = run_tres("report --no-animations --only 1 -o " + out.string() + " --sweeps-dir " + sweeps.string(), tmp);
+  const auto alone =
+      run_tres("report --no-animations --only 1 -o " + out.string() + " --sweeps-dir " + sweeps.string(), tmp);
   EXPECT_EQ(alone.exit_code, 2) << alone.err;
   EXPECT_NE(alone.err.find("--sweeps"), std::string::npos) << alone.err;
 }
@@ -309,9 +317,12 @@ TEST(ReportSweepFindings, TiltMapStatesTheTiltsThatSucceedAndThoseNearest15) {
   EXPECT_EQ(f.runs, 10);
   EXPECT_EQ(f.successes, 7);
   EXPECT_EQ(f.text,
-            "Every run succeeds at launcher tilts of 0°, 14° and 20° at every airspeed from 100 to 340 kt; 3 runs fail (all extracted, "
-            "not clear) at tilts of 10° and 16° (100 and 340 kt). The report: about 15° of launcher tilt suffices up to 340 kt. At 14° "
-            "and 16°, the tilts nearest 15°, 1 of 4 runs fails (340 kt). The smallest tilt at which every run succeeds is 0°.");
+            "Every run succeeds at launcher tilts of 0°, 14° and 20° at every airspeed from 100 to 340 kt; 3 runs fail "
+            "(all extracted, "
+            "not clear) at tilts of 10° and 16° (100 and 340 kt). The report: about 15° of launcher tilt suffices up "
+            "to 340 kt. At 14° "
+            "and 16°, the tilts nearest 15°, 1 of 4 runs fails (340 kt). The smallest tilt at which every run succeeds "
+            "is 0°.");
   EXPECT_EQ(f.numbers["kind"], "tilt");
   EXPECT_EQ(f.numbers["failures_nearest_claim"], 1);
   EXPECT_EQ(f.numbers["nearest_claim_deg"], (nlohmann::ordered_json{14.0, 16.0}));
@@ -331,12 +342,17 @@ TEST(ReportSweepFindings, RateMapStatesTheLimitPerPanelAgainst100DegPerSecond) {
   }
   report::detail::SweepInfo info;
   info.sampling = "grid";
-  const auto f = report::detail::sweep_finding(table({{"airspeed", "kt"}, {"WA1", "deg/s"}, {"THARV", "deg"}}, v, ok), info);
+  const auto f =
+      report::detail::sweep_finding(table({{"airspeed", "kt"}, {"WA1", "deg/s"}, {"THARV", "deg"}}, v, ok), info);
   EXPECT_EQ(f.text,
-            "At 13° of launcher tilt (THARV 77°): every run succeeds up to a roll rate of 90°/s at every airspeed from 100 to 300 kt; "
-            "the only failure is at 120°/s (100 kt), extracted but not clear. At 27° of launcher tilt (THARV 63°): every run at a roll "
-            "rate of 0°/s succeeds at every airspeed from 100 to 300 kt; the first failure is at 90°/s (100 kt), and both failures "
-            "(all extracted, not clear) are at 100 kt. The report: success while roll and pitch rates stay below about 100°/s. Here 1 "
+            "At 13° of launcher tilt (THARV 77°): every run succeeds up to a roll rate of 90°/s at every airspeed from "
+            "100 to 300 kt; "
+            "the only failure is at 120°/s (100 kt), extracted but not clear. At 27° of launcher tilt (THARV 63°): "
+            "every run at a roll "
+            "rate of 0°/s succeeds at every airspeed from 100 to 300 kt; the first failure is at 90°/s (100 kt), and "
+            "both failures "
+            "(all extracted, not clear) are at 100 kt. The report: success while roll and pitch rates stay below about "
+            "100°/s. Here 1 "
             "of the 8 runs below 100°/s fails, and the lowest failing roll rate is 90°/s, below the report's figure.");
   EXPECT_EQ(f.numbers["panels"][0]["succeeds_up_to"], 90.0);
   EXPECT_EQ(f.numbers["panels"][1]["first_failure_at"], 90.0);
@@ -347,11 +363,14 @@ TEST(ReportSweepFindings, SampleStatesPSuccessWithItsWilsonInterval) {
   report::detail::SweepInfo info;
   info.sampling = "monte_carlo";
   info.reference_outcome = "success";
-  const auto f = report::detail::sweep_finding(table({{"WTM", "lb"}}, {{190}, {200}, {210}, {220}}, {true, true, true, false}), info);
+  const auto f = report::detail::sweep_finding(
+      table({{"WTM", "lb"}}, {{190}, {200}, {210}, {220}}, {true, true, true, false}), info);
   // Wilson at 95 %: 3 of 4 gives 0.301 to 0.954.
   EXPECT_EQ(f.text,
-            "3 of 4 runs succeed with WTM spread: P(success) = 0.750, 95 % Wilson interval 0.301 to 0.954 (the report's outcome for "
-            "the base condition: success). Extracted in 4 and clear in 3 of the runs. Peak g 20.0 to 23.0; DRI 17.0 to 20.0, above 18 "
+            "3 of 4 runs succeed with WTM spread: P(success) = 0.750, 95 % Wilson interval 0.301 to 0.954 (the "
+            "report's outcome for "
+            "the base condition: success). Extracted in 4 and clear in 3 of the runs. Peak g 20.0 to 23.0; DRI 17.0 to "
+            "20.0, above 18 "
             "in 2 runs.");
   EXPECT_DOUBLE_EQ(f.numbers["p_success"].get<double>(), 0.75);
 }

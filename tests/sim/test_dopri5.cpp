@@ -56,9 +56,9 @@ TEST(Dopri5, DenseOutputIsFourthOrderInsideTheStep) {
     const double t = h * i / 20.0;
     worst = std::max(worst, std::abs(rk.dense(t)(0) - std::cos(3.0 * t)));
   }
-  EXPECT_LT(worst, 1e-8);  // measured 1.6e-10 at h = 0.05 (|wh|^5 = 7.6e-4 scale)
-  EXPECT_DOUBLE_EQ(rk.dense(0.0)(0), 1.0);          // the interpolant starts at y0
-  EXPECT_DOUBLE_EQ(rk.dense(h)(0), rk.y1()(0));     // and ends at y1
+  EXPECT_LT(worst, 1e-8);                        // measured 1.6e-10 at h = 0.05 (|wh|^5 = 7.6e-4 scale)
+  EXPECT_DOUBLE_EQ(rk.dense(0.0)(0), 1.0);       // the interpolant starts at y0
+  EXPECT_DOUBLE_EQ(rk.dense(h)(0), rk.y1()(0));  // and ends at y1
 }
 
 TEST(Dopri5, ErrorEstimateControlsTheStep) {

@@ -31,7 +31,8 @@ TEST(Rotation, AnglesRoundTrip) {
     for (double theta : {-1.5, -0.3, 0.0, 0.7, 1.5})
       for (double phi : {-3.1, -1.0, 0.0, 2.0, 3.1}) {
         const AttitudeAngles a = angles_from_R_EA(R_EA_from_angles(psi, theta, phi));
-        EXPECT_LT((R_EA_from_angles(a.heading_rad, a.pitch_rad, a.bank_rad) - R_EA_from_angles(psi, theta, phi)).norm(), 1e-12);
+        EXPECT_LT((R_EA_from_angles(a.heading_rad, a.pitch_rad, a.bank_rad) - R_EA_from_angles(psi, theta, phi)).norm(),
+                  1e-12);
         EXPECT_NEAR(a.pitch_rad, theta, 1e-12);
       }
 }
@@ -100,11 +101,24 @@ TEST(Parameters, InitialTieDistanceAndTheTLCheck) {
 }
 
 TEST(Parameters, TableHasEveryModelName) {
-  for (const char* name : {"TL", "DROPE", "TKL", "TVL", "TBYO", "TBYD", "CROPE", "WROPE", "RL", "XLR", "WTR", "DWTR", "ACDR1",
-                           "ACDR2", "ACDR3", "XJR1", "XJR2", "XJR3", "TBR", "TDB", "TTB", "TTD", "LJTMAX", "RELEASE_FRACTION",
-                           "WTM", "XJM1", "XJM2", "XJM3", "ACDM1", "ACDM2", "ACDM3", "HMH", "HMF", "HMA", "XLM1", "XLM2", "GAMM",
-                           "THARV", "THARB", "VRL", "DR1", "DR2", "DR3", "CFR1C", "WRO", "HTSTR", "TMAX", "BOX_MARGIN",
-                           "CREW_RADIUS", "CLEAR_MARGIN", "CHIMNEY_HEIGHT", "SNATCH_WINDOW"})
+  for (const char* name : {"TL",           "DROPE",        "TKL",
+                           "TVL",          "TBYO",         "TBYD",
+                           "CROPE",        "WROPE",        "RL",
+                           "XLR",          "WTR",          "DWTR",
+                           "ACDR1",        "ACDR2",        "ACDR3",
+                           "XJR1",         "XJR2",         "XJR3",
+                           "TBR",          "TDB",          "TTB",
+                           "TTD",          "LJTMAX",       "RELEASE_FRACTION",
+                           "WTM",          "XJM1",         "XJM2",
+                           "XJM3",         "ACDM1",        "ACDM2",
+                           "ACDM3",        "HMH",          "HMF",
+                           "HMA",          "XLM1",         "XLM2",
+                           "GAMM",         "THARV",        "THARB",
+                           "VRL",          "DR1",          "DR2",
+                           "DR3",          "CFR1C",        "WRO",
+                           "HTSTR",        "TMAX",         "BOX_MARGIN",
+                           "CREW_RADIUS",  "CLEAR_MARGIN", "CHIMNEY_HEIGHT",
+                           "SNATCH_WINDOW"})
     EXPECT_NE(find_parameter(name), nullptr) << name;
   EXPECT_EQ(parameter_table().size(), 52u);
 }
@@ -117,7 +131,9 @@ TEST(Atmosphere, US1976SeaLevelAndLayers) {
   EXPECT_NEAR(air_density_slug_ft3(30000.0) / 8.90685451211e-4, 1.0, 1e-6);
   // US 1976 table at 11 km geopotential: 0.36392 kg/m^3, printed to 5 figures (tolerance 5e-5).
   constexpr double kKgM3 = 515.378818;  // kg/m^3 per slug/ft^3
-  auto geometric_ft = [](double H_m) { return H_m / 0.3048 * kEarthRadiusUS1976_ft / (kEarthRadiusUS1976_ft - H_m / 0.3048); };
+  auto geometric_ft = [](double H_m) {
+    return H_m / 0.3048 * kEarthRadiusUS1976_ft / (kEarthRadiusUS1976_ft - H_m / 0.3048);
+  };
   const double z11 = geometric_ft(11000.0);
   EXPECT_NEAR(air_density_slug_ft3(z11) * kKgM3 / 0.36392, 1.0, 5e-5);
   // Continuous across the tropopause (to rounding).
@@ -151,9 +167,9 @@ TEST(Rocket, ThrustProfileAndRelease) {
   EXPECT_DOUBLE_EQ(thrust_lbf(p, b, 0.05), 0.0);
   EXPECT_NEAR(thrust_lbf(p, b, 0.13), 2000.0 * (1 - std::exp(-1.0)), 1e-9);
   const double F_bo = 2000.0 * (1 - std::exp(-0.5 / 0.03));
-  EXPECT_NEAR(thrust_lbf(p, b, 0.6), F_bo, 1e-9);                            // continuous at burnout
+  EXPECT_NEAR(thrust_lbf(p, b, 0.6), F_bo, 1e-9);  // continuous at burnout
   EXPECT_NEAR(thrust_lbf(p, b, 0.63), F_bo * std::exp(-1.0), 1e-9);
-  EXPECT_NEAR(thrust_lbf(p, b, b.t_release_s), 0.01 * 2000.0, 1e-9);         // released at 1 % of LJTMAX
+  EXPECT_NEAR(thrust_lbf(p, b, b.t_release_s), 0.01 * 2000.0, 1e-9);  // released at 1 % of LJTMAX
   EXPECT_NEAR(rocket_mass_slug(p, b, 0.35), (21.0 - 15.5 * 0.25) / 32.174, 1e-15);
   EXPECT_NEAR(rocket_mass_slug(p, b, 2.0), (21.0 - 15.5 * 0.5) / 32.174, 1e-15);
 }

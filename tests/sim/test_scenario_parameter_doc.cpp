@@ -42,7 +42,8 @@ TEST(ParameterDoc, EveryFieldCommentIsTheTablesEntry) {
   const auto end = text.find("};", begin);
   ASSERT_NE(begin, std::string::npos);
   std::istringstream body(text.substr(begin, end - begin));
-  const std::regex field(R"(^\s*(?:double|Ignition|AeroLaw|JudgeHorizon|std::optional<double>)\s+(\w+)[^;]*;\s*///<\s*(.*?)\s*$)");
+  const std::regex field(
+      R"(^\s*(?:double|Ignition|AeroLaw|JudgeHorizon|std::optional<double>)\s+(\w+)[^;]*;\s*///<\s*(.*?)\s*$)");
   std::set<std::string> seen;
   std::size_t numeric_index = 0;
   std::string line;

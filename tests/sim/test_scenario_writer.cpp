@@ -34,13 +34,13 @@ std::string reference_resolved_yaml(const Scenario& s) {
   out << YAML::Key << "meta" << YAML::Value << YAML::Load(s.meta.dump());
   auto num = [](double v) { return tres::shortest_reference(v); };
   auto quantity = [&](const char* key, double v, const char* unit) {
-    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value << num(v)
-        << YAML::Key << "unit" << YAML::Value << unit << YAML::EndMap;
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
+        << num(v) << YAML::Key << "unit" << YAML::Value << unit << YAML::EndMap;
   };
   auto vector = [&](const char* key, const Vec3& v, const char* unit) {
-    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value << YAML::Flow
-        << YAML::BeginSeq << num(v.x()) << num(v.y()) << num(v.z()) << YAML::EndSeq << YAML::Key << "unit" << YAML::Value << unit
-        << YAML::EndMap;
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
+        << YAML::Flow << YAML::BeginSeq << num(v.x()) << num(v.y()) << num(v.z()) << YAML::EndSeq << YAML::Key << "unit"
+        << YAML::Value << unit << YAML::EndMap;
   };
   const AircraftInput& a = s.aircraft;
   const AircraftMotion m = s.motion_at_table_zero();
@@ -59,8 +59,13 @@ std::string reference_resolved_yaml(const Scenario& s) {
   out << YAML::Key << "columns" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const char* col : {"T", "DVA1", "DVA2", "DVA3", "WA1", "WA2", "WA3"}) out << col;
   out << YAML::EndSeq;
-  out << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginSeq << "s" << "ft/s^2" << "ft/s^2" << "ft/s^2" << "deg/s"
-      << "deg/s" << "deg/s" << YAML::EndSeq;
+  out << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginSeq << "s"
+      << "ft/s^2"
+      << "ft/s^2"
+      << "ft/s^2"
+      << "deg/s"
+      << "deg/s"
+      << "deg/s" << YAML::EndSeq;
   out << YAML::Key << "table" << YAML::Value << YAML::BeginSeq;
   for (const auto& r : a.table) {
     out << YAML::Flow << YAML::BeginSeq << num(r.t_s);
@@ -76,26 +81,29 @@ std::string reference_resolved_yaml(const Scenario& s) {
     const double scale = bare_scale(info.unit);
     const double v = s.params.*(info.field) / scale;
     const double d = defaults.*(info.field) / scale;
-    out << YAML::Key << std::string(info.name) << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
-        << num(v) << YAML::Key << "unit" << YAML::Value << std::string(info.unit.bare_unit.empty() ? "1" : info.unit.bare_unit)
-        << YAML::Key << "default" << YAML::Value << num(d) << YAML::Key << "changed" << YAML::Value
-        << (s.params.*(info.field) != defaults.*(info.field)) << YAML::Key << "meaning" << YAML::Value << std::string(info.meaning)
-        << YAML::Key << "choice" << YAML::Value << info.choice << YAML::EndMap;
+    out << YAML::Key << std::string(info.name) << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value"
+        << YAML::Value << num(v) << YAML::Key << "unit" << YAML::Value
+        << std::string(info.unit.bare_unit.empty() ? "1" : info.unit.bare_unit) << YAML::Key << "default" << YAML::Value
+        << num(d) << YAML::Key << "changed" << YAML::Value << (s.params.*(info.field) != defaults.*(info.field))
+        << YAML::Key << "meaning" << YAML::Value << std::string(info.meaning) << YAML::Key << "choice" << YAML::Value
+        << info.choice << YAML::EndMap;
   }
   out << YAML::Key << "ignition" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
-      << (s.params.ignition == Ignition::deploy ? "deploy" : "timer") << YAML::Key << "default" << YAML::Value << "deploy"
-      << YAML::Key << "changed" << YAML::Value << (s.params.ignition != Ignition::deploy) << YAML::EndMap;
-  out << YAML::Key << "JUDGE_HORIZON" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
-      << (s.params.JUDGE_HORIZON == JudgeHorizon::exit ? "exit" : "end") << YAML::Key << "default" << YAML::Value << "exit"
-      << YAML::Key << "changed" << YAML::Value << (s.params.JUDGE_HORIZON != JudgeHorizon::exit) << YAML::EndMap;
-  for (const auto& [key, law] : {std::pair{"ROCKET_AERO", s.params.ROCKET_AERO}, std::pair{"CREW_AERO", s.params.CREW_AERO}})
+      << (s.params.ignition == Ignition::deploy ? "deploy" : "timer") << YAML::Key << "default" << YAML::Value
+      << "deploy" << YAML::Key << "changed" << YAML::Value << (s.params.ignition != Ignition::deploy) << YAML::EndMap;
+  out << YAML::Key << "JUDGE_HORIZON" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value"
+      << YAML::Value << (s.params.JUDGE_HORIZON == JudgeHorizon::exit ? "exit" : "end") << YAML::Key << "default"
+      << YAML::Value << "exit" << YAML::Key << "changed" << YAML::Value
+      << (s.params.JUDGE_HORIZON != JudgeHorizon::exit) << YAML::EndMap;
+  for (const auto& [key, law] :
+       {std::pair{"ROCKET_AERO", s.params.ROCKET_AERO}, std::pair{"CREW_AERO", s.params.CREW_AERO}})
     out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
         << to_string(law) << YAML::Key << "default" << YAML::Value << "cg" << YAML::Key << "changed" << YAML::Value
         << (law != AeroLaw::cg) << YAML::Key << "choice" << YAML::Value << true << YAML::EndMap;
   if (s.params.TRF)
     out << YAML::Key << "TRF" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
-        << num(*s.params.TRF) << YAML::Key << "unit" << YAML::Value << "s" << YAML::Key << "changed" << YAML::Value << true
-        << YAML::EndMap;
+        << num(*s.params.TRF) << YAML::Key << "unit" << YAML::Value << "s" << YAML::Key << "changed" << YAML::Value
+        << true << YAML::EndMap;
   out << YAML::EndMap;
   out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
   quantity("dt", s.output_dt_s, "s");
@@ -124,7 +132,8 @@ void expect_same(const Scenario& s, const std::string& what) {
 
 std::vector<fs::path> scenario_files() {
   std::vector<fs::path> files;
-  for (const char* dir : {"/report/conditions", "/examples", "/fuzz/seeds/scenario", "/tests/fuzz_regressions/scenario"}) {
+  for (const char* dir :
+       {"/report/conditions", "/examples", "/fuzz/seeds/scenario", "/tests/fuzz_regressions/scenario"}) {
     const fs::path d = fs::path(TRES_SOURCE_DIR) / (std::string(dir).substr(1));
     if (!fs::is_directory(d)) continue;
     for (const auto& e : fs::directory_iterator(d))
@@ -142,14 +151,105 @@ const Scenario& condition_1() {
 // Strings that need the emitter's judgement: quoting, escapes, YAML's special words and
 // indicators, spaces at the ends, non-ASCII and control characters, the empty string.
 const std::vector<std::string>& odd_strings() {
-  static const std::vector<std::string> v = {
-      "", " ", "a", " a", "a ", "a  b", "a: b", "a:b", "a:", ":a", "a #b", "a#b", "#a", "-", "--", "---", "- a", "-a", "-1", "-1.5",
-      "?", "?a", "? a", "null", "Null", "NULL", "~", "true", "True", "TRUE", "false", "False", "yes", "Yes", "no", "No", "on", "off",
-      "y", "n", "Y", "N", "1", "1.5", "1e5", "0x1f", ".5", "...", ".", "a,b", "a, b", "[a]", "{a}", "a]", "a}", "'a'", "a'b",
-      "\"a\"", "a\"b", "back\\slash", "tab\there", "new\nline", "cr\rhere", "\x01", "\x7f", "caf\xc3\xa9", "\xe6\x97\xa5",
-      "nb\xc2\xa0sp", "\xef\xbb\xbf" "bom", "&anchor", "*alias", "!tag", "|", ">", "%", "@", "`", "a=b", "(x)", "/abs/path",
-      "C:\\dir\\f.yaml", "x/y z.csv", "Condition 1: level, non-maneuvering, slow", std::string(5000, 'x'), std::string(300, ' ') + "x",
-      "<string>", "a\tb", "lbf/(ft/s)", "slug ft^2", "=", "a|b", "a>b", "a%b", "a@b", "a`b", "a!b", "a&b", "a*b"};
+  static const std::vector<std::string> v = {"",
+                                             " ",
+                                             "a",
+                                             " a",
+                                             "a ",
+                                             "a  b",
+                                             "a: b",
+                                             "a:b",
+                                             "a:",
+                                             ":a",
+                                             "a #b",
+                                             "a#b",
+                                             "#a",
+                                             "-",
+                                             "--",
+                                             "---",
+                                             "- a",
+                                             "-a",
+                                             "-1",
+                                             "-1.5",
+                                             "?",
+                                             "?a",
+                                             "? a",
+                                             "null",
+                                             "Null",
+                                             "NULL",
+                                             "~",
+                                             "true",
+                                             "True",
+                                             "TRUE",
+                                             "false",
+                                             "False",
+                                             "yes",
+                                             "Yes",
+                                             "no",
+                                             "No",
+                                             "on",
+                                             "off",
+                                             "y",
+                                             "n",
+                                             "Y",
+                                             "N",
+                                             "1",
+                                             "1.5",
+                                             "1e5",
+                                             "0x1f",
+                                             ".5",
+                                             "...",
+                                             ".",
+                                             "a,b",
+                                             "a, b",
+                                             "[a]",
+                                             "{a}",
+                                             "a]",
+                                             "a}",
+                                             "'a'",
+                                             "a'b",
+                                             "\"a\"",
+                                             "a\"b",
+                                             "back\\slash",
+                                             "tab\there",
+                                             "new\nline",
+                                             "cr\rhere",
+                                             "\x01",
+                                             "\x7f",
+                                             "caf\xc3\xa9",
+                                             "\xe6\x97\xa5",
+                                             "nb\xc2\xa0sp",
+                                             "\xef\xbb\xbf"
+                                             "bom",
+                                             "&anchor",
+                                             "*alias",
+                                             "!tag",
+                                             "|",
+                                             ">",
+                                             "%",
+                                             "@",
+                                             "`",
+                                             "a=b",
+                                             "(x)",
+                                             "/abs/path",
+                                             "C:\\dir\\f.yaml",
+                                             "x/y z.csv",
+                                             "Condition 1: level, non-maneuvering, slow",
+                                             std::string(5000, 'x'),
+                                             std::string(300, ' ') + "x",
+                                             "<string>",
+                                             "a\tb",
+                                             "lbf/(ft/s)",
+                                             "slug ft^2",
+                                             "=",
+                                             "a|b",
+                                             "a>b",
+                                             "a%b",
+                                             "a@b",
+                                             "a`b",
+                                             "a!b",
+                                             "a&b",
+                                             "a*b"};
   return v;
 }
 
@@ -203,11 +303,14 @@ TEST(ScenarioWriter, OddMeta) {
     s.meta = nlohmann::json::object({{text, 1}});
     expect_same(s, "meta key " + text);
   }
-  for (const auto& meta : std::vector<nlohmann::json>{
-           nlohmann::json::object(), nlohmann::json(nullptr), nlohmann::json::array(), nlohmann::json::parse(R"({"a": {}, "b": []})"),
-           nlohmann::json::parse(R"({"a": {"b": {"c": [1, [2, [3, {"d": null}]]]}}})"),
-           nlohmann::json::parse(R"({"f": 0.1, "g": 1e20, "h": -0.0, "i": -5, "j": 1.5e-300, "k": 18446744073709551615, "t": true, "u": false})"),
-           nlohmann::json::parse(R"({"s": "1", "n": "null", "e": "", "q": "a \"q\""})")}) {
+  for (
+      const auto& meta : std::vector<nlohmann::json>{
+          nlohmann::json::object(), nlohmann::json(nullptr), nlohmann::json::array(),
+          nlohmann::json::parse(R"({"a": {}, "b": []})"),
+          nlohmann::json::parse(R"({"a": {"b": {"c": [1, [2, [3, {"d": null}]]]}}})"),
+          nlohmann::json::parse(
+              R"({"f": 0.1, "g": 1e20, "h": -0.0, "i": -5, "j": 1.5e-300, "k": 18446744073709551615, "t": true, "u": false})"),
+          nlohmann::json::parse(R"({"s": "1", "n": "null", "e": "", "q": "a \"q\""})")}) {
     s.meta = meta;
     expect_same(s, meta.dump());
   }

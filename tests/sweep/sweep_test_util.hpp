@@ -7,7 +7,9 @@
 
 namespace tres::test {
 
-inline std::string condition(const std::string& name) { return std::string(TRES_SOURCE_DIR) + "/report/conditions/" + name; }
+inline std::string condition(const std::string& name) {
+  return std::string(TRES_SOURCE_DIR) + "/report/conditions/" + name;
+}
 
 /// The known-boundary sweep: condition 1 with TMAX from 0.20 to 0.34 s. A run is extracted
 /// only if the crewman emerges before TMAX ends it (about 0.26 s at LJTMAX 2000 lbf, about

@@ -51,7 +51,8 @@ TEST(SweepRandom, BoundedIntegersCoverTheirRange) {
 }
 
 TEST(SweepRandom, PortableLogIsWithinTwoUlpOfTheLibrary) {
-  for (double x : {1e-300, 2.5e-300, 1e-10, 0.001, 0.3, 0.5, 0.7071067811865476, 1.0, 1.4142135623730951, 2.0, 10.0, 1e10}) {
+  for (double x :
+       {1e-300, 2.5e-300, 1e-10, 0.001, 0.3, 0.5, 0.7071067811865476, 1.0, 1.4142135623730951, 2.0, 10.0, 1e10}) {
     const double ref = std::log(x);
     EXPECT_LE(std::fabs(portable_log(x) - ref), 2.0 * std::fabs(std::nextafter(ref, 2 * ref + 1) - ref) + 1e-300) << x;
   }

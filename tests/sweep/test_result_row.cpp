@@ -19,8 +19,9 @@ namespace {
 
 /// Two runs over the committed condition 1: (LJTMAX, TMAX) = (1000 lbf, 0.2 s), (2000 lbf, 0.2 s).
 sweep::Sweep two_runs() {
-  return sweep::parse_sweep("base: " + test::condition("condition-01.yaml") + "\ngrid:\n  LJTMAX: [1000 lbf, 2000 lbf]\n  TMAX: [0.2 s]\n",
-                            "/tmp/rows.yaml");
+  return sweep::parse_sweep(
+      "base: " + test::condition("condition-01.yaml") + "\ngrid:\n  LJTMAX: [1000 lbf, 2000 lbf]\n  TMAX: [0.2 s]\n",
+      "/tmp/rows.yaml");
 }
 
 std::string row_of(std::int64_t index, const std::string& outcome_json) {
@@ -34,8 +35,10 @@ std::vector<std::string> fields(const std::string& line) {
   bool quoted = false;
   for (const char ch : line) {
     if (ch == '"') quoted = !quoted;
-    if (ch == ',' && !quoted) f.emplace_back();
-    else f.back() += ch;
+    if (ch == ',' && !quoted)
+      f.emplace_back();
+    else
+      f.back() += ch;
   }
   return f;
 }
@@ -73,13 +76,17 @@ const char* const kNotExtracted = R"({
 
 TEST(SweepResultRow, HeaderOrderAfterTheVariables) {
   EXPECT_EQ(sweep::results_header(two_runs()),
-            "run,LJTMAX [lbf],TMAX [s],extracted,clear,success,clearance_ft,peak_gees,dri,emergence_s,egress_s,miss_ft,miss_part,"
-            "tail_clearance_ft,envelope_ft,inside_envelope,snatch_peak_g,tow_mean_gmm2_g,recontact_late_strike,line_fouled,margin_ft");
+            "run,LJTMAX [lbf],TMAX "
+            "[s],extracted,clear,success,clearance_ft,peak_gees,dri,emergence_s,egress_s,miss_ft,miss_part,"
+            "tail_clearance_ft,envelope_ft,inside_envelope,snatch_peak_g,tow_mean_gmm2_g,recontact_late_strike,line_"
+            "fouled,margin_ft");
 }
 
 TEST(SweepResultRow, ClearRunEveryColumnAndMarginIsTheMissDistance) {
   const std::string row = row_of(0, kClear);
-  EXPECT_EQ(row, "0,1000,0.2,true,true,true,0.5,24.75,17.1,0.26,0.33,8.25,wing_left,31.125,2.5,false,24.7,0.3333333333333333,,false,8.25");
+  EXPECT_EQ(row,
+            "0,1000,0.2,true,true,true,0.5,24.75,17.1,0.26,0.33,8.25,wing_left,31.125,2.5,false,24.7,0."
+            "3333333333333333,,false,8.25");
   EXPECT_EQ(fields(row).size(), fields(sweep::results_header(two_runs())).size());
 }
 

@@ -37,8 +37,11 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
     std::vector<std::string> f;
     std::string cur;
     for (char ch : line) {
-      if (ch == ',') { f.push_back(cur); cur.clear(); }
-      else cur += ch;
+      if (ch == ',') {
+        f.push_back(cur);
+        cur.clear();
+      } else
+        cur += ch;
     }
     f.push_back(cur);
     rows.push_back(f);
@@ -57,10 +60,12 @@ bool is_number(const std::string& s) {
 /// the miss distance of a clear run and the clearance of a struck one. Values are checked on
 /// synthetic outcomes (test_result_row.cpp).
 void expect_judged_columns(const std::vector<std::string>& header, const std::vector<std::string>& r) {
-  const std::vector<std::string> judged = {"extracted", "clear", "success", "clearance_ft", "peak_gees", "dri", "emergence_s",
-                                           "egress_s", "miss_ft", "miss_part", "tail_clearance_ft", "envelope_ft",
-                                           "inside_envelope", "snatch_peak_g", "tow_mean_gmm2_g", "recontact_late_strike",
-                                           "line_fouled", "margin_ft"};
+  const std::vector<std::string> judged = {
+      "extracted",       "clear",         "success",           "clearance_ft",
+      "peak_gees",       "dri",           "emergence_s",       "egress_s",
+      "miss_ft",         "miss_part",     "tail_clearance_ft", "envelope_ft",
+      "inside_envelope", "snatch_peak_g", "tow_mean_gmm2_g",   "recontact_late_strike",
+      "line_fouled",     "margin_ft"};
   ASSERT_EQ(header.size(), r.size());
   ASSERT_GE(header.size(), judged.size());
   const std::size_t base = header.size() - judged.size();
@@ -69,15 +74,17 @@ void expect_judged_columns(const std::vector<std::string>& header, const std::ve
     const auto at = std::find(judged.begin(), judged.end(), name) - judged.begin();
     return r.at(base + static_cast<std::size_t>(at));
   };
-  for (const char* b : {"extracted", "success"}) EXPECT_TRUE(cell(b) == "true" || cell(b) == "false") << b << ": " << cell(b);
+  for (const char* b : {"extracted", "success"})
+    EXPECT_TRUE(cell(b) == "true" || cell(b) == "false") << b << ": " << cell(b);
   for (const char* b : {"clear", "inside_envelope", "recontact_late_strike", "line_fouled"})
     EXPECT_TRUE(cell(b).empty() || cell(b) == "true" || cell(b) == "false") << b << ": " << cell(b);
-  for (const char* n : {"clearance_ft", "emergence_s", "egress_s", "miss_ft", "tail_clearance_ft", "envelope_ft", "snatch_peak_g",
-                        "tow_mean_gmm2_g", "margin_ft"})
+  for (const char* n : {"clearance_ft", "emergence_s", "egress_s", "miss_ft", "tail_clearance_ft", "envelope_ft",
+                        "snatch_peak_g", "tow_mean_gmm2_g", "margin_ft"})
     EXPECT_TRUE(cell(n).empty() || is_number(cell(n))) << n << ": " << cell(n);
   EXPECT_TRUE(is_number(cell("peak_gees"))) << cell("peak_gees");
   EXPECT_TRUE(is_number(cell("dri"))) << cell("dri");
-  const std::set<std::string> parts = {"", "fin", "tailplane_left", "tailplane_right", "wing_left", "wing_right", "propeller"};
+  const std::set<std::string> parts = {"",          "fin",        "tailplane_left", "tailplane_right",
+                                       "wing_left", "wing_right", "propeller"};
   EXPECT_TRUE(parts.count(cell("miss_part"))) << cell("miss_part");
   EXPECT_EQ(cell("miss_ft").empty(), cell("miss_part").empty());
   if (cell("clear") == "true") {
@@ -86,7 +93,8 @@ void expect_judged_columns(const std::vector<std::string>& header, const std::ve
     EXPECT_EQ(cell("margin_ft"), cell("clearance_ft"));
   }
   if (cell("extracted") == "false") {
-    for (const char* n : {"emergence_s", "egress_s", "miss_ft", "miss_part", "envelope_ft", "inside_envelope", "margin_ft"})
+    for (const char* n :
+         {"emergence_s", "egress_s", "miss_ft", "miss_part", "envelope_ft", "inside_envelope", "margin_ft"})
       EXPECT_EQ(cell(n), "") << "not extracted: " << n;
   }
 }
@@ -183,8 +191,8 @@ TEST(SweepCli, ShardsMergeByteIdenticalToTheUnshardedRun) {
   EXPECT_EQ(slurp(tmp / "merged" / "results.csv"), slurp(tmp / "all" / "results.csv"));
   EXPECT_EQ(slurp(tmp / "merged" / "sweep.json"), slurp(tmp / "all" / "sweep.json"));
   // A shard left out is named.
-  const auto bad = test::run_tres("sweep merge " + (tmp / "s1").string() + " " + (tmp / "s3").string() + " --out " +
-                                      (tmp / "bad").string(), tmp);
+  const auto bad = test::run_tres(
+      "sweep merge " + (tmp / "s1").string() + " " + (tmp / "s3").string() + " --out " + (tmp / "bad").string(), tmp);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("is missing"), std::string::npos) << bad.err;
 }
@@ -224,13 +232,15 @@ TEST(SweepCli, ResumeAfterTheProcessIsKilled) {
   const auto r = test::run_tres("sweep " + file.string() + " --out " + out.string() + " -j 2", tmp);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("(0 resumed"), std::string::npos) << r.out;
-  ASSERT_EQ(test::run_tres("sweep " + file.string() + " --out " + (tmp / "fresh").string() + " -j 2", tmp).exit_code, 0);
+  ASSERT_EQ(test::run_tres("sweep " + file.string() + " --out " + (tmp / "fresh").string() + " -j 2", tmp).exit_code,
+            0);
   EXPECT_EQ(slurp(out / "results.csv"), slurp(tmp / "fresh" / "results.csv"));
 }
 
 TEST(SweepCli, BadSweepFileExitsTwoWithFileLineField) {
   TempDir tmp("bad");
-  const auto file = tmp.write("bad.yaml", "base: " + test::condition("condition-01.yaml") + "\ngrid:\n  THARVV: [77 deg]\n");
+  const auto file =
+      tmp.write("bad.yaml", "base: " + test::condition("condition-01.yaml") + "\ngrid:\n  THARVV: [77 deg]\n");
   const auto r = test::run_tres("sweep " + file.string() + " --out " + (tmp / "o").string(), tmp);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, file.string() + ":3: grid.THARVV: unknown variable; did you mean 'THARV'?\n");
@@ -243,7 +253,8 @@ TEST(SweepCli, PlotSweepWritesAPng) {
   TempDir tmp("plot");
   const auto file = tmp.write("b.yaml", test::boundary_sweep(4));
   ASSERT_EQ(test::run_tres("sweep " + file.string() + " --out " + (tmp / "o").string(), tmp).exit_code, 0);
-  const auto r = test::run_tres("plot sweep " + (tmp / "o").string() + " -o " + (tmp / "map.png").string() + " --dpi 60", tmp);
+  const auto r =
+      test::run_tres("plot sweep " + (tmp / "o").string() + " -o " + (tmp / "map.png").string() + " --dpi 60", tmp);
   if (r.exit_code != 0 && r.err.find("sweep") != std::string::npos && r.err.find("plot") == std::string::npos)
     GTEST_SKIP() << "tres built without the renderer";
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -24,12 +24,15 @@ TEST(SweepSlurm, JobArrayWithAStandInSbatch) {
   const auto file = tmp.write("b.yaml", tres::test::boundary_sweep(10));
   ASSERT_EQ(tres::test::run_tres("sweep " + file.string() + " --out " + (tmp / "whole").string(), tmp).exit_code, 0);
   const std::string scripts = TRES_SLURM_SCRIPTS;
-  const std::string cmd = "TRES=" + std::string(TRES_EXE) + " SBATCH=" + scripts + "/fake-sbatch FAKE_SBATCH_STATE=" +
-                          tmp.path.string() + " " + scripts + "/tres-sweep-array.sh " + file.string() + " " +
-                          (tmp / "cluster").string() + " 4 1 > " + (tmp / "submit.log").string() + " 2>&1";
+  const std::string cmd = "TRES=" + std::string(TRES_EXE) + " SBATCH=" + scripts +
+                          "/fake-sbatch FAKE_SBATCH_STATE=" + tmp.path.string() + " " + scripts +
+                          "/tres-sweep-array.sh " + file.string() + " " + (tmp / "cluster").string() + " 4 1 > " +
+                          (tmp / "submit.log").string() + " 2>&1";
   ASSERT_EQ(shell(cmd), 0) << slurp(tmp / "submit.log") << slurp(tmp / "cluster" / "fake-sbatch.log");
-  EXPECT_NE(slurp(tmp / "submit.log").find("array job 1001 (4 tasks), merge job 1002"), std::string::npos) << slurp(tmp / "submit.log");
-  for (int i = 1; i <= 4; ++i) EXPECT_TRUE(std::filesystem::exists(tmp / "cluster" / ("shard-" + std::to_string(i)) / "results.csv"));
+  EXPECT_NE(slurp(tmp / "submit.log").find("array job 1001 (4 tasks), merge job 1002"), std::string::npos)
+      << slurp(tmp / "submit.log");
+  for (int i = 1; i <= 4; ++i)
+    EXPECT_TRUE(std::filesystem::exists(tmp / "cluster" / ("shard-" + std::to_string(i)) / "results.csv"));
   EXPECT_EQ(slurp(tmp / "cluster" / "merged" / "results.csv"), slurp(tmp / "whole" / "results.csv"));
   EXPECT_EQ(slurp(tmp / "cluster" / "merged" / "sweep.json"), slurp(tmp / "whole" / "sweep.json"));
   const std::string array = slurp(tmp / "cluster" / "array.sbatch");
@@ -38,9 +41,11 @@ TEST(SweepSlurm, JobArrayWithAStandInSbatch) {
 }
 
 TEST(SweepSlurm, RealSingleMachineSlurm) {
-  if (shell("command -v slurmctld >/dev/null 2>&1 && command -v slurmd >/dev/null 2>&1 && command -v munged >/dev/null 2>&1 "
+  if (shell("command -v slurmctld >/dev/null 2>&1 && command -v slurmd >/dev/null 2>&1 && command -v munged >/dev/null "
+            "2>&1 "
             "&& command -v sbatch >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "Slurm is not installed (Debian: slurmctld slurmd slurm-client munge); the stand-in test covers the scripts";
+    GTEST_SKIP()
+        << "Slurm is not installed (Debian: slurmctld slurmd slurm-client munge); the stand-in test covers the scripts";
   TempDir tmp("real_slurm");
   const auto file = tmp.write("b.yaml", tres::test::boundary_sweep(6));
   ASSERT_EQ(tres::test::run_tres("sweep " + file.string() + " --out " + (tmp / "whole").string(), tmp).exit_code, 0);

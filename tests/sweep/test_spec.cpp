@@ -71,8 +71,9 @@ TEST(SweepSpec, MonteCarloSameSeedSameRows) {
       "monte_carlo:\n  runs: 2000\n  seed: 1\n  vary:\n    WTM: {normal: [200 lb, 15 lb]}\n"
       "    LJTMAX: {uniform: [1800 lbf, 2200 lbf]}\n";
   const auto a = parse(body), b = parse(body);
-  const auto c = parse("monte_carlo:\n  runs: 2000\n  seed: 2\n  vary:\n    WTM: {normal: [200 lb, 15 lb]}\n"
-                       "    LJTMAX: {uniform: [1800 lbf, 2200 lbf]}\n");
+  const auto c = parse(
+      "monte_carlo:\n  runs: 2000\n  seed: 2\n  vary:\n    WTM: {normal: [200 lb, 15 lb]}\n"
+      "    LJTMAX: {uniform: [1800 lbf, 2200 lbf]}\n");
   double sum = 0, sum2 = 0, lo = 1e9, hi = -1e9;
   int differ = 0;
   for (std::int64_t i = 0; i < 2000; ++i) {
@@ -128,7 +129,8 @@ TEST(SweepSpec, ShardsAreContiguousAndCoverEveryRun) {
 
 TEST(SweepSpec, BadFilesNameFileLineAndField) {
   // Line 1 is base:, so the body starts on line 2.
-  EXPECT_EQ(error_of("grid:\n  airsped: [100 kt]\n"), "/tmp/s.yaml:3: grid.airsped: unknown variable; did you mean 'airspeed'?");
+  EXPECT_EQ(error_of("grid:\n  airsped: [100 kt]\n"),
+            "/tmp/s.yaml:3: grid.airsped: unknown variable; did you mean 'airspeed'?");
   EXPECT_EQ(error_of("grid:\n  airspeed: [100 kt, 200 kg]\n"),
             "/tmp/s.yaml:3: grid.airspeed[1]: unit 'kg' is a mass, expected a speed such as ft/s");
   EXPECT_EQ(error_of("grid:\n  WA1: {from: 0 deg/s, to: 200 deg/s, steps: 0}\n"),
@@ -136,9 +138,11 @@ TEST(SweepSpec, BadFilesNameFileLineAndField) {
   EXPECT_EQ(error_of("monte_carlo:\n  runs: 10\n  seed: 1\n  vary:\n    WTM: {gaussian: [200 lb, 15 lb]}\n"),
             "/tmp/s.yaml:6: monte_carlo.vary.WTM.gaussian: unknown distribution; expected uniform or normal");
   EXPECT_EQ(error_of("grid:\n  airspeed: [100 kt, 200 ft/s]\n"),
-            "/tmp/s.yaml:3: grid.airspeed[1]: mixed units 'kt' and 'ft/s'; give every value of one variable in the same unit");
+            "/tmp/s.yaml:3: grid.airspeed[1]: mixed units 'kt' and 'ft/s'; give every value of one variable in the "
+            "same unit");
   // (the range itself is sim's: only the place and the start are asserted here)
-  EXPECT_TRUE(error_of("grid:\n  VRL: [100, -5]\n").starts_with("/tmp/s.yaml:3: grid.VRL: -5 ft/s is out of range; expected"))
+  EXPECT_TRUE(
+      error_of("grid:\n  VRL: [100, -5]\n").starts_with("/tmp/s.yaml:3: grid.VRL: -5 ft/s is out of range; expected"))
       << error_of("grid:\n  VRL: [100, -5]\n");
   EXPECT_EQ(error_of("gird:\n  VRL: [100]\n"), "/tmp/s.yaml:2: gird: unknown key; did you mean 'grid'?");
   EXPECT_EQ(error_of("monte_carlo:\n  runs: 10\n  vary:\n    WTM: {normal: [200 lb, 15 lb]}\n"),

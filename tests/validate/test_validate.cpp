@@ -99,7 +99,8 @@ TEST(Validate, OutOfRangeAngleAndTimerIgnition) {
   EXPECT_EQ(fields(problems), (std::vector<std::string>{"GAMM", "TRF"}));
   ASSERT_NE(find(problems, "GAMM"), nullptr);
   EXPECT_NE(find(problems, "GAMM")->message.find("is out of range; expected at least -80 deg and at most 80 deg"),
-            std::string::npos) << find(problems, "GAMM")->message;
+            std::string::npos)
+      << find(problems, "GAMM")->message;
   EXPECT_EQ(find(problems, "TRF")->message, "700 s is out of range; expected 0 to 600 s");
 }
 

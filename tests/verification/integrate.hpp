@@ -18,8 +18,8 @@ template <int N>
 using Rk = sim::Dopri5<N>;
 
 struct DriveResult {
-  double t_end;      ///< where it stopped: t1, or the event time the hook returned
-  long steps = 0;    ///< accepted steps
+  double t_end;    ///< where it stopped: t1, or the event time the hook returned
+  long steps = 0;  ///< accepted steps
   long evaluations = 0;
 };
 
@@ -27,8 +27,8 @@ struct DriveResult {
 /// [ta, tb] it calls on_step(rk, ta, tb), which may read rk.dense(t) for t in [ta, tb] and return
 /// a time in it to stop there (y becomes rk.dense(that time)).
 template <int N, class F, class OnStep>
-DriveResult drive(F&& f, double t0, Eigen::Matrix<double, N, 1>& y, double t1,
-                  const typename Rk<N>::Tolerance& tol, OnStep&& on_step, double h0 = 1e-6) {
+DriveResult drive(F&& f, double t0, Eigen::Matrix<double, N, 1>& y, double t1, const typename Rk<N>::Tolerance& tol,
+                  OnStep&& on_step, double h0 = 1e-6) {
   using Vec = Eigen::Matrix<double, N, 1>;
   Rk<N> rk;
   Vec k1;

@@ -105,7 +105,8 @@ TEST(AeroVariants, CrewmanFourStripsByHand) {
 }
 
 std::string history_of(const std::vector<std::string>& sets) {
-  const sim::Scenario s = sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-01.yaml", sets);
+  const sim::Scenario s =
+      sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-01.yaml", sets);
   sim::RunOptions o;
   o.output_dt_s = s.output_dt_s;
   return sim::history_csv(sim::simulate(s.params, s.motion(), o).history);

@@ -20,7 +20,7 @@ namespace {
 constexpr double kTol = 1e-14;
 
 TEST(ExposedFraction, DefaultGeometryAtHandComputedPoints) {
-  const sim::Parameters p;  // HTSTR 0.5, GAMM 7 deg, HMH 2.5, HMF 3.5
+  const sim::Parameters p;                                // HTSTR 0.5, GAMM 7 deg, HMH 2.5, HMF 3.5
   const double c = 0.5 / std::cos(7.0 * sim::kDegToRad);  // 0.50375 ft of travel to lift a point 0.5 ft
   // Seated: the head is above the structure, the rest is inside: (2.5 - 0.50375) / 6 = 0.33271.
   EXPECT_NEAR(sim::exposed_fraction(p, 0.0), (2.5 - c) / 6.0, kTol);

@@ -80,8 +80,10 @@ EventTimes difference(const EventTimes& a, const EventTimes& b) {
 std::vector<EventTimes> ladder(const std::vector<double>& rtols, double fixed_atol) {
   std::vector<EventTimes> runs;
   for (const double rtol : rtols) runs.push_back(run_at(rtol, fixed_atol < 0.0 ? rtol : fixed_atol));
-  if (fixed_atol < 0.0) std::printf("  atol = rtol\n");
-  else std::printf("  atol = %g\n", fixed_atol);
+  if (fixed_atol < 0.0)
+    std::printf("  atol = rtol\n");
+  else
+    std::printf("  atol = %g\n", fixed_atol);
   std::printf("  rtol     deploy (s)        |err|      emergence (s)     |err|      apogee (s)        |err|\n");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const EventTimes e = difference(runs[i], runs.back());
@@ -151,11 +153,16 @@ TEST(FullRun, TheReportsNumbersForTheStaticCase) {
   double peak_up = -1e300, peak_t = 0.0;
   for (const auto& row : r.history.rows) {
     const double up = row[sim::DPM2] - row[sim::DPA2];
-    if (up > peak_up) { peak_up = up; peak_t = row[sim::T]; }
+    if (up > peak_up) {
+      peak_up = up;
+      peak_t = row[sim::T];
+    }
   }
   EXPECT_GT(peak_up, 100.0);
-  std::printf("  deploy %.4f s, ignition %.4f s, emergence %.4f s (%.4f s after ignition), peak DPM2 - DPA2 %.1f ft/s at %.3f s\n",
-              deploy, *r.events.ignition, *r.events.emergence, after_ignition, peak_up, peak_t);
+  std::printf(
+      "  deploy %.4f s, ignition %.4f s, emergence %.4f s (%.4f s after ignition), peak DPM2 - DPA2 %.1f ft/s at %.3f "
+      "s\n",
+      deploy, *r.events.ignition, *r.events.emergence, after_ignition, peak_up, peak_t);
 }
 
 }  // namespace

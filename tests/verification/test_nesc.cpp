@@ -30,9 +30,9 @@ namespace {
 
 using sim::Vec3;
 
-constexpr double kR_ft = 20925646.0;       // equatorial radius (README)
+constexpr double kR_ft = 20925646.0;  // equatorial radius (README)
 constexpr double kDropAltitude_ft = 30000.0;
-constexpr double kGeff0_ft_s2 = 31.9951;   // effective gravity at the drop point (README)
+constexpr double kGeff0_ft_s2 = 31.9951;  // effective gravity at the drop point (README)
 constexpr double kDeg = sim::kRadToDeg;
 
 double effective_gravity_ft_s2(double h_ft) {
@@ -53,8 +53,8 @@ using WrenchFn = std::function<sim::Wrench(const sim::BodyView&)>;
 
 // Propagates one body through the rows of `ref` (10 Hz), calling `check(row, x)` at each.
 template <class Check>
-void propagate(const CsvTable& ref, sim::BodyVector x, double mass, const Vec3& J, const WrenchFn& wrench,
-               double rtol, Check&& check) {
+void propagate(const CsvTable& ref, sim::BodyVector x, double mass, const Vec3& J, const WrenchFn& wrench, double rtol,
+               Check&& check) {
   const auto f = [&](double, const sim::BodyVector& y, sim::BodyVector& dy) {
     const sim::BodyView b = sim::view_body(y);
     dy = sim::free_body_rate(b, mass, J, wrench(b));
@@ -82,8 +82,8 @@ struct FallErrors {
 FallErrors falling_sphere(const std::string& file, double CD_S_ft2) {
   const CsvTable ref(nesc_file(file));
   const double mass = 1.0;  // slug (the case's sphere; case 1 has no drag, so mass drops out)
-  const sim::BodyVector x0 = sim::pack_body(Vec3(0.0, ref["altitudeMsl_ft"][0], 0.0), Vec3::Zero(),
-                                            sim::Quat::Identity(), Vec3::Zero());
+  const sim::BodyVector x0 =
+      sim::pack_body(Vec3(0.0, ref["altitudeMsl_ft"][0], 0.0), Vec3::Zero(), sim::Quat::Identity(), Vec3::Zero());
   const WrenchFn wrench = [&](const sim::BodyView& b) {
     sim::Wrench w = gravity(b, mass);
     // Drag -1/2 rho |v| v CD S on the air-relative velocity (still air on the flat earth).
@@ -129,8 +129,8 @@ Vec3 body_rates_deg_s(const CsvTable& ref, std::size_t i) {
 
 double brick_rate_error(const std::string& file, const WrenchFn& wrench, const Vec3& w0_deg_s, double rtol) {
   const CsvTable ref(nesc_file(file));
-  const sim::BodyVector x0 = sim::pack_body(Vec3(0.0, ref["altitudeMsl_ft"][0], 0.0), Vec3::Zero(),
-                                            ned_body_at_zero_euler(), w0_deg_s / kDeg);
+  const sim::BodyVector x0 =
+      sim::pack_body(Vec3(0.0, ref["altitudeMsl_ft"][0], 0.0), Vec3::Zero(), ned_body_at_zero_euler(), w0_deg_s / kDeg);
   double err = 0.0;
   propagate(ref, x0, kBrickMass_slug, kBrickJ, wrench, rtol, [&](std::size_t i, const sim::BodyVector& x) {
     err = std::max(err, (x.segment<3>(10) * kDeg - body_rates_deg_s(ref, i)).cwiseAbs().maxCoeff());
@@ -196,7 +196,7 @@ TEST(NescCheckCases, AtmosphereDensityVsUS1976Tables) {
   struct Point {
     double z_m, rho_kg_m3;
   };
-  constexpr Point kTable[] = {{0.0, 1.2250},      {1000.0, 1.1117},   {2000.0, 1.0066}, {3000.0, 0.90925},
+  constexpr Point kTable[] = {{0.0, 1.2250},      {1000.0, 1.1117},   {2000.0, 1.0066},   {3000.0, 0.90925},
                               {5000.0, 0.73643},  {8000.0, 0.52579},  {10000.0, 0.41351}, {11000.0, 0.36480},
                               {15000.0, 0.19476}, {20000.0, 0.088910}};
   constexpr double kSlugFt3_per_KgM3 = 0.3048 * 0.3048 * 0.3048 / sim::kKg_per_slug;
@@ -213,10 +213,11 @@ TEST(NescCheckCases, AtmosphereDensityVsUS1976Tables) {
   measured("air density vs US 1976 table values, relative", worst_rel);
   EXPECT_LE(std::abs(sim::air_density_slug_ft3(0.0) - 0.0023769), half_unit_of_5th_digit(0.0023769));
   // The layer boundary, 11 km geopotential: continuous to round-off.
-  const double z_tropopause_ft = 11000.0 * sim::kFtPerM * sim::kEarthRadiusUS1976_ft /
-                                 (sim::kEarthRadiusUS1976_ft - 11000.0 * sim::kFtPerM);
+  const double z_tropopause_ft =
+      11000.0 * sim::kFtPerM * sim::kEarthRadiusUS1976_ft / (sim::kEarthRadiusUS1976_ft - 11000.0 * sim::kFtPerM);
   EXPECT_NEAR(sim::geopotential_ft(z_tropopause_ft), 11000.0 * sim::kFtPerM, 1e-8);
-  EXPECT_NEAR(sim::air_density_slug_ft3(z_tropopause_ft * (1.0 + 1e-12)) / sim::air_density_slug_ft3(z_tropopause_ft * (1.0 - 1e-12)),
+  EXPECT_NEAR(sim::air_density_slug_ft3(z_tropopause_ft * (1.0 + 1e-12)) /
+                  sim::air_density_slug_ft3(z_tropopause_ft * (1.0 - 1e-12)),
               1.0, 1e-10);
 }
 

@@ -76,7 +76,7 @@ TEST(BlockOnRail, LevelFrameAcceleratingDownAtTwoG) {
   sim::AircraftMotion ac = level_flight();
   ac.pitch_rad = 0.0;
   ac.table = {sim::AircraftRow{0.0, Vec3(0.0, -2.0 * kG0_ft_s2, 0.0), Vec3::Zero()}};
-  const double g_eff = 2.0 * kG0_ft_s2 - kG0_ft_s2;                            // up, 32.174 ft/s^2
+  const double g_eff = 2.0 * kG0_ft_s2 - kG0_ft_s2;                              // up, 32.174 ft/s^2
   const double sddot = g_eff * (std::cos(p.GAMM) - p.CFR1C * std::sin(p.GAMM));  // 31.543 ft/s^2
   const RailCheck c = run_and_compare(p, ac, sddot);
   EXPECT_GT(c.rail_rows, 90u);  // 0.50 s at 0.005 s
@@ -112,7 +112,8 @@ TEST(BlockOnRail, PitchedHeadedFrameWithSteeperRailAndMoreFriction) {
   measured("block on rail (pitched, headed, 20 deg rail), S vs 1/2 sddot t^2, ft", c.err_s);
   EXPECT_LT(c.err_emerge, 1e-9);
   measured("block on rail (pitched, headed, 20 deg rail), emergence time, s", c.err_emerge);
-  std::printf("  sddot = %.6f ft/s^2, emergence at %.6f s\n", sddot, std::sqrt(2.0 * sim::emergence_travel_ft(p) / sddot));
+  std::printf("  sddot = %.6f ft/s^2, emergence at %.6f s\n", sddot,
+              std::sqrt(2.0 * sim::emergence_travel_ft(p) / sddot));
 }
 
 }  // namespace

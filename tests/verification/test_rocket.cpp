@@ -123,8 +123,9 @@ TEST(RocketInVacuum, RocketEquationWithNearConstantThrust) {
   double worst = 0.0, worst_lateral = 0.0;
   double t = 0.0;
   for (const double t_next : {0.1, 0.2, 0.3, 0.4, 0.5}) {  // up to burnout (TBR = 0.5 s)
-    (void)drive<13>(f, t, x, t_next, {1e-12, 1e-12}, [](const Rk<13>&, double, double) { return std::optional<double>{}; },
-                    t == 0.0 ? 1e-12 : 1e-4);
+    (void)drive<13>(
+        f, t, x, t_next, {1e-12, 1e-12}, [](const Rk<13>&, double, double) { return std::optional<double>{}; },
+        t == 0.0 ? 1e-12 : 1e-4);
     t = t_next;
     const double dv_expected = F * kG0_ft_s2 / p.DWTR * std::log(p.WTR / (p.WTR - p.DWTR * t)) - deficit;
     const sim::Vec3 dv = sim::view_body(x).v_E - kV0;
@@ -144,9 +145,9 @@ TEST(RocketInVacuum, RocketEquationWithNearConstantThrust) {
 // Composite 5-point Gauss-Legendre of F(t)/m(t) over [a, b] (the integrand is smooth inside).
 double quadrature(const VacuumRocket& r, double a, double b, int panels) {
   static constexpr std::array<double, 5> x{0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
-                                          0.9061798459386640};
+                                           0.9061798459386640};
   static constexpr std::array<double, 5> w{0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                                          0.2369268850561891, 0.2369268850561891};
+                                           0.2369268850561891, 0.2369268850561891};
   double sum = 0.0;
   const double h = (b - a) / panels;
   for (int i = 0; i < panels; ++i) {

@@ -79,7 +79,9 @@ TEST(Start, LinearStartInsideARowRampedRoll) {
   sim::AircraftMotion ac = level_flight();
   ac.pitch_rad = 0.0;
   ac.interpolation = sim::Interpolation::linear;
-  ac.table = {{0.0, Vec3::Zero(), Vec3::Zero()}, {1.0, Vec3::Zero(), Vec3(2.0, 0.0, 0.0)}, {2.0, Vec3::Zero(), Vec3(5.0, 0.0, 0.0)}};
+  ac.table = {{0.0, Vec3::Zero(), Vec3::Zero()},
+              {1.0, Vec3::Zero(), Vec3(2.0, 0.0, 0.0)},
+              {2.0, Vec3::Zero(), Vec3(5.0, 0.0, 0.0)}};
   double worst_R = 0.0;
   for (const double T0 : {0.73, 1.37}) {
     SCOPED_TRACE(T0);
@@ -110,7 +112,7 @@ TEST(Start, RowBoundaryAndWithinOneNanosecond) {
   for (int k = 0; k <= 30; ++k)
     ac.table.push_back({0.1 * k, Vec3(0.0, 0.5 * k, 0.0), Vec3(0.02 * k, -0.01 * k, 0.03 * k)});
   ac.table.erase(ac.table.begin());  // level_flight's own zero row
-  ac.table[10].t_s = 1.0;             // exactly
+  ac.table[10].t_s = 1.0;            // exactly
   const sim::AircraftMotion at = sim::enter_at(ac, 1.0);
   for (const double T0 : {1.0 - 4e-10, 1.0, 1.0 + 4e-10}) {
     SCOPED_TRACE(T0);
@@ -162,16 +164,20 @@ TEST(Start, EnteredRunMatchesTheRunFromZero) {
     const Vec3 p_ref(r[sim::PA1] - at_T0[sim::PA1], r[sim::PA2], r[sim::PA3] - at_T0[sim::PA3]);
     const Vec3 v_got(row[sim::DPA1], row[sim::DPA2], row[sim::DPA3]), v_ref(r[sim::DPA1], r[sim::DPA2], r[sim::DPA3]);
     const Vec3 w_got(row[sim::WA1], row[sim::WA2], row[sim::WA3]), w_ref(r[sim::WA1], r[sim::WA2], r[sim::WA3]);
-    const Mat3 R_got = sim::R_EA_from_angles(row[sim::THAB] * kDegToRad, row[sim::THAV] * kDegToRad, row[sim::THAR] * kDegToRad);
-    const Mat3 R_ref = sim::R_EA_from_angles(r[sim::THAB] * kDegToRad, r[sim::THAV] * kDegToRad, r[sim::THAR] * kDegToRad);
+    const Mat3 R_got =
+        sim::R_EA_from_angles(row[sim::THAB] * kDegToRad, row[sim::THAV] * kDegToRad, row[sim::THAR] * kDegToRad);
+    const Mat3 R_ref =
+        sim::R_EA_from_angles(r[sim::THAB] * kDegToRad, r[sim::THAV] * kDegToRad, r[sim::THAR] * kDegToRad);
     worst_p = std::max(worst_p, (p_got - p_ref).norm() / p_ref.norm());
     worst_v = std::max(worst_v, relative(v_got, v_ref));
     worst_angle = std::max(worst_angle, (R_got - R_ref).norm());
     worst_w = std::max(worst_w, (w_got - w_ref).norm());
-    if (row[sim::T] == 0.0) worst_launch = std::max({relative(v_got, v_ref), (R_got - R_ref).norm(), std::abs(p_got.y() - p_ref.y()) / p_ref.y()});
+    if (row[sim::T] == 0.0)
+      worst_launch =
+          std::max({relative(v_got, v_ref), (R_got - R_ref).norm(), std::abs(p_got.y() - p_ref.y()) / p_ref.y()});
     ++compared;
   }
-  EXPECT_GT(compared, 200u);  // 1.2 s at 0.005 s
+  EXPECT_GT(compared, 200u);                           // 1.2 s at 0.005 s
   EXPECT_EQ(got.history.rows.front()[sim::PA1], 0.0);  // re-zeroed
   EXPECT_EQ(got.history.rows.front()[sim::PA3], 0.0);
   // At launch, 1e-9 relative (docs/model.md §3); measured 8.3e-15. Over the next 1.2 s both are the

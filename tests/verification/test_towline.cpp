@@ -18,12 +18,12 @@ using sim::Vec3;
 using State = Eigen::Matrix<double, 12, 1>;  // rocket end p, v; crewman end p, v (E, ft, ft/s)
 
 const Vec3 kLine = Vec3(1.0, 2.0, -2.0) / 3.0;  // unit, from the rocket end to the crewman end
-const Vec3 kDrift(150.0, -20.0, 35.0);            // a common velocity: nothing may depend on it
+const Vec3 kDrift(150.0, -20.0, 35.0);          // a common velocity: nothing may depend on it
 
 struct TwoMasses {
   sim::Parameters p;
-  double m_R, m_M;       // slug
-  double F_pull = 0.0;   // lbf on the rocket end, away from the crewman (along -kLine)
+  double m_R, m_M;      // slug
+  double F_pull = 0.0;  // lbf on the rocket end, away from the crewman (along -kLine)
 
   sim::LineGeometry geometry(const State& y) const {
     return sim::line_geometry(y.segment<3>(0), y.segment<3>(3), y.segment<3>(6), y.segment<3>(9));
@@ -35,7 +35,7 @@ struct TwoMasses {
     dy.segment<3>(0) = y.segment<3>(3);
     dy.segment<3>(3) = (T * g.u_E - F_pull * kLine) / m_R;  // +T u on the rocket (docs/model.md §5)
     dy.segment<3>(6) = y.segment<3>(9);
-    dy.segment<3>(9) = -T * g.u_E / m_M;                    // -T u on the crewman
+    dy.segment<3>(9) = -T * g.u_E / m_M;  // -T u on the crewman
   }
   double mu() const { return m_R * m_M / (m_R + m_M); }
   // Start with separation TL + delta0 and relative speed ddot0 along the line.
@@ -66,7 +66,9 @@ TEST(TowlineSpringDamper, PretensionedOscillationHasTheClosedFormFrequencyAndDam
   const double wn = std::sqrt(k / mu), zeta = c / (2.0 * std::sqrt(k * mu));
   const double sigma = zeta * wn, wd = wn * std::sqrt(1.0 - zeta * zeta);
   const double delta_eq = mu * s.F_pull / (s.m_R * k), x0 = 0.1;
-  const auto x_closed = [&](double t) { return x0 * std::exp(-sigma * t) * (std::cos(wd * t) + sigma / wd * std::sin(wd * t)); };
+  const auto x_closed = [&](double t) {
+    return x0 * std::exp(-sigma * t) * (std::cos(wd * t) + sigma / wd * std::sin(wd * t));
+  };
 
   State y = s.start(delta_eq + x0, 0.0);
   double err_x = 0.0, min_T = 1e300;
@@ -82,8 +84,8 @@ TEST(TowlineSpringDamper, PretensionedOscillationHasTheClosedFormFrequencyAndDam
     }
     const double ddot = s.geometry(rk.y1()).ddot_ft_s;
     if (ta > 0.0 && ((ddot_prev < 0.0 && ddot >= 0.0) || (ddot_prev > 0.0 && ddot <= 0.0))) {
-      const double te = sim::locate_root([&](double t) { return s.geometry(rk.dense(t)).ddot_ft_s; }, ta, tb,
-                                         ddot_prev, ddot, 1e-13);
+      const double te =
+          sim::locate_root([&](double t) { return s.geometry(rk.dense(t)).ddot_ft_s; }, ta, tb, ddot_prev, ddot, 1e-13);
       t_ext.push_back(te);
       x_ext.push_back(s.geometry(rk.dense(te)).d_ft - s.p.TL - delta_eq);
     }
@@ -140,19 +142,22 @@ TEST(TowlineSpringDamper, SnatchFromSlackNeverPushesAndReleasesAtTheClosedFormVe
     const sim::LineGeometry g = s.geometry(yt);
     return k * (g.d_ft - s.p.TL) + c * g.ddot_ft_s;
   };
-  const DriveResult taut = drive<12>(s, 0.0, y, 1.0, {1e-12, 1e-12}, [&](const Rk<12>& rk, double ta, double tb) -> std::optional<double> {
-    for (int i = 1; i <= 8; ++i) {
-      const double t = ta + (tb - ta) * i / 8.0;
-      const State yt = rk.dense(t);
-      if (linear_force(yt) < 0.0) break;
-      err_delta = std::max(err_delta, std::abs(s.geometry(yt).d_ft - s.p.TL - delta(t)));
-      err_T = std::max(err_T, std::abs(s.tension(yt) - T_closed(t)));
-    }
-    const double g0 = linear_force(rk.dense(ta)), g1 = linear_force(rk.y1());
-    if (g0 > 0.0 && g1 <= 0.0)
-      return sim::locate_root([&](double t) { return linear_force(rk.dense(t)); }, ta, tb, g0, g1, 1e-13);
-    return std::nullopt;
-  }, 1e-7);
+  const DriveResult taut = drive<12>(
+      s, 0.0, y, 1.0, {1e-12, 1e-12},
+      [&](const Rk<12>& rk, double ta, double tb) -> std::optional<double> {
+        for (int i = 1; i <= 8; ++i) {
+          const double t = ta + (tb - ta) * i / 8.0;
+          const State yt = rk.dense(t);
+          if (linear_force(yt) < 0.0) break;
+          err_delta = std::max(err_delta, std::abs(s.geometry(yt).d_ft - s.p.TL - delta(t)));
+          err_T = std::max(err_T, std::abs(s.tension(yt) - T_closed(t)));
+        }
+        const double g0 = linear_force(rk.dense(ta)), g1 = linear_force(rk.y1());
+        if (g0 > 0.0 && g1 <= 0.0)
+          return sim::locate_root([&](double t) { return linear_force(rk.dense(t)); }, ta, tb, g0, g1, 1e-13);
+        return std::nullopt;
+      },
+      1e-7);
   // t* located on the dense output vs the closed form: tolerance 1e-9 s; measured 1.9e-12 s.
   EXPECT_NEAR(taut.t_end, t_star, 1e-9);
   measured("snatch: time the tension reaches 0, s, error", std::abs(taut.t_end - t_star));
@@ -177,8 +182,8 @@ TEST(TowlineSpringDamper, SnatchFromSlackNeverPushesAndReleasesAtTheClosedFormVe
     }
     return std::optional<double>{};
   });
-  EXPECT_GE(min_T, 0.0);  // the line never pushes: exact
-  EXPECT_EQ(max_T, 0.0);  // and after t* it does not pull either: exact
+  EXPECT_GE(min_T, 0.0);                  // the line never pushes: exact
+  EXPECT_EQ(max_T, 0.0);                  // and after t* it does not pull either: exact
   EXPECT_LT(s.geometry(y).d_ft, s.p.TL);  // it went slack (delta < 0) with no push
   // Tolerance 1e-8 ft/s on 8.1 ft/s; measured 8.6e-10 ft/s.
   EXPECT_LT(err_v, 1e-8);

@@ -53,11 +53,9 @@ std::optional<bool> ray_parity_brute(const TriangleBvh& bvh, const Vector3d& ori
 }
 
 const judge::geometry::PartWalk& brute_force_walk() {
-  static const judge::geometry::PartWalk walk{
-      [](const TriangleBvh& b, const Vector3d& p0, const Vector3d& p1, double /*cutoff*/) {
-        return nearest_to_segment_brute(b, p0, p1);
-      },
-      nearest_to_point_brute, crossings_brute, ray_parity_brute, false};
+  static const judge::geometry::PartWalk walk{[](const TriangleBvh& b, const Vector3d& p0, const Vector3d& p1,
+                                                 double /*cutoff*/) { return nearest_to_segment_brute(b, p0, p1); },
+                                              nearest_to_point_brute, crossings_brute, ray_parity_brute, false};
   return walk;
 }
 

@@ -17,18 +17,18 @@ namespace tres::render {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr const char* kColumns[] = {
-    "T",    "PA1",  "PA2",  "PA3",  "DPA1", "DPA2", "DPA3", "THAV", "THAB", "THAR", "WA1",    "WA2",    "WA3",
-    "TL",   "PR1",  "PR2",  "PR3",  "DPR1", "DPR2", "DPR3", "THRV", "THRB", "WR1",  "WR2",    "WR3",    "PM1",
-    "PM2",  "PM3",  "DPM1", "DPM2", "DPM3", "WM1",  "WM2",  "WM3",  "AMA1", "AMA2", "AMA3",   "GMM1",   "GMM2",
-    "GMM3", "GEES", "GMMV", "GMMB", "ARA1", "ARA2", "ARA3", "TENSION", "THRUST", "S", "LINE", "CREW", "QR0",
-    "QR1",  "QR2",  "QR3",  "QM0",  "QM1",  "QM2",  "QM3"};
-constexpr const char* kUnits[] = {
-    "s",   "ft",    "ft",    "ft",    "ft/s",  "ft/s",  "ft/s", "deg",  "deg",  "deg",  "deg/s", "deg/s", "deg/s",
-    "ft",  "ft",    "ft",    "ft",    "ft/s",  "ft/s",  "ft/s", "deg",  "deg",  "deg/s", "deg/s", "deg/s", "ft",
-    "ft",  "ft",    "ft/s",  "ft/s",  "ft/s",  "deg/s", "deg/s", "deg/s", "ft",  "ft",   "ft",    "g",     "g",
-    "g",   "g",     "deg",   "deg",   "ft",    "ft",    "ft",   "lbf",  "lbf",  "ft",    "",      "",      "",
-    "",    "",      "",      "",      "",      "",      ""};
+constexpr const char* kColumns[] = {"T",    "PA1",  "PA2",  "PA3",  "DPA1", "DPA2", "DPA3",    "THAV",   "THAB", "THAR",
+                                    "WA1",  "WA2",  "WA3",  "TL",   "PR1",  "PR2",  "PR3",     "DPR1",   "DPR2", "DPR3",
+                                    "THRV", "THRB", "WR1",  "WR2",  "WR3",  "PM1",  "PM2",     "PM3",    "DPM1", "DPM2",
+                                    "DPM3", "WM1",  "WM2",  "WM3",  "AMA1", "AMA2", "AMA3",    "GMM1",   "GMM2", "GMM3",
+                                    "GEES", "GMMV", "GMMB", "ARA1", "ARA2", "ARA3", "TENSION", "THRUST", "S",    "LINE",
+                                    "CREW", "QR0",  "QR1",  "QR2",  "QR3",  "QM0",  "QM1",     "QM2",    "QM3"};
+constexpr const char* kUnits[] = {"s",     "ft",    "ft",    "ft",    "ft/s",  "ft/s", "ft/s", "deg",  "deg",  "deg",
+                                  "deg/s", "deg/s", "deg/s", "ft",    "ft",    "ft",   "ft",   "ft/s", "ft/s", "ft/s",
+                                  "deg",   "deg",   "deg/s", "deg/s", "deg/s", "ft",   "ft",   "ft",   "ft/s", "ft/s",
+                                  "ft/s",  "deg/s", "deg/s", "deg/s", "ft",    "ft",   "ft",   "g",    "g",    "g",
+                                  "g",     "deg",   "deg",   "ft",    "ft",    "ft",   "lbf",  "lbf",  "ft",   "",
+                                  "",      "",      "",      "",      "",      "",     "",     "",     ""};
 
 constexpr double kDeploy = 0.0901, kEmerge = 0.29, kBurnout = 0.59, kRelease = 0.73;
 
@@ -95,7 +95,8 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRun& r
     const double theta = run.pitch_deg * kDeg;
     const double phi_deg = run.roll_rate_deg_s * t;
     const Eigen::Matrix3d R_EA = R_EA_of(0.0, theta, phi_deg * kDeg);
-    const Eigen::Vector3d p_A_E(run.speed_ft_s * std::cos(theta) * t, 10000.0 + run.speed_ft_s * std::sin(theta) * t, 0.0);
+    const Eigen::Vector3d p_A_E(run.speed_ft_s * std::cos(theta) * t, 10000.0 + run.speed_ft_s * std::sin(theta) * t,
+                                0.0);
     const Eigen::Vector3d v_A_E(run.speed_ft_s * std::cos(theta), run.speed_ft_s * std::sin(theta), 0.0);
     // Crewman: up the rail, then a rising, aft-drifting arc.
     const double u = std::clamp((t - kDeploy) / (run.duration_s - kDeploy), 0.0, 1.0);
@@ -134,22 +135,73 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRun& r
     const double gees = std::sqrt(g1 * g1 + g2 * g2 + g3 * g3);
     const double gmmv = std::acos(std::clamp(g2 / gees, -1.0, 1.0)) / kDeg;
     const double gmmb = std::atan2(g3, g1) / kDeg;
-    const double thrust = (t >= kDeploy && t < kBurnout) ? 2000.0 * (1.0 - std::exp(-(t - kDeploy) / 0.03))
-                          : (t >= kBurnout ? 2000.0 * std::exp(-(t - kBurnout) / 0.03) : 0.0);
+    const double thrust = (t >= kDeploy && t < kBurnout)
+                              ? 2000.0 * (1.0 - std::exp(-(t - kDeploy) / 0.03))
+                              : (t >= kBurnout ? 2000.0 * std::exp(-(t - kBurnout) / 0.03) : 0.0);
     const double line = t < kDeploy ? 0.0 : (t < kRelease ? 1.0 : 2.0);
     const double crew = t < 0.1 ? 0.0 : (t < kEmerge ? 1.0 : 2.0);
     const double s = crew < 2.0 ? std::max(0.0, rise / std::cos(gamm)) : std::numeric_limits<double>::quiet_NaN();
     const double thrv = std::asin(std::clamp(r1_E.y(), -1.0, 1.0)) / kDeg;
     const double thrb = std::atan2(r1_E.z(), r1_E.x()) / kDeg;
     row = {t,
-           p_A_E.x(), p_A_E.y(), p_A_E.z(), v_A_E.x(), v_A_E.y(), v_A_E.z(),
-           run.pitch_deg, 0.0, wrap180(phi_deg), run.roll_rate_deg_s, 0.0, 0.0,
+           p_A_E.x(),
+           p_A_E.y(),
+           p_A_E.z(),
+           v_A_E.x(),
+           v_A_E.y(),
+           v_A_E.z(),
+           run.pitch_deg,
+           0.0,
+           wrap180(phi_deg),
+           run.roll_rate_deg_s,
+           0.0,
+           0.0,
            (harness - (p_AR_A - 1.2 * r1_A)).norm(),
-           p_R_E.x(), p_R_E.y(), p_R_E.z(), v_A_E.x(), v_A_E.y() + 80.0, v_A_E.z(), thrv, thrb, 0.0, 0.0, 20.0 * u,
-           p_M_E.x(), p_M_E.y(), p_M_E.z(), v_A_E.x() - 20.0 * u, 60.0 * (1.0 - u), 0.0, 0.0, 0.0, 40.0,
-           p_AM_A.x(), p_AM_A.y(), p_AM_A.z(), g1, g2, g3, gees, gmmv, gmmb,
-           p_AR_A.x(), p_AR_A.y(), p_AR_A.z(), line == 1.0 ? 0.9 * thrust : 0.0, thrust, s, line, crew,
-           q_ER.w(), q_ER.x(), q_ER.y(), q_ER.z(), q_EM.w(), q_EM.x(), q_EM.y(), q_EM.z()};
+           p_R_E.x(),
+           p_R_E.y(),
+           p_R_E.z(),
+           v_A_E.x(),
+           v_A_E.y() + 80.0,
+           v_A_E.z(),
+           thrv,
+           thrb,
+           0.0,
+           0.0,
+           20.0 * u,
+           p_M_E.x(),
+           p_M_E.y(),
+           p_M_E.z(),
+           v_A_E.x() - 20.0 * u,
+           60.0 * (1.0 - u),
+           0.0,
+           0.0,
+           0.0,
+           40.0,
+           p_AM_A.x(),
+           p_AM_A.y(),
+           p_AM_A.z(),
+           g1,
+           g2,
+           g3,
+           gees,
+           gmmv,
+           gmmb,
+           p_AR_A.x(),
+           p_AR_A.y(),
+           p_AR_A.z(),
+           line == 1.0 ? 0.9 * thrust : 0.0,
+           thrust,
+           s,
+           line,
+           crew,
+           q_ER.w(),
+           q_ER.x(),
+           q_ER.y(),
+           q_ER.z(),
+           q_EM.w(),
+           q_EM.x(),
+           q_EM.y(),
+           q_EM.z()};
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (i) csv += ',';
       if (std::isfinite(row[i])) append_shortest(csv, row[i]);
@@ -169,11 +221,11 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRun& r
   if (run.with_outcome && run.format_version >= 2) {
     outcome = ",\n  \"outcome\": " + synthetic_v2_outcome(std::isnan(box_exit_s) ? run.duration_s : box_exit_s);
   } else if (run.with_outcome) {
-    outcome = ",\n  \"outcome\": {\"extracted\": true, \"clear\": true, \"success\": true, \"text\": "
-              "\"Extracted at 0.29 s; clear by 3.4 ft (fin at 0.61 s); peak 20.1 g at 0.19 s; DRI 14.2\"}";
+    outcome =
+        ",\n  \"outcome\": {\"extracted\": true, \"clear\": true, \"success\": true, \"text\": "
+        "\"Extracted at 0.29 s; clear by 3.4 ft (fin at 0.61 s); peak 20.1 g at 0.19 s; DRI 14.2\"}";
   }
-  write_file_atomic(dir / "summary.json",
-                    fmt::format(R"({{
+  write_file_atomic(dir / "summary.json", fmt::format(R"({{
   "format_version": {8},
   "tres_version": "0.1.0",
   "scenario_hash": "0123456789abcdef",
@@ -186,8 +238,8 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRun& r
   "extracted": true{7}
 }}
 )",
-                                run.condition, run.title, kDeploy, kEmerge, kBurnout, kRelease,
-                                run.duration_s, outcome, run.format_version, box_exit));
+                                                      run.condition, run.title, kDeploy, kEmerge, kBurnout, kRelease,
+                                                      run.duration_s, outcome, run.format_version, box_exit));
   write_file_atomic(dir / "scenario.resolved.yaml",
                     fmt::format(R"(title: "{1}"
 source: condition-{0}.yaml
@@ -209,8 +261,8 @@ parameters:
 output:
   dt: {{value: {6}, unit: s}}
 )",
-                                run.condition, run.title, run.speed_ft_s, run.pitch_deg,
-                                run.changed_tharv ? 63 : 77, run.changed_tharv ? "true" : "false", run.dt_s));
+                                run.condition, run.title, run.speed_ft_s, run.pitch_deg, run.changed_tharv ? 63 : 77,
+                                run.changed_tharv ? "true" : "false", run.dt_s));
 }
 
 }  // namespace tres::render

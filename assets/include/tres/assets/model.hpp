@@ -24,12 +24,12 @@ namespace tres::assets {
 /// One named node of a model with its triangles, already transformed into model axes by the
 /// node's global transform (the loader walks the intact hierarchy).
 struct MeshPart {
-  std::string name;                                  ///< node name: fuselage, wing_left, fin, ...
-  std::string parent;                                ///< parent node name ("" at the root)
-  std::vector<Eigen::Vector3d> positions_ft;         ///< vertices, model axes, ft
-  std::vector<Eigen::Vector3d> normals;              ///< one per vertex (flat: per-face copies)
+  std::string name;                                     ///< node name: fuselage, wing_left, fin, ...
+  std::string parent;                                   ///< parent node name ("" at the root)
+  std::vector<Eigen::Vector3d> positions_ft;            ///< vertices, model axes, ft
+  std::vector<Eigen::Vector3d> normals;                 ///< one per vertex (flat: per-face copies)
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< indices into positions_ft
-  Eigen::Vector3f base_color{0.7F, 0.7F, 0.7F};      ///< linear RGB in [0, 1]
+  Eigen::Vector3f base_color{0.7F, 0.7F, 0.7F};         ///< linear RGB in [0, 1]
   /// The node's global transform: node-local coordinates to model axes (ft). Positions above
   /// are already transformed; this is kept so that an animation can pivot a part about its
   /// joint (the node origin, node_to_model.translation()).
@@ -40,14 +40,14 @@ struct MeshPart {
 /// harness, the roots), at its node origin in model axes.
 struct Marker {
   std::string name;
-  std::string parent;                                ///< parent node name ("" at the root)
+  std::string parent;                                     ///< parent node name ("" at the root)
   Eigen::Vector3d position_ft = Eigen::Vector3d::Zero();  ///< model axes, ft
 };
 
 struct Model {
-  std::string name;                 ///< "aircraft", "rocket", "crewman"
-  std::vector<MeshPart> parts;     ///< nodes with triangles, in depth-first node order
-  std::vector<Marker> markers;     ///< nodes without triangles, in depth-first node order
+  std::string name;             ///< "aircraft", "rocket", "crewman"
+  std::vector<MeshPart> parts;  ///< nodes with triangles, in depth-first node order
+  std::vector<Marker> markers;  ///< nodes without triangles, in depth-first node order
 
   [[nodiscard]] const MeshPart* find(std::string_view part_name) const noexcept;
   [[nodiscard]] const Marker* find_marker(std::string_view marker_name) const noexcept;

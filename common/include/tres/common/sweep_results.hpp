@@ -31,11 +31,11 @@ struct SweepVariable {
 /// column is absent (a sweep written before it existed); optional flags are nullopt then.
 struct SweepRow {
   std::int64_t run = 0;
-  std::vector<double> values;      ///< one per variable, display units
+  std::vector<double> values;                              ///< one per variable, display units
   bool extracted = false, clear = false, success = false;  ///< `clear` empty (never extracted) reads false
-  double clearance_ft = 0.0;       ///< the strike test's least distance, ft
+  double clearance_ft = 0.0;                               ///< the strike test's least distance, ft
   double peak_gees = 0.0, dri = 0.0;
-  double emergence_s = 0.0;        ///< s; NaN when not extracted
+  double emergence_s = 0.0;  ///< s; NaN when not extracted
   // docs/model.md §10's figures (results.csv of format 2, docs/sweeps.md):
   double egress_s = 0.0;           ///< s
   double miss_ft = 0.0;            ///< the miss distance, the ranking figure, ft
@@ -43,10 +43,10 @@ struct SweepRow {
   double tail_clearance_ft = 0.0;  ///< ft above the fin tip
   double envelope_ft = 0.0;        ///< his CG to the aircraft's hull, ft, negative inside
   std::optional<bool> inside_envelope;
-  double snatch_peak_g = 0.0;      ///< g
-  double tow_mean_gmm2_g = 0.0;    ///< g
+  double snatch_peak_g = 0.0;    ///< g
+  double tow_mean_gmm2_g = 0.0;  ///< g
   std::optional<bool> recontact_late_strike, line_fouled;
-  double margin_ft = 0.0;          ///< miss_ft when clear, else clearance_ft (<= 0): its zero is the success boundary
+  double margin_ft = 0.0;  ///< miss_ft when clear, else clearance_ft (<= 0): its zero is the success boundary
 };
 
 struct SweepData {
@@ -56,8 +56,8 @@ struct SweepData {
   std::optional<std::uint64_t> seed;
   std::vector<SweepVariable> variables;
   std::map<std::string, std::string> plot;  ///< the sweep file's plot: hints (x, y, panels)
-  std::vector<SweepRow> rows;                ///< in run order
-  std::vector<std::string> columns;          ///< results.csv's header, in file order
+  std::vector<SweepRow> rows;               ///< in run order
+  std::vector<std::string> columns;         ///< results.csv's header, in file order
 
   /// Whether results.csv has the column (older sweeps lack docs/model.md §10's newer figures).
   [[nodiscard]] bool has_column(const std::string& name) const;
@@ -71,7 +71,9 @@ struct SweepData {
 [[nodiscard]] std::int64_t successes(std::span<const SweepRow> rows);
 
 /// 95 % Wilson score interval of k successes in n trials (z = 1.959963984540054); [0, 1] for n = 0.
-struct Interval { double lo = 0.0, hi = 0.0; };
+struct Interval {
+  double lo = 0.0, hi = 0.0;
+};
 [[nodiscard]] Interval wilson_interval(std::int64_t k, std::int64_t n);
 
 }  // namespace tres

@@ -41,7 +41,7 @@ struct RunCheck {
     kUnverified,  ///< summary.json has no `files` (file format 1): nothing to check against
     kDamaged,     ///< something does not match; `problems` says what
   } status = Status::kVerified;
-  std::vector<std::string> problems;  ///< "history.csv: 311 rows, summary.json says 725: truncated or edited"
+  std::vector<std::string> problems;          ///< "history.csv: 311 rows, summary.json says 725: truncated or edited"
   std::map<std::string, std::string> hashes;  ///< file name -> its hash as found (summary.json: its self hash)
   std::string unverified_why;                 ///< "format 1", or "no summary.json" (a history alone)
 

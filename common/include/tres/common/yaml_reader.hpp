@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 namespace tres {
 
@@ -39,7 +39,7 @@ void check_keys(const YamlContext& c, const YAML::Node& map, std::span<const std
 
 /// How yaml_to_json turns a scalar into JSON.
 enum class YamlScalars {
-  typed,    ///< an unquoted scalar as YAML's plain types (true/false, null/~, integers, numbers); quoted ones are strings
+  typed,  ///< an unquoted scalar as YAML's plain types (true/false, null/~, integers, numbers); quoted ones are strings
   strings,  ///< every scalar a string, as written
 };
 
@@ -48,16 +48,16 @@ enum class YamlScalars {
 /// themselves ('plot: &p {x: *p}' recursed until the stack overflowed). A free-form section
 /// labels a run or holds a few plotting hints: 1 MiB of text is a thousand times a generous one.
 struct YamlJsonBounds {
-  long max_values = 100000;                         ///< nodes visited, aliases counted each time
-  int max_depth = 64;                               ///< nesting
-  std::size_t max_bytes = std::size_t{1} << 20;     ///< of keys and strings
+  long max_values = 100000;                      ///< nodes visited, aliases counted each time
+  int max_depth = 64;                            ///< nesting
+  std::size_t max_bytes = std::size_t{1} << 20;  ///< of keys and strings
 };
 
 /// Copies the free-form YAML `n` as JSON (nlohmann::json or nlohmann::ordered_json), within
 /// `bounds`; every error names `field`. A null or undefined node is JSON null.
 template <class Json>
-[[nodiscard]] Json yaml_to_json(const YamlContext& c, const YAML::Node& n, const std::string& field, YamlScalars scalars,
-                                const YamlJsonBounds& bounds = {});
+[[nodiscard]] Json yaml_to_json(const YamlContext& c, const YAML::Node& n, const std::string& field,
+                                YamlScalars scalars, const YamlJsonBounds& bounds = {});
 
 extern template nlohmann::json yaml_to_json<nlohmann::json>(const YamlContext&, const YAML::Node&, const std::string&,
                                                             YamlScalars, const YamlJsonBounds&);

@@ -34,9 +34,9 @@ enum class FigureKind { kResultSheet, kConditionsPage, kAnimationFrame, kOther }
 /// Pass/fail limits of the perceptual level for one figure kind. A figure passes when every
 /// limit holds.
 struct FigureLimits {
-  double max_diff_fraction = 0.0;     ///< differing pixels / all pixels
-  std::int64_t max_cluster_px = 0;    ///< pixels in the largest 8-connected cluster
-  std::optional<double> min_ssim{};   ///< minimum windowed SSIM; unset: reported, not judged
+  double max_diff_fraction = 0.0;    ///< differing pixels / all pixels
+  std::int64_t max_cluster_px = 0;   ///< pixels in the largest 8-connected cluster
+  std::optional<double> min_ssim{};  ///< minimum windowed SSIM; unset: reported, not judged
 };
 
 struct Limits {
@@ -53,33 +53,33 @@ struct Limits {
 [[nodiscard]] Limits read_limits(const std::filesystem::path& file);
 
 struct CompareOptions {
-  double threshold = 0.1;           ///< perceptual YIQ threshold, 0-1
-  int ssim_window = 8;              ///< pixels
-  bool force_perceptual = false;    ///< perceptual even when fingerprints match
+  double threshold = 0.1;         ///< perceptual YIQ threshold, 0-1
+  int ssim_window = 8;            ///< pixels
+  bool force_perceptual = false;  ///< perceptual even when fingerprints match
   Limits limits = default_limits();
-  Tolerances tolerances;            ///< CSV columns and JSON paths or keys
-  std::filesystem::path assets_dir; ///< when set: base/new/diff PNGs of each changed figure go here
-  std::filesystem::path exclude_dir;///< a folder not part of either tree (DIFF_DIR)
+  Tolerances tolerances;              ///< CSV columns and JSON paths or keys
+  std::filesystem::path assets_dir;   ///< when set: base/new/diff PNGs of each changed figure go here
+  std::filesystem::path exclude_dir;  ///< a folder not part of either tree (DIFF_DIR)
 };
 
 enum class Status { kSame, kWithinLimits, kChanged, kAdded, kRemoved, kSkipped };
 [[nodiscard]] const char* to_string(Status status) noexcept;  // "same", "within_limits", ...
 
 struct FileResult {
-  std::string path;                 ///< relative, '/'-separated
-  std::string type;                 ///< "png", "csv", "json", "video", "bytes"
+  std::string path;  ///< relative, '/'-separated
+  std::string type;  ///< "png", "csv", "json", "video", "bytes"
   Status status = Status::kSame;
-  std::string level;                ///< "exact", "perceptual", "numbers", "bytes", ""
-  std::string reason;               ///< one line for the terminal
-  nlohmann::json details;           ///< everything measured (report.json)
+  std::string level;       ///< "exact", "perceptual", "numbers", "bytes", ""
+  std::string reason;      ///< one line for the terminal
+  nlohmann::json details;  ///< everything measured (report.json)
   // Figures only: where the pictures for the page were written, relative to assets_dir's parent.
   std::string base_image, new_image, diff_image;
 };
 
 struct CompareResult {
   std::filesystem::path base, next;
-  std::vector<FileResult> files;    ///< sorted by path
-  int perceptual_fallbacks = 0;     ///< figures compared perceptually because fingerprints differed
+  std::vector<FileResult> files;  ///< sorted by path
+  int perceptual_fallbacks = 0;   ///< figures compared perceptually because fingerprints differed
   [[nodiscard]] int count(Status s) const noexcept;
   /// Changed, added or removed files: the exit code is 1.
   [[nodiscard]] bool has_changes() const noexcept;

@@ -35,17 +35,17 @@ struct PixelDiffOptions {
 };
 
 struct PixelDiff {
-  bool size_mismatch = false;      ///< then nothing else is computed
-  bool identical = false;          ///< same size and every RGBA byte equal
-  std::int64_t pixels = 0;         ///< width x height of the base
-  std::int64_t differing = 0;      ///< pixels that differ at the chosen level
-  double fraction = 0.0;           ///< differing / pixels
-  Box bbox;                        ///< of all differing pixels
-  std::int64_t largest_cluster = 0;///< pixels in the largest 8-connected cluster
-  Box cluster_bbox;                ///< its bounding box
-  double max_yiq = 0.0;            ///< largest YIQ distance of any pixel, 0-1
-  double min_ssim = 1.0;           ///< minimum SSIM over all windows (1: identical luma)
-  int ssim_x = 0, ssim_y = 0;      ///< top-left corner of that window
+  bool size_mismatch = false;        ///< then nothing else is computed
+  bool identical = false;            ///< same size and every RGBA byte equal
+  std::int64_t pixels = 0;           ///< width x height of the base
+  std::int64_t differing = 0;        ///< pixels that differ at the chosen level
+  double fraction = 0.0;             ///< differing / pixels
+  Box bbox;                          ///< of all differing pixels
+  std::int64_t largest_cluster = 0;  ///< pixels in the largest 8-connected cluster
+  Box cluster_bbox;                  ///< its bounding box
+  double max_yiq = 0.0;              ///< largest YIQ distance of any pixel, 0-1
+  double min_ssim = 1.0;             ///< minimum SSIM over all windows (1: identical luma)
+  int ssim_x = 0, ssim_y = 0;        ///< top-left corner of that window
 };
 
 /// pixelmatch's YIQ colour difference of two RGBA pixels, scaled to 0-1 as pixelmatch's
@@ -56,8 +56,7 @@ struct PixelDiff {
 /// Compares `base` with `next`. `mask`, when given, receives one byte per pixel, nonzero where
 /// the pixel differs (left empty on a size mismatch).
 [[nodiscard]] PixelDiff diff_pixels(const image::Image& base, const image::Image& next,
-                                    const PixelDiffOptions& options = {},
-                                    std::vector<std::uint8_t>* mask = nullptr);
+                                    const PixelDiffOptions& options = {}, std::vector<std::uint8_t>* mask = nullptr);
 
 struct SsimResult {
   double min_ssim = 1.0;

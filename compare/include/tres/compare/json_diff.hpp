@@ -15,18 +15,20 @@
 namespace tres::compare {
 
 struct JsonDifference {
-  std::string path;       ///< "outcome.clearance_ft", "" for the root
-  std::string what;       ///< "value", "type", "added", "removed", "length"
-  std::string base, next; ///< the values as compact JSON ("" when absent)
-  double abs_diff = 0.0;  ///< numbers only
-  bool beyond = true;     ///< false: a numeric difference within tolerance (listed, not a change)
+  std::string path;        ///< "outcome.clearance_ft", "" for the root
+  std::string what;        ///< "value", "type", "added", "removed", "length"
+  std::string base, next;  ///< the values as compact JSON ("" when absent)
+  double abs_diff = 0.0;   ///< numbers only
+  bool beyond = true;      ///< false: a numeric difference within tolerance (listed, not a change)
 };
 
 struct JsonDiffOptions {
   Tolerance default_tolerance{1e-9, 1e-9};
   Tolerances overrides;
   /// Keys whose values are not compared anywhere in the document (e.g. tres_version).
-  std::vector<std::string> ignored_keys{"tres_version", "scenario_file", "files", "self_hash"};  // files, self_hash: the run directory's own check, not its content
+  std::vector<std::string> ignored_keys{
+      "tres_version", "scenario_file", "files",
+      "self_hash"};  // files, self_hash: the run directory's own check, not its content
 };
 
 struct JsonDiff {

@@ -51,11 +51,11 @@ struct Table {
 struct ColumnDiff {
   std::string column;
   Tolerance tolerance;
-  double max_abs = 0.0;            ///< largest |new - base| (infinity: empty against a value)
-  double base_value = 0.0, new_value = 0.0;  ///< at that place (new: interpolated)
+  double max_abs = 0.0;                                 ///< largest |new - base| (infinity: empty against a value)
+  double base_value = 0.0, new_value = 0.0;             ///< at that place (new: interpolated)
   double t = std::numeric_limits<double>::quiet_NaN();  ///< T there, when the table has T
-  std::int64_t row = -1;           ///< base data row there, 1-based (file line - 1)
-  std::int64_t beyond = 0;         ///< rows beyond tolerance
+  std::int64_t row = -1;                                ///< base data row there, 1-based (file line - 1)
+  std::int64_t beyond = 0;                              ///< rows beyond tolerance
 };
 
 struct TableDiff {
@@ -63,8 +63,8 @@ struct TableDiff {
   std::int64_t base_rows = 0, new_rows = 0;
   double base_t_end = 0.0, new_t_end = 0.0;  ///< last T of each, when on the time grid
   std::vector<std::string> added_columns, removed_columns;
-  std::vector<ColumnDiff> columns;           ///< every shared column, in the base's order
-  std::vector<std::string> problems;         ///< reasons for a change other than a column
+  std::vector<ColumnDiff> columns;    ///< every shared column, in the base's order
+  std::vector<std::string> problems;  ///< reasons for a change other than a column
   [[nodiscard]] bool changed() const noexcept;
 };
 

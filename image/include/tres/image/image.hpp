@@ -34,10 +34,12 @@ struct Image {
   [[nodiscard]] bool empty() const noexcept { return width <= 0 || height <= 0; }
   /// Pointer to the 4 bytes of pixel (x, y); no bounds check.
   [[nodiscard]] const std::uint8_t* at(int x, int y) const noexcept {
-    return rgba.data() + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+    return rgba.data() +
+           4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
   }
   [[nodiscard]] std::uint8_t* at(int x, int y) noexcept {
-    return rgba.data() + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+    return rgba.data() +
+           4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
   }
 };
 
@@ -55,29 +57,28 @@ using Metadata = std::map<std::string, std::string>;
 enum class PngFilter { kNone, kSub };
 
 struct PngOptions {
-  int compression_level = 1;         ///< zlib level 1-9; 1-3 is fast and nearly as small (docs/rendering-stack.md)
+  int compression_level = 1;  ///< zlib level 1-9; 1-3 is fast and nearly as small (docs/rendering-stack.md)
   PngFilter filter = PngFilter::kSub;
-  double dpi = 0.0;                  ///< > 0 writes a pHYs chunk (pixels per metre = dpi / 0.0254)
+  double dpi = 0.0;  ///< > 0 writes a pHYs chunk (pixels per metre = dpi / 0.0254)
 };
 
 struct DecodedPng {
-  Image image;                       ///< converted to 8-bit RGBA whatever the file's format
-  Metadata metadata;                 ///< tEXt, zTXt and iTXt chunks
-  double dpi = 0.0;                  ///< from pHYs when its unit is the metre, else 0
+  Image image;        ///< converted to 8-bit RGBA whatever the file's format
+  Metadata metadata;  ///< tEXt, zTXt and iTXt chunks
+  double dpi = 0.0;   ///< from pHYs when its unit is the metre, else 0
 };
 
 /// Encodes to PNG bytes in memory. Throws std::invalid_argument for an inconsistent image
 /// or a keyword that PNG cannot carry.
-[[nodiscard]] std::string encode_png(const Image& image, const Metadata& metadata = {},
-                                     const PngOptions& options = {});
+[[nodiscard]] std::string encode_png(const Image& image, const Metadata& metadata = {}, const PngOptions& options = {});
 /// An image of at most 256 colours as palette indices: one byte per pixel instead of three or
 /// four, so a third of the bytes to deflate (the compare's diff picture). Decoders hand back
 /// the RGBA of palette[index] (decode_png does), opaque.
 struct IndexedImage {
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> index;            ///< width * height bytes, rows top-down
-  std::vector<std::uint32_t> palette_rgb;     ///< 0xRRGGBB, at most 256, every index < its size
+  std::vector<std::uint8_t> index;         ///< width * height bytes, rows top-down
+  std::vector<std::uint32_t> palette_rgb;  ///< 0xRRGGBB, at most 256, every index < its size
 };
 /// Encodes an IndexedImage as a palette PNG (colour type 3, 8 bits). Throws std::invalid_argument
 /// for an inconsistent image.

@@ -38,10 +38,10 @@ inline constexpr PartMask part_bit(std::size_t i) { return 1U << i; }
 
 /// The nearest approach of one primitive to the aircraft.
 struct Proximity {
-  double distance_ft = 0.0;      ///< surface gap minus the radius; negative = penetration
-  std::string part;              ///< one of kJudgedParts
-  Eigen::Vector3d on_body_A = Eigen::Vector3d::Zero();     ///< nearest point on the segment axis
-  Eigen::Vector3d on_aircraft_A = Eigen::Vector3d::Zero(); ///< nearest point on the aircraft
+  double distance_ft = 0.0;                                 ///< surface gap minus the radius; negative = penetration
+  std::string part;                                         ///< one of kJudgedParts
+  Eigen::Vector3d on_body_A = Eigen::Vector3d::Zero();      ///< nearest point on the segment axis
+  Eigen::Vector3d on_aircraft_A = Eigen::Vector3d::Zero();  ///< nearest point on the aircraft
 };
 
 /// The propeller's disc: centre, unit normal (along A's x) and radius, from the model.
@@ -90,8 +90,8 @@ struct Approach {
 
 /// A later entry into the grown box after the first box exit (docs/model.md §10 "Recontact").
 struct Recontact {
-  double t_s = 0.0;      ///< the first re-entry
-  Approach least;        ///< the least distance from then to the end of the run
+  double t_s = 0.0;          ///< the first re-entry
+  Approach least;            ///< the least distance from then to the end of the run
   bool late_strike = false;  ///< least.at.distance_ft <= CLEAR_MARGIN
 };
 
@@ -99,19 +99,19 @@ struct Recontact {
 /// summary.json where docs/model.md says so.
 struct ClearanceResult {
   Horizon horizon = Horizon::exit;
-  std::optional<double> window_end_s;   ///< end of W (none when he never emerged)
-  std::optional<Approach> strike;       ///< least d(C, S) over W: the strike test
-  bool clear = false;                   ///< strike above CLEAR_MARGIN (only meaningful when emerged)
-  std::optional<double> egress_s;       ///< t_x: he leaves the chimney
+  std::optional<double> window_end_s;         ///< end of W (none when he never emerged)
+  std::optional<Approach> strike;             ///< least d(C, S) over W: the strike test
+  bool clear = false;                         ///< strike above CLEAR_MARGIN (only meaningful when emerged)
+  std::optional<double> egress_s;             ///< t_x: he leaves the chimney
   std::optional<double> egress_clearance_ft;  ///< least d(C, S) over [emergence, min(t_x, end of W))
-  std::optional<Approach> miss;         ///< least over [t_x, end of W] of the parts but the fuselage
+  std::optional<Approach> miss;               ///< least over [t_x, end of W] of the parts but the fuselage
   std::optional<double> tail_clearance_ft;
   std::array<std::optional<Approach>, kJudgedParts.size()> parts;  ///< per part over [t_x, end of W]
-  std::optional<double> envelope_ft, envelope_t_s;  ///< CG to the hull, over [t_x, end of W]
+  std::optional<double> envelope_ft, envelope_t_s;                 ///< CG to the hull, over [t_x, end of W]
   std::optional<Recontact> recontact;
-  std::optional<Approach> rocket;       ///< information: from launch
-  std::optional<Approach> line;         ///< information: from the first taut instant, while attached
-  bool line_fouled = false;             ///< the line touches a part other than the fuselage
+  std::optional<Approach> rocket;  ///< information: from launch
+  std::optional<Approach> line;    ///< information: from the first taut instant, while attached
+  bool line_fouled = false;        ///< the line touches a part other than the fuselage
 };
 
 /// Evaluates the track, interpolating poses between samples (slerp) finely enough that no part
@@ -121,7 +121,7 @@ struct ClearanceResult {
 
 /// The chimney Q of docs/model.md §10 (the cockpit opening grown by the capsule radius, up to
 /// HTSTR + CHIMNEY_HEIGHT, no floor): whether any point of segment p0-p1 lies in it.
-[[nodiscard]] bool segment_in_chimney(const Eigen::Vector3d& p0_A, const Eigen::Vector3d& p1_A,
-                                      const BodySizes& sizes, const Rules& rules);
+[[nodiscard]] bool segment_in_chimney(const Eigen::Vector3d& p0_A, const Eigen::Vector3d& p1_A, const BodySizes& sizes,
+                                      const Rules& rules);
 
 }  // namespace tres::judge

@@ -24,7 +24,7 @@ namespace tres::judge {
 /// DRI model constants, docs/model.md §10 item 3.
 inline constexpr double kDriOmega_rad_per_s = 52.9;
 inline constexpr double kDriZeta = 0.224;
-inline constexpr double kDriIndicator = 18.0;        ///< flag threshold, an indicator only
+inline constexpr double kDriIndicator = 18.0;         ///< flag threshold, an indicator only
 inline constexpr double kGravity_ft_per_s2 = 32.174;  ///< docs/model.md §1
 /// Thresholds of ForceResult::time_above_gees_s and time_above_gmm2_s, g.
 inline constexpr double kTimeAboveThresholds_g[3] = {10.0, 15.0, 20.0};
@@ -63,22 +63,22 @@ struct Tow {
 
 /// The angles of the report's second failure mechanism, deg.
 struct Misalignment {
-  std::optional<double> at_taut_deg;       ///< line vs the rail's upward axis at the first taut instant
-  std::optional<double> at_emergence_deg;  ///< the same at emergence
+  std::optional<double> at_taut_deg;            ///< line vs the rail's upward axis at the first taut instant
+  std::optional<double> at_emergence_deg;       ///< the same at emergence
   std::optional<double> aircraft_rotation_deg;  ///< angle of R_EA(t_em) R_EA(0)^T
 };
 
 struct ForceResult {
-  Peak gees;                       ///< peak GEES
-  Extremes axes[3];                ///< GMM1..3, largest and least with their times
-  double time_above_gees_s[3] = {0, 0, 0};  ///< time with GEES above 10, 15, 20 g (linear between samples)
-  double time_above_gmm2_s[3] = {0, 0, 0};  ///< time with |GMM2| above 10, 15, 20 g
-  Peak onset[4];                   ///< largest |d/dt| of the smoothed GEES, GMM1, GMM2, GMM3, g/s
+  Peak gees;                                      ///< peak GEES
+  Extremes axes[3];                               ///< GMM1..3, largest and least with their times
+  double time_above_gees_s[3] = {0, 0, 0};        ///< time with GEES above 10, 15, 20 g (linear between samples)
+  double time_above_gmm2_s[3] = {0, 0, 0};        ///< time with |GMM2| above 10, 15, 20 g
+  Peak onset[4];                                  ///< largest |d/dt| of the smoothed GEES, GMM1, GMM2, GMM3, g/s
   double onset_window_s = kOnsetWindowDefault_s;  ///< smoothing: centred moving average over this window
-  double dri = 0.0;                ///< Dynamic Response Index, foot-to-head axis, whole run
-  double dri_t_s = 0.0;            ///< when max |x| occurred
-  bool dri_above_18 = false;       ///< indicator only, never a verdict
-  DriResult dri_rail;              ///< over [0, emergence] (the whole run when he never emerged)
+  double dri = 0.0;                               ///< Dynamic Response Index, foot-to-head axis, whole run
+  double dri_t_s = 0.0;                           ///< when max |x| occurred
+  bool dri_above_18 = false;                      ///< indicator only, never a verdict
+  DriResult dri_rail;                             ///< over [0, emergence] (the whole run when he never emerged)
   std::optional<Snatch> snatch;
   std::optional<Tow> tow;
   Misalignment misalignment;
@@ -90,14 +90,12 @@ struct ForceResult {
 [[nodiscard]] DriResult dynamic_response_index(std::span<const double> t_s, std::span<const double> gmm2_g);
 
 /// Time during which the piecewise-linear signal is strictly above threshold_g, s.
-[[nodiscard]] double time_above(std::span<const double> t_s, std::span<const double> g,
-                                double threshold_g);
+[[nodiscard]] double time_above(std::span<const double> t_s, std::span<const double> g, double threshold_g);
 
 /// Largest |rate of change| (g/s, rises and falls alike) of the centred moving average of width
 /// window_s of the piecewise-linear signal, and the centre time of that window (see the top of
 /// this file).
-[[nodiscard]] Peak peak_onset_rate(std::span<const double> t_s, std::span<const double> g,
-                                   double window_s);
+[[nodiscard]] Peak peak_onset_rate(std::span<const double> t_s, std::span<const double> g, double window_s);
 
 /// All of item 3 for a run. GEES from PoseSample::gees_g, the components from gmm_g, the DRI
 /// from gmm2_g; the snatch, the pull and the misalignment from the track's events. An empty

@@ -21,9 +21,9 @@ class ConvexHull {
   [[nodiscard]] double signed_distance(const Eigen::Vector3d& p_A) const;
 
   struct Facet {
-    Eigen::Vector3d normal;  ///< outward unit normal
-    double offset;           ///< normal·x + offset = 0 on the plane, < 0 inside
-    Eigen::Vector3d a, b, c; ///< the triangle
+    Eigen::Vector3d normal;   ///< outward unit normal
+    double offset;            ///< normal·x + offset = 0 on the plane, < 0 inside
+    Eigen::Vector3d a, b, c;  ///< the triangle
   };
   [[nodiscard]] const std::vector<Facet>& facets() const noexcept { return facets_; }
 

@@ -15,25 +15,25 @@ namespace tres::judge {
 /// where a name says E.
 struct PoseSample {
   double t_s = 0.0;
-  Eigen::Vector3d p_AM_A = Eigen::Vector3d::Zero();   ///< crewman CG relative to the aircraft point
+  Eigen::Vector3d p_AM_A = Eigen::Vector3d::Zero();          ///< crewman CG relative to the aircraft point
   Eigen::Quaterniond q_AM = Eigen::Quaterniond::Identity();  ///< crewman axes -> A
-  Eigen::Vector3d p_AR_A = Eigen::Vector3d::Zero();   ///< rocket CG relative to the aircraft point
+  Eigen::Vector3d p_AR_A = Eigen::Vector3d::Zero();          ///< rocket CG relative to the aircraft point
   Eigen::Quaterniond q_AR = Eigen::Quaterniond::Identity();  ///< rocket axes -> A
   Eigen::Quaterniond q_EA = Eigen::Quaterniond::Identity();  ///< aircraft axes -> E (attitude)
-  Eigen::Vector3d v_EM_E = Eigen::Vector3d::Zero();   ///< crewman CG velocity in E (DPM), ft/s
-  bool line_attached = true;                          ///< paying out or deployed (not released)
-  double tension_lbf = 0.0;                           ///< TENSION
-  double gmm2_g = 0.0;                                ///< specific force along foot-to-head, g
-  Eigen::Vector3d gmm_g = Eigen::Vector3d::Zero();    ///< GMM1..3, g
-  double gees_g = 0.0;                                ///< GEES, g
+  Eigen::Vector3d v_EM_E = Eigen::Vector3d::Zero();          ///< crewman CG velocity in E (DPM), ft/s
+  bool line_attached = true;                                 ///< paying out or deployed (not released)
+  double tension_lbf = 0.0;                                  ///< TENSION
+  double gmm2_g = 0.0;                                       ///< specific force along foot-to-head, g
+  Eigen::Vector3d gmm_g = Eigen::Vector3d::Zero();           ///< GMM1..3, g
+  double gees_g = 0.0;                                       ///< GEES, g
 };
 
 /// The bodies' sizes (tres/model/body.hpp: HMH, HMF, CREW_RADIUS, XLM1, XLM2, RL, XLR, HTSTR, GAMM;
 /// the judge's capsule for the rocket is RL long, centred on its CG) and the two margins of the
 /// judgement (docs/model.md §9 names in comments).
 struct BodySizes : model::BodySizes {
-  double box_margin_ft = 10.0;     ///< BOX_MARGIN
-  double clear_margin_ft = 0.0;    ///< CLEAR_MARGIN
+  double box_margin_ft = 10.0;   ///< BOX_MARGIN
+  double clear_margin_ft = 0.0;  ///< CLEAR_MARGIN
 };
 
 /// The line's end points in A axes (docs/model.md §5): the rocket's tie point and the harness of
@@ -59,13 +59,13 @@ struct Rules {
 };
 
 struct Track {
-  std::vector<PoseSample> samples;       ///< ordered by t_s; includes event instants
-  std::optional<double> emergence_s;     ///< when he left the rail; none if never
-  std::optional<double> release_s;       ///< when the line was released
-  std::optional<double> deploy_s;        ///< the line's first taut instant (deployment)
+  std::vector<PoseSample> samples;    ///< ordered by t_s; includes event instants
+  std::optional<double> emergence_s;  ///< when he left the rail; none if never
+  std::optional<double> release_s;    ///< when the line was released
+  std::optional<double> deploy_s;     ///< the line's first taut instant (deployment)
   std::optional<double> ignition_s, burnout_s;
-  std::optional<double> box_exit_s;      ///< his CG first leaving the grown box (the simulation's event)
-  double rail_travel_max_ft = 0.0;       ///< largest S reached on the rail
+  std::optional<double> box_exit_s;  ///< his CG first leaving the grown box (the simulation's event)
+  double rail_travel_max_ft = 0.0;   ///< largest S reached on the rail
 };
 
 }  // namespace tres::judge

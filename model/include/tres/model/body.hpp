@@ -16,15 +16,15 @@ namespace tres::model {
 
 /// The sizes of the rocket and the crewman (parameter names of docs/model.md §9 in comments).
 struct BodySizes {
-  double head_ft = 2.5;            ///< HMH, crewman CG to head along m2
-  double feet_ft = 3.5;            ///< HMF, crewman CG to feet along -m2
-  double crew_radius_ft = 0.75;    ///< CREW_RADIUS, the crewman's capsule (§10)
-  double harness_m1_ft = 0.0;      ///< XLM1, harness forward of his CG (along m1)
-  double harness_m2_ft = 1.5;      ///< XLM2, harness above his CG (along m2)
-  double rocket_length_ft = 2.36;  ///< RL
-  double rocket_radius_ft = 0.2;   ///< the rocket's capsule, fixed by docs/model.md §10
-  double rocket_tie_ft = 1.2;      ///< XLR, tie point aft of the rocket CG along -r1 (also its tail)
-  double structure_ft = 0.5;       ///< HTSTR, fuselage structure above the seated CG
+  double head_ft = 2.5;                              ///< HMH, crewman CG to head along m2
+  double feet_ft = 3.5;                              ///< HMF, crewman CG to feet along -m2
+  double crew_radius_ft = 0.75;                      ///< CREW_RADIUS, the crewman's capsule (§10)
+  double harness_m1_ft = 0.0;                        ///< XLM1, harness forward of his CG (along m1)
+  double harness_m2_ft = 1.5;                        ///< XLM2, harness above his CG (along m2)
+  double rocket_length_ft = 2.36;                    ///< RL
+  double rocket_radius_ft = 0.2;                     ///< the rocket's capsule, fixed by docs/model.md §10
+  double rocket_tie_ft = 1.2;                        ///< XLR, tie point aft of the rocket CG along -r1 (also its tail)
+  double structure_ft = 0.5;                         ///< HTSTR, fuselage structure above the seated CG
   double rail_aft_rad = 7.0 * 0.017453292519943295;  ///< GAMM, the rail aft of the aircraft's up axis (7 deg)
 };
 

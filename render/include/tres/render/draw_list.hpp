@@ -20,7 +20,8 @@ struct Color {
   std::uint8_t r = 0, g = 0, b = 0, a = 255;
 };
 [[nodiscard]] constexpr Color rgb(std::uint32_t hex, std::uint8_t alpha = 255) noexcept {
-  return {static_cast<std::uint8_t>(hex >> 16), static_cast<std::uint8_t>(hex >> 8), static_cast<std::uint8_t>(hex), alpha};
+  return {static_cast<std::uint8_t>(hex >> 16), static_cast<std::uint8_t>(hex >> 8), static_cast<std::uint8_t>(hex),
+          alpha};
 }
 
 struct Point {
@@ -32,9 +33,7 @@ struct Rect {
   [[nodiscard]] double width() const noexcept { return x1 - x0; }
   [[nodiscard]] double height() const noexcept { return y1 - y0; }
   [[nodiscard]] bool contains(Point p) const noexcept { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
-  [[nodiscard]] bool overlaps(const Rect& o) const noexcept {
-    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
-  }
+  [[nodiscard]] bool overlaps(const Rect& o) const noexcept { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
   [[nodiscard]] Rect grown(double d) const noexcept { return {x0 - d, y0 - d, x1 + d, y1 + d}; }
 };
 
@@ -58,12 +57,12 @@ struct TextStyle {
 
 /// One vertex as the shader sees it (see renderer.cpp for the meaning of `shape`).
 struct Vertex {
-  float x, y;                  ///< position, px
-  float shape[4];              ///< segment: a.x a.y b.x b.y; glyph: atlas x y, quad x y
-  float half_width;            ///< segment half width, px
-  float mode;                  ///< 0 fill, 1 antialiased segment, 2 glyph
-  float clip[4];               ///< x0 y0 x1 y1 px; fragments outside are discarded
-  std::uint8_t color[4];       ///< straight-alpha RGBA
+  float x, y;             ///< position, px
+  float shape[4];         ///< segment: a.x a.y b.x b.y; glyph: atlas x y, quad x y
+  float half_width;       ///< segment half width, px
+  float mode;             ///< 0 fill, 1 antialiased segment, 2 glyph
+  float clip[4];          ///< x0 y0 x1 y1 px; fragments outside are discarded
+  std::uint8_t color[4];  ///< straight-alpha RGBA
 };
 
 class DrawList {

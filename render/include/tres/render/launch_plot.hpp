@@ -15,20 +15,20 @@ namespace tres::render {
 
 /// One judged ejection instant of a run.
 struct LaunchInstant {
-  double start_s = 0.0;     ///< T0, s into the manoeuvre
+  double start_s = 0.0;  ///< T0, s into the manoeuvre
   bool success = false;
-  double margin_ft = 0.0;   ///< the miss distance when clear, else the strike test's clearance (<= 0), ft
+  double margin_ft = 0.0;  ///< the miss distance when clear, else the strike test's clearance (<= 0), ft
 };
 /// One run's instants (sorted by start_s), e.g. run "8" at THARV 77° and run "8b" at 63°.
 struct LaunchSeries {
-  std::string run;          ///< "8b"
-  std::string label;        ///< "8b: THARV 63°"
+  std::string run;    ///< "8b"
+  std::string label;  ///< "8b: THARV 63°"
   std::vector<LaunchInstant> instants;
 };
 struct LaunchFigureData {
-  std::string title;        ///< "Launch instant, Fig. 4 conditions (8, 9)"
-  std::string note;         ///< a line under the title (the reconstruction note), may be empty
-  double period_s = 1.0;    ///< the x axis runs 0..period_s
+  std::string title;                 ///< "Launch instant, Fig. 4 conditions (8, 9)"
+  std::string note;                  ///< a line under the title (the reconstruction note), may be empty
+  double period_s = 1.0;             ///< the x axis runs 0..period_s
   std::vector<LaunchSeries> series;  ///< one panel each, in this order
   /// The x axis' label; empty: "ejection instant T₀ (s into the manoeuvre; period P = … s)". The
   /// report, whose panels have periods of their own, draws T₀/P from 0 to 1 and says so here.
@@ -52,15 +52,15 @@ struct LaunchInterval {
 
 /// One panel of the launch figure.
 struct LaunchPanelLayout {
-  Rect frame;               ///< the plot frame, px
-  Ticks y_ticks;            ///< its margin axis: y_ticks.lo at the bottom, y_ticks.hi at the top, ft
+  Rect frame;     ///< the plot frame, px
+  Ticks y_ticks;  ///< its margin axis: y_ticks.lo at the bottom, y_ticks.hi at the top, ft
 };
 /// Where launch_figure puts things (no text engine needed, so tests and tools can compute it).
 struct LaunchLayout {
   int width_px = 0, height_px = 0;
   double period_s = 1.0;
-  Ticks x_ticks;            ///< the instant axis' ticks, inside 0..period_s, s
-  bool shared_y = true;     ///< one margin range for every panel (see launch_layout)
+  Ticks x_ticks;         ///< the instant axis' ticks, inside 0..period_s, s
+  bool shared_y = true;  ///< one margin range for every panel (see launch_layout)
   double marker_radius_px = 0.0;
   std::vector<LaunchPanelLayout> panels;  ///< one per series, top to bottom
 

@@ -16,9 +16,9 @@ namespace tres::render {
 [[nodiscard]] double nice_number(double x, bool round);
 
 struct Ticks {
-  double lo = 0.0, hi = 1.0;   ///< the axis range (loose: extended to whole ticks)
+  double lo = 0.0, hi = 1.0;  ///< the axis range (loose: extended to whole ticks)
   double step = 0.2;
-  int decimals = 1;            ///< digits after the point that show the step
+  int decimals = 1;  ///< digits after the point that show the step
   std::vector<double> values;
 };
 /// Loose labelling: about `target` ticks, range extended outward to whole steps.
@@ -63,7 +63,7 @@ struct PlotStyle {
 };
 
 struct AxisDecor {
-  std::string title{};     ///< above the frame, right-aligned
+  std::string title{};  ///< above the frame, right-aligned
   std::string x_label{};
   std::string y_label{};
   Ticks x_ticks{};
@@ -92,8 +92,8 @@ Rect draw_legend(DrawList& list, TextEngine& text, Point top_right, std::span<co
 
 /// Vertical dashed lines at event times with their names stacked so they never overlap;
 /// events closer than a few pixels share one label ("deploy, ignition").
-void draw_event_markers(DrawList& list, TextEngine& text, const Axes& axes, std::span<const std::pair<std::string, double>> events,
-                        const PlotStyle& style);
+void draw_event_markers(DrawList& list, TextEngine& text, const Axes& axes,
+                        std::span<const std::pair<std::string, double>> events, const PlotStyle& style);
 
 /// Unwraps angles in degrees: removes the 360 deg jumps so a bank through +-180 is continuous.
 [[nodiscard]] std::vector<double> unwrap_deg(std::span<const double> deg);

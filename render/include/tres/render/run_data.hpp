@@ -17,8 +17,8 @@ namespace tres::render {
 
 struct History {
   std::filesystem::path file;
-  std::vector<std::string> names;              ///< header, in file order
-  std::vector<std::vector<double>> columns;    ///< one vector per name; an empty cell is NaN
+  std::vector<std::string> names;            ///< header, in file order
+  std::vector<std::vector<double>> columns;  ///< one vector per name; an empty cell is NaN
 
   [[nodiscard]] std::size_t rows() const noexcept { return columns.empty() ? 0 : columns.front().size(); }
   [[nodiscard]] bool has(std::string_view name) const noexcept;
@@ -36,9 +36,9 @@ struct Event {
 
 /// One judged part's least distance over [egress, end of the window] (docs/model.md §10 `parts`).
 struct PartMinimum {
-  std::string part;               ///< fin, tailplane_left, tailplane_right, wing_left, wing_right, fuselage, propeller
-  std::optional<double> min_ft;   ///< signed least distance, ft; nullopt where the part's entry is null
-  std::optional<double> t_s;      ///< its time, s after launch
+  std::string part;              ///< fin, tailplane_left, tailplane_right, wing_left, wing_right, fuselage, propeller
+  std::optional<double> min_ft;  ///< signed least distance, ft; nullopt where the part's entry is null
+  std::optional<double> t_s;     ///< its time, s after launch
 };
 
 /// summary.json's `outcome` as the sheets and the animation show it (docs/model.md §10, format 2).
@@ -46,23 +46,23 @@ struct PartMinimum {
 /// nullopt, so the figures degrade to "—" rather than fail. has() tells the two apart where the
 /// difference shows (a null `recontact` is "none"; an absent one is unknown).
 struct Outcome {
-  std::string text;                             ///< the judge's outcome line, "" when not judged
+  std::string text;  ///< the judge's outcome line, "" when not judged
   std::optional<bool> extracted, clear, success;
-  std::optional<double> emergence_s, window_end_s;     ///< s after launch
-  std::optional<double> clearance_ft, clearance_t_s;   ///< the strike test's least distance
+  std::optional<double> emergence_s, window_end_s;    ///< s after launch
+  std::optional<double> clearance_ft, clearance_t_s;  ///< the strike test's least distance
   std::string clearance_part;
   std::optional<double> egress_s, egress_clearance_ft;
-  std::optional<double> miss_ft, miss_t_s;      ///< the ranking figure (parts other than the fuselage)
+  std::optional<double> miss_ft, miss_t_s;  ///< the ranking figure (parts other than the fuselage)
   std::string miss_part;
-  std::optional<double> tail_clearance_ft;      ///< above the fin tip, negative below
+  std::optional<double> tail_clearance_ft;          ///< above the fin tip, negative below
   std::optional<double> envelope_ft, envelope_t_s;  ///< CG to the convex hull, negative inside
   std::optional<bool> inside_envelope, line_fouled;
-  std::vector<PartMinimum> parts;               ///< the seven of docs/model.md §10 in its order; empty without `parts`
+  std::vector<PartMinimum> parts;  ///< the seven of docs/model.md §10 in its order; empty without `parts`
 
   struct Snatch {
     std::optional<double> t_s, peak_g, peak_t_s, peak_tension_lbf, dv_ft_s;
   };
-  std::optional<Snatch> snatch;                 ///< nullopt: the line never came taut (or format 1)
+  std::optional<Snatch> snatch;  ///< nullopt: the line never came taut (or format 1)
   struct Tow {
     std::optional<double> from_s, to_s, mean_gmm2_g, max_gmm2_g, max_gees;
   };
@@ -77,7 +77,7 @@ struct Outcome {
     std::optional<double> at_taut_deg, at_emergence_deg, aircraft_rotation_deg;
   };
   Misalignment misalignment;
-  std::vector<std::string> keys;                ///< the outcome's keys as found, sorted
+  std::vector<std::string> keys;  ///< the outcome's keys as found, sorted
 
   [[nodiscard]] bool has(std::string_view key) const noexcept;
   /// Whether the outcome carries format 2's judgement (docs/model.md §10: `parts` and the rest).
@@ -86,12 +86,12 @@ struct Outcome {
 
 struct Summary {
   bool present = false;
-  int format_version = 0;      ///< 1 or 2; 0 when the file does not say
+  int format_version = 0;  ///< 1 or 2; 0 when the file does not say
   std::string tres_version, scenario_hash, title, end_reason;
   std::map<std::string, std::string> meta;
-  std::vector<Event> events;   ///< launch, deploy, ignition, emergence, burnout, release, ... by time
-  std::string outcome_text;    ///< outcome.text, "" when the run has not been judged
-  Outcome outcome;             ///< outcome.text and the figures of docs/model.md §10
+  std::vector<Event> events;  ///< launch, deploy, ignition, emergence, burnout, release, ... by time
+  std::string outcome_text;   ///< outcome.text, "" when the run has not been judged
+  Outcome outcome;            ///< outcome.text and the figures of docs/model.md §10
 
   [[nodiscard]] std::optional<double> event(std::string_view name) const;
 };
@@ -104,8 +104,8 @@ struct Scenario {
   bool present = false;
   std::string title;
   std::map<std::string, std::string> meta;
-  std::vector<ChangedParameter> changed;        ///< parameters marked `changed: true`, file order
-  std::map<std::string, double> parameters;     ///< every scalar parameter value (in its file unit)
+  std::vector<ChangedParameter> changed;           ///< parameters marked `changed: true`, file order
+  std::map<std::string, double> parameters;        ///< every scalar parameter value (in its file unit)
   std::array<double, 3> wind_ft_s{0.0, 0.0, 0.0};  ///< aircraft.wind, E axes
 
   /// parameters[name] or `fallback` (the model's default) when absent.

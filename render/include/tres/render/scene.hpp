@@ -30,8 +30,8 @@ struct BodySizes : model::BodySizes {
 
 struct ScenePose {
   double t_s = 0.0;
-  Eigen::Vector3d p_AM_A, head_A, feet_A, m1_A;   ///< crewman CG, head, feet (points), chest axis (unit)
-  Eigen::Vector3d p_AR_A, nose_A, tail_A;         ///< rocket CG, nose, tail (points)
+  Eigen::Vector3d p_AM_A, head_A, feet_A, m1_A;  ///< crewman CG, head, feet (points), chest axis (unit)
+  Eigen::Vector3d p_AR_A, nose_A, tail_A;        ///< rocket CG, nose, tail (points)
 };
 
 class SceneTrack {
@@ -56,17 +56,17 @@ class SceneTrack {
 /// interpolation between two rows (positions linear, attitudes slerped).
 struct SceneState {
   double t_s = 0.0;
-  Eigen::Vector3d p_EA_E = Eigen::Vector3d::Zero();     ///< PA: aircraft reference point, E, ft
+  Eigen::Vector3d p_EA_E = Eigen::Vector3d::Zero();          ///< PA: aircraft reference point, E, ft
   Eigen::Quaterniond q_EA = Eigen::Quaterniond::Identity();  ///< R_EA from THAV, THAB, THAR
-  Eigen::Vector3d p_AM_A = Eigen::Vector3d::Zero();     ///< AMA: crewman CG, A, ft
-  Eigen::Vector3d p_AR_A = Eigen::Vector3d::Zero();     ///< ARA: rocket CG, A, ft
+  Eigen::Vector3d p_AM_A = Eigen::Vector3d::Zero();          ///< AMA: crewman CG, A, ft
+  Eigen::Vector3d p_AR_A = Eigen::Vector3d::Zero();          ///< ARA: rocket CG, A, ft
   Eigen::Quaterniond q_EM = Eigen::Quaterniond::Identity();  ///< QM: R_EM
   Eigen::Quaterniond q_ER = Eigen::Quaterniond::Identity();  ///< QR: R_ER
   double thrust_lbf = 0.0;
-  double gees = 0.0;                                    ///< g
+  double gees = 0.0;                                       ///< g
   double s_ft = std::numeric_limits<double>::quiet_NaN();  ///< rail travel; NaN once free
-  int line = 0;                                         ///< 0 paying out, 1 deployed, 2 released
-  int crew = 0;                                         ///< 0 seated, 1 on the rail, 2 free
+  int line = 0;                                            ///< 0 paying out, 1 deployed, 2 released
+  int crew = 0;                                            ///< 0 seated, 1 on the rail, 2 free
 
   [[nodiscard]] Eigen::Matrix3d R_AM() const { return q_EA.toRotationMatrix().transpose() * q_EM.toRotationMatrix(); }
   [[nodiscard]] Eigen::Matrix3d R_AR() const { return q_EA.toRotationMatrix().transpose() * q_ER.toRotationMatrix(); }
@@ -102,7 +102,8 @@ class StateTrack {
 /// A projection. Eye, target and up are in the scene's world axes W, ft.
 struct SceneCamera {
   enum class Kind { kPerspective, kOrthographic } kind = Kind::kPerspective;
-  Eigen::Vector3d eye_W = Eigen::Vector3d(0, 0, 10), target_W = Eigen::Vector3d::Zero(), up_W = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d eye_W = Eigen::Vector3d(0, 0, 10), target_W = Eigen::Vector3d::Zero(),
+                  up_W = Eigen::Vector3d::UnitY();
   double fov_y_deg = 40.0;       ///< perspective: vertical field of view
   double half_height_ft = 20.0;  ///< orthographic: half the visible height
   double near_ft = 0.5, far_ft = 5000.0;
@@ -118,18 +119,18 @@ struct SceneCamera {
 
 /// A mesh of the library (scene_renderer.hpp) placed in the world: model axes (ft) to W.
 struct SceneObject {
-  std::string model, part;       ///< e.g. "aircraft" / "fin"; "flame" / "cone"
+  std::string model, part;  ///< e.g. "aircraft" / "fin"; "flame" / "cone"
   Eigen::Affine3d model_to_W = Eigen::Affine3d::Identity();
   Eigen::Vector3f color{0.7F, 0.7F, 0.7F};  ///< linear RGB
-  float alpha = 1.0F;            ///< < 1: translucent, drawn after the opaque objects
-  bool emissive = false;         ///< not lit (the flame)
+  float alpha = 1.0F;                       ///< < 1: translucent, drawn after the opaque objects
+  bool emissive = false;                    ///< not lit (the flame)
 };
 
 /// A polyline drawn `width_px` wide at its depth (rail, towline).
 struct SceneLine {
   std::string name;
   std::vector<Eigen::Vector3d> points_W;
-  double width_px = 3.0;         ///< at 720 px image height; scaled with the height
+  double width_px = 3.0;                    ///< at 720 px image height; scaled with the height
   Eigen::Vector3f color{0.1F, 0.1F, 0.1F};  ///< linear RGB
   std::vector<Eigen::Vector3f> colors;      ///< per point (a fading trail); empty: `color` throughout
 };
@@ -152,26 +153,26 @@ struct SceneTimeline {
     Eigen::Vector3f color{0.85F, 0.85F, 0.85F};  ///< linear RGB (a strike red)
   };
   bool shown = false;
-  double t0_s = 0.0, t1_s = 1.0;            ///< the bar's span
-  double t_s = 0.0;                         ///< the cursor
+  double t0_s = 0.0, t1_s = 1.0;  ///< the bar's span
+  double t_s = 0.0;               ///< the cursor
   std::vector<Mark> marks;
 };
 
 /// A small orthographic panel beside the 3-D view, drawn as the sheet draws its trajectory
 /// views (plot.hpp axes, the aircraft's silhouette, the paths in the sheet's colours).
 struct SceneInset {
-  Rect frame_px;                            ///< the data frame, px (ticks and labels outside it)
+  Rect frame_px;                                          ///< the data frame, px (ticks and labels outside it)
   double x_lo = 0.0, x_hi = 1.0, y_lo = 0.0, y_hi = 1.0;  ///< data range, ft (equal aspect by the caller)
-  bool y_down = false;                      ///< the top view: A3 increases downward
+  bool y_down = false;                                    ///< the top view: A3 increases downward
   std::string title, x_label, y_label;
   const std::vector<SilhouettePart>* silhouette = nullptr;  ///< owned by the caller, outlives the scene
-  std::string tinted_part;                  ///< a silhouette part drawn in `tint` (the highlight)
+  std::string tinted_part;                                  ///< a silhouette part drawn in `tint` (the highlight)
   Eigen::Vector3f tint{0.9F, 0.2F, 0.1F};
   struct Series {
-    std::vector<Eigen::Vector2d> points;    ///< data coordinates
+    std::vector<Eigen::Vector2d> points;  ///< data coordinates
     Color color{};
     double width_px = 2.0;
-    std::vector<double> fade;               ///< per point, 0 (background) to 1 (full colour); empty: 1
+    std::vector<double> fade;  ///< per point, 0 (background) to 1 (full colour); empty: 1
   };
   std::vector<Series> series;
   struct Dot {
@@ -187,7 +188,7 @@ struct SceneLabel {
   std::string text;
   double x_px = 0.0, y_px = 0.0;  ///< anchor, px from the top left (to_pixel's x, y): x per `align`, y the text's top
   enum class Align { kLeft, kCenter, kRight } align = Align::kLeft;
-  int size_px = 16;               ///< not scaled with the image
+  int size_px = 16;                         ///< not scaled with the image
   Eigen::Vector3f color{0.1F, 0.1F, 0.1F};  ///< linear RGB
   bool bold = false;
 };
@@ -199,17 +200,17 @@ struct Scene {
   SceneCamera camera;
   std::vector<SceneObject> objects;
   std::vector<SceneLine> lines;
-  bool horizon = false;          ///< sky above / ground below the horizontal through the eye
-  Eigen::Vector3d up_W = Eigen::Vector3d::UnitY();       ///< earth's up in W (E axis 2)
-  Eigen::Vector3f background{0.86F, 0.88F, 0.90F};       ///< linear RGB, when there is no horizon
-  std::vector<std::string> hud;  ///< text lines, top left
-  Eigen::Affine3d T_WA = Eigen::Affine3d::Identity();   ///< aircraft axes A to W (trails are A-fixed)
+  bool horizon = false;                                ///< sky above / ground below the horizontal through the eye
+  Eigen::Vector3d up_W = Eigen::Vector3d::UnitY();     ///< earth's up in W (E axis 2)
+  Eigen::Vector3f background{0.86F, 0.88F, 0.90F};     ///< linear RGB, when there is no horizon
+  std::vector<std::string> hud;                        ///< text lines, top left
+  Eigen::Affine3d T_WA = Eigen::Affine3d::Identity();  ///< aircraft axes A to W (trails are A-fixed)
   std::vector<SceneMarker> markers;
   SceneTimeline timeline;
   /// Where the 3-D view goes, px; empty (the default): the whole image. The rest is background
   /// for the insets.
   Rect view_px{};
-  Eigen::Vector3f inset_background{1.0F, 1.0F, 1.0F};   ///< linear RGB, behind the insets
+  Eigen::Vector3f inset_background{1.0F, 1.0F, 1.0F};  ///< linear RGB, behind the insets
   std::vector<SceneInset> insets;
   std::vector<SceneLabel> labels;  ///< drawn after the HUD
 
@@ -227,12 +228,12 @@ struct ScenePart {
 /// Everything constant over a run that the scene needs.
 struct SceneSetup {
   BodySizes sizes;
-  std::string title;                    ///< condition title for the HUD
-  std::string verdict;                  ///< the run's verdict for the HUD (hud_verdict()); "" for none
-  std::vector<std::string> warnings;    ///< each drawn as "WARNING: ..." lines at the HUD's end (a damaged run)
-  std::string camera = "aircraft";      ///< aircraft | chase | side | rear | top
-  double rail_length_ft = 3.0;          ///< drawn rail, from the seated CG along u_A
-  std::vector<ScenePart> parts;         ///< every part of "aircraft", "rocket" and "crewman" to draw
+  std::string title;                  ///< condition title for the HUD
+  std::string verdict;                ///< the run's verdict for the HUD (hud_verdict()); "" for none
+  std::vector<std::string> warnings;  ///< each drawn as "WARNING: ..." lines at the HUD's end (a damaged run)
+  std::string camera = "aircraft";    ///< aircraft | chase | side | rear | top
+  double rail_length_ft = 3.0;        ///< drawn rail, from the seated CG along u_A
+  std::vector<ScenePart> parts;       ///< every part of "aircraft", "rocket" and "crewman" to draw
   // The model files' own sizes, to scale them to the run's RL, XLR, HMH and HMF.
   double rocket_model_tail_ft = -1.2, rocket_model_nose_ft = 1.16, rocket_model_tie_ft = -1.2;  ///< x, rocket axes
   double crewman_model_feet_ft = -3.5, crewman_model_head_ft = 2.5;                             ///< y, crewman axes

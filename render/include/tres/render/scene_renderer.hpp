@@ -38,7 +38,7 @@ void add_model_parts(SceneSetup& setup, const assets::Model& model);
 
 struct FrameOptions {
   int width_px = 1280, height_px = 720;
-  int samples = 4;   ///< MSAA samples (1: none)
+  int samples = 4;                         ///< MSAA samples (1: none)
   Antialias antialias = Antialias::kMsaa;  ///< kFxaa: one sample and a post pass (renderer.hpp)
   DeferredFxaa* deferred_fxaa = nullptr;   ///< with kFxaa: the pass left to the caller (renderer.hpp)
 };

@@ -33,12 +33,12 @@ struct ScheduleMarks {
 
 /// The review schedule's constants (issue 15's defaults).
 struct ReviewPace {
-  double slowmo = 4.0;          ///< launch to the box exit + after_exit_s
+  double slowmo = 4.0;  ///< launch to the box exit + after_exit_s
   double after_exit_s = 0.5;
-  double outside = 1.0;         ///< after that
-  double key_slowmo = 16.0;     ///< key_s +- key_half_width_s: a further 4x
+  double outside = 1.0;      ///< after that
+  double key_slowmo = 16.0;  ///< key_s +- key_half_width_s: a further 4x
   double key_half_width_s = 0.1;
-  double hold_video_s = 1.0;    ///< the highlight held at key_s
+  double hold_video_s = 1.0;  ///< the highlight held at key_s
 };
 
 /// Frames from t0 to t1 at `fps`, one simulated second lasting `slowmo` video seconds.

@@ -24,12 +24,12 @@
 namespace tres::render {
 
 struct SequenceOptions {
-  int width_px = 1600, height_px = 900;   ///< the image, px (16 to 7680 x 16 to 4320)
-  double interval_s = 0.1;                ///< time between exposures, s (the report's strobe)
-  int samples = 4;                        ///< MSAA samples (1: none)
-  double first_alpha = 0.22;              ///< weight of the earliest exposure; the last is 1
-  double launch_aircraft_alpha = 0.35;    ///< weight of the aircraft drawn at launch
-  std::vector<std::string> warnings;      ///< drawn as "WARNING: ..." lines in the title panel (a damaged run)
+  int width_px = 1600, height_px = 900;  ///< the image, px (16 to 7680 x 16 to 4320)
+  double interval_s = 0.1;               ///< time between exposures, s (the report's strobe)
+  int samples = 4;                       ///< MSAA samples (1: none)
+  double first_alpha = 0.22;             ///< weight of the earliest exposure; the last is 1
+  double launch_aircraft_alpha = 0.35;   ///< weight of the aircraft drawn at launch
+  std::vector<std::string> warnings;     ///< drawn as "WARNING: ..." lines in the title panel (a damaged run)
 };
 
 /// The exposure instants: t_start + k interval for k = 0, 1, ... while at most t_end (within
@@ -54,18 +54,18 @@ struct SequenceModels {
 
 /// Where the still put things, for tests and for anyone placing more on it.
 struct SequenceLayout {
-  SceneCamera camera;                 ///< orthographic, in W; SceneCamera::to_pixel gives a W point's pixel
-  Eigen::Vector3d p_EW_E;             ///< W's origin in E (the aircraft reference point at launch), ft; W has E's axes
-  std::vector<double> times_s;        ///< the exposures (sequence_times from the launch to sequence_end_s)
+  SceneCamera camera;           ///< orthographic, in W; SceneCamera::to_pixel gives a W point's pixel
+  Eigen::Vector3d p_EW_E;       ///< W's origin in E (the aircraft reference point at launch), ft; W has E's axes
+  std::vector<double> times_s;  ///< the exposures (sequence_times from the launch to sequence_end_s)
   std::vector<Eigen::Vector3d> p_WM_W;  ///< the crewman's CG at each exposure, W, ft
-  std::vector<bool> labelled;         ///< whether exposure k got its time label (an overlapping one is left out)
-  double px_per_ft = 0.0;             ///< the picture's scale
-  double scale_bar_ft = 0.0;          ///< the scale bar's length
+  std::vector<bool> labelled;           ///< whether exposure k got its time label (an overlapping one is left out)
+  double px_per_ft = 0.0;               ///< the picture's scale
+  double scale_bar_ft = 0.0;            ///< the scale bar's length
 };
 
 /// The still and its layout.
 struct SequenceStill {
-  Figure figure;                      ///< image, metadata (tres version, scenario hash, condition, exposures, fingerprint)
+  Figure figure;  ///< image, metadata (tres version, scenario hash, condition, exposures, fingerprint)
   SequenceLayout layout;
 };
 

@@ -38,9 +38,9 @@ struct ViewWindow {
 
 struct SheetOptions {
   double dpi = 200.0;
-  std::optional<int> figure{}; ///< the report's figure number, printed in the caption
+  std::optional<int> figure{};  ///< the report's figure number, printed in the caption
   ViewWindow window{};
-  int samples = 1;             ///< 1: analytic antialiasing; 4: MSAA (slower, for comparison)
+  int samples = 1;  ///< 1: analytic antialiasing; 4: MSAA (slower, for comparison)
 };
 
 /// A row of the result sheet's outcome table: a heading (bold, its value and time cells the
@@ -57,17 +57,17 @@ struct OutcomeTableRow {
 
 /// Where the result sheet puts things, and what its trajectory views show.
 struct ResultSheetLayout {
-  Eigen::AlignedBox3d window_A;    ///< the views' extent, A axes, ft (side: x and y; rear: z and y; top: x and z)
-  double px_per_ft = 0.0;          ///< the one scale of the three views
-  Rect side, rear, top;            ///< the views' frames, px
-  Rect info;                       ///< legend and notes (the fourth quadrant)
-  Rect table;                      ///< the right-hand column: event times and the outcome table (zero-sized when empty)
-  double grown_until_s = -1.0;     ///< the window's top holds his figure up to this instant (< 0: not grown)
+  Eigen::AlignedBox3d window_A;  ///< the views' extent, A axes, ft (side: x and y; rear: z and y; top: x and z)
+  double px_per_ft = 0.0;        ///< the one scale of the three views
+  Rect side, rear, top;          ///< the views' frames, px
+  Rect info;                     ///< legend and notes (the fourth quadrant)
+  Rect table;                    ///< the right-hand column: event times and the outcome table (zero-sized when empty)
+  double grown_until_s = -1.0;   ///< the window's top holds his figure up to this instant (< 0: not grown)
 };
 
 struct Figure {
   image::Image image;
-  image::Metadata metadata;        ///< tres version, scenario hash, figure, fingerprint, ...
+  image::Metadata metadata;  ///< tres version, scenario hash, figure, fingerprint, ...
   std::vector<std::string> warnings;
 };
 

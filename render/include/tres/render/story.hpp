@@ -24,10 +24,10 @@ namespace tres::render {
 /// (miss) of a success.
 struct KeyInstant {
   double t_s = 0.0;
-  std::string part;                 ///< the aircraft part involved (docs/model.md §10's names)
-  bool strike = false;              ///< a failure's strike or recontact; else a success's nearest approach
+  std::string part;     ///< the aircraft part involved (docs/model.md §10's names)
+  bool strike = false;  ///< a failure's strike or recontact; else a success's nearest approach
   std::optional<double> distance_ft;
-  std::string label;                ///< "STRIKE wing_left -1.0 ft" or "miss 8.9 ft (wing_left)"
+  std::string label;  ///< "STRIKE wing_left -1.0 ft" or "miss 8.9 ft (wing_left)"
 };
 
 /// Reads the key instant from the outcome (nullopt for an unjudged run or one with no part).
@@ -46,12 +46,12 @@ enum class Layout { kSingle, kReview };
 
 /// The review layout: the 3-D view left, the side inset above the top inset on the right.
 struct ReviewRects {
-  Rect view, side, top;             ///< side and top: the insets' data frames
+  Rect view, side, top;  ///< side and top: the insets' data frames
 };
 [[nodiscard]] ReviewRects review_rects(int width_px, int height_px);
 
 struct Story {
-  double t0_s = 0.0, t1_s = 0.0;    ///< the animation's span
+  double t0_s = 0.0, t1_s = 0.0;  ///< the animation's span
   std::vector<SceneTimeline::Mark> marks;
   double timeline_t0 = 0.0, timeline_t1 = 0.0;  ///< the bar's span: simulated, or video time once paced
   bool timeline_in_video_time = false;

@@ -52,7 +52,7 @@ struct MapContour {
 };
 struct SuccessMapContours {
   ContourField field = ContourField::kMargin;  ///< kClearance for a results.csv without margin_ft
-  std::vector<MapContour> contours;             ///< what success_map draws, panel by panel, level by level
+  std::vector<MapContour> contours;            ///< what success_map draws, panel by panel, level by level
 };
 /// The contours the grid sweep's success map draws (cell means over the cell centres). Throws
 /// tres::InputError for an unknown variable in `options`.

@@ -27,16 +27,16 @@ struct GlyphAtlas {
 
 /// One glyph's bitmap placed relative to the layout origin.
 struct PlacedGlyph {
-  int x = 0, y = 0;            ///< top-left of the bitmap relative to the baseline origin, px
-  int width = 0, height = 0;   ///< bitmap size, px
+  int x = 0, y = 0;           ///< top-left of the bitmap relative to the baseline origin, px
+  int width = 0, height = 0;  ///< bitmap size, px
   int atlas_x = 0, atlas_y = 0;
 };
 
 struct TextLayout {
   std::vector<PlacedGlyph> glyphs;
-  int advance = 0;    ///< pen advance over the whole string, px (what "width" means for alignment)
-  int ascent = 0;     ///< the face's ascender at this size, px (positive up)
-  int descent = 0;    ///< the face's descender, px (positive down)
+  int advance = 0;  ///< pen advance over the whole string, px (what "width" means for alignment)
+  int ascent = 0;   ///< the face's ascender at this size, px (positive up)
+  int descent = 0;  ///< the face's descender, px (positive down)
 };
 
 /// Where the fonts come from; defaults are Debian's fonts-dejavu-core paths, or

@@ -36,9 +36,9 @@ struct PlannedRun {
   int figure = 0;                        ///< its result sheet, 10-40
   std::optional<int> conditions_figure;  ///< its flight-condition sheet, 2-9 (none for 24, 25)
   double THARV_deg = 77.0;
-  std::string description;               ///< what the condition represents
-  std::string reference_outcome;         ///< the report's stated outcome: "success" | "failure"
-  std::string file;                      ///< scenario file, relative to the conditions folder
+  std::string description;        ///< what the condition represents
+  std::string reference_outcome;  ///< the report's stated outcome: "success" | "failure"
+  std::string file;               ///< scenario file, relative to the conditions folder
 };
 
 /// One flight-condition sheet (Figs. 2-9) and the conditions it shows, in the report's order.
@@ -49,8 +49,8 @@ struct ConditionsFigure {
 
 struct Plan {
   std::filesystem::path conditions_dir;
-  std::string reconstruction_note;       ///< "Representative reconstruction, not the test data: ..."
-  std::vector<PlannedRun> runs;          ///< in figure order (10-40)
+  std::string reconstruction_note;                   ///< "Representative reconstruction, not the test data: ..."
+  std::vector<PlannedRun> runs;                      ///< in figure order (10-40)
   std::vector<ConditionsFigure> conditions_figures;  ///< in figure order (2-9)
 
   [[nodiscard]] const PlannedRun* find(std::string_view run) const;
@@ -90,12 +90,12 @@ struct PlannedFigure {
 
 struct ReportOptions {
   std::filesystem::path out = "out/report";
-  std::filesystem::path conditions_dir;   ///< empty: default_conditions_dir()
-  int jobs = 0;                           ///< simulation threads; <= 0: all cores
-  std::vector<std::string> only;          ///< run labels as given to --only; empty: all 31
+  std::filesystem::path conditions_dir;  ///< empty: default_conditions_dir()
+  int jobs = 0;                          ///< simulation threads; <= 0: all cores
+  std::vector<std::string> only;         ///< run labels as given to --only; empty: all 31
   bool animations = false;
-  bool force = false;                     ///< redo everything, ignoring the manifest
-  std::optional<bool> progress;           ///< live progress on stderr; unset: when stderr is a tty
+  bool force = false;            ///< redo everything, ignoring the manifest
+  std::optional<bool> progress;  ///< live progress on stderr; unset: when stderr is a tty
   /// Threads drawing sheets, each with its own GL context (0: the measured default, one;
   /// docs/performance.md). Output bytes do not depend on it.
   int figure_threads = 0;
@@ -104,28 +104,28 @@ struct ReportOptions {
   /// study of every selected run (OUT/launch/, fig-launch-NN.png); the report's three claims
   /// tested by simulation. The sweeps are read and run by tres::sweep.
   bool sweeps = false;
-  std::filesystem::path sweeps_dir;       ///< empty: default_sweeps_dir()
+  std::filesystem::path sweeps_dir;  ///< empty: default_sweeps_dir()
 };
 
 struct ReportSummary {
-  int runs = 0, runs_done = 0;            ///< selected; simulated this time
+  int runs = 0, runs_done = 0;  ///< selected; simulated this time
   int successes = 0, agreements = 0;
   /// Our outcome against the report's stated one, over the runs that have both.
   int both_success = 0, both_failure = 0, ours_success_report_failure = 0, ours_failure_report_success = 0;
   int figures = 0, figures_drawn = 0;
-  int sequences_drawn = 0;                ///< runs/<run>/sequence.png (and fig-01.png) drawn now
+  int sequences_drawn = 0;  ///< runs/<run>/sequence.png (and fig-01.png) drawn now
   int animations = 0, animations_done = 0;
-  bool figures_available = true;          ///< false when tres was built without the renderer
-  int sweeps = 0, sweeps_done = 0;        ///< the appendix's sweeps; run (or resumed) this time
+  bool figures_available = true;                     ///< false when tres was built without the renderer
+  int sweeps = 0, sweeps_done = 0;                   ///< the appendix's sweeps; run (or resumed) this time
   std::int64_t sweep_runs = 0, sweep_runs_done = 0;  ///< their runs; simulated this time
   int sweep_figures_drawn = 0;
   /// The launch-instant study (with --sweeps): runs judged at 24 instants each; simulated now.
   std::int64_t launch_runs = 0, launch_runs_done = 0;
   int launch_figures = 0, launch_figures_drawn = 0;
-  bool claims_done = false;               ///< the report's three claims simulated this time
+  bool claims_done = false;  ///< the report's three claims simulated this time
   double simulation_s = 0.0, sheets_s = 0.0, sweeps_s = 0.0, animations_s = 0.0, html_s = 0.0, total_s = 0.0;
-  std::vector<std::string> notes;         ///< e.g. why no animation video
-  [[nodiscard]] std::string line() const; ///< the one-line summary printed at the end
+  std::vector<std::string> notes;          ///< e.g. why no animation video
+  [[nodiscard]] std::string line() const;  ///< the one-line summary printed at the end
 };
 
 /// Runs, draws and writes what is out of date. Throws tres::InputError for bad options or
@@ -175,7 +175,8 @@ class FigureDrawer {
   /// to each of `pngs` (a run's sequence.png, and fig-01.png for run 1) and, when `thumb` is not
   /// empty, its thumbnail there; written later, as draw() says.
   virtual void draw_sequence(const std::filesystem::path& run_dir, const std::vector<std::filesystem::path>& pngs,
-                             const std::filesystem::path& thumb, const std::string& note, std::function<void()> written) = 0;
+                             const std::filesystem::path& thumb, const std::string& note,
+                             std::function<void()> written) = 0;
   /// Waits until every file of draw() and draw_sequence() is written; throws the first error.
   virtual void flush() = 0;
   /// Draws a launch-instant figure into `out`/`file_name` and `out`/thumbs/`file_name`.

@@ -21,14 +21,14 @@ struct AircraftRow {
 
 /// A flight condition as the model uses it (already converted from the scenario file).
 struct AircraftMotion {
-  double altitude_ft = 10000.0;          ///< PA2 at t = 0
-  Vec3 v_EA_E = Vec3::Zero();            ///< ground velocity of the reference point at t = 0, E
-  double heading_rad = 0.0;              ///< THAB
-  double pitch_rad = 0.0;                ///< THAV
-  double bank_rad = 0.0;                 ///< THAR
+  double altitude_ft = 10000.0;  ///< PA2 at t = 0
+  Vec3 v_EA_E = Vec3::Zero();    ///< ground velocity of the reference point at t = 0, E
+  double heading_rad = 0.0;      ///< THAB
+  double pitch_rad = 0.0;        ///< THAV
+  double bank_rad = 0.0;         ///< THAR
   Interpolation interpolation = Interpolation::hold;
-  std::vector<AircraftRow> table;        ///< increasing times, first at 0
-  Vec3 wind_E = Vec3::Zero();            ///< constant wind, E axes, ft/s
+  std::vector<AircraftRow> table;  ///< increasing times, first at 0
+  Vec3 wind_E = Vec3::Zero();      ///< constant wind, E axes, ft/s
   /// The attitude at t = 0 when it was carried there (enter_at); the angles above then only
   /// describe it. Without it the attitude is R_EA_from_angles(heading, pitch, bank).
   std::optional<Mat3> launch_R_EA;
@@ -45,13 +45,13 @@ struct AircraftMotion {
 
 /// The aircraft's integrated state: reference point position and velocity (E) and attitude.
 struct AircraftState {
-  Vec3 p_EA_E;     ///< ft
-  Vec3 v_EA_E;     ///< ft/s
+  Vec3 p_EA_E;  ///< ft
+  Vec3 v_EA_E;  ///< ft/s
   Mat3 R_EA;
-  Vec3 w_EA_A;     ///< rad/s
-  Vec3 w_EA_E;     ///< rad/s
-  Vec3 a_EA_E;     ///< kinematic acceleration, ft/s^2
-  Vec3 alpha_EA_E; ///< angular acceleration, rad/s^2
+  Vec3 w_EA_A;      ///< rad/s
+  Vec3 w_EA_E;      ///< rad/s
+  Vec3 a_EA_E;      ///< kinematic acceleration, ft/s^2
+  Vec3 alpha_EA_E;  ///< angular acceleration, rad/s^2
 };
 
 /// The aircraft carried along its table from table time 0 (docs/model.md §3, `aircraft.start`).

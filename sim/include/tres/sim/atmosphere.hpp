@@ -4,7 +4,7 @@
 
 namespace tres::sim {
 inline constexpr double kAtmosphereTop_ft = 65617.0;
-inline constexpr double kEarthRadiusUS1976_ft = 20855531.0;   ///< r0 of the geopotential conversion
+inline constexpr double kEarthRadiusUS1976_ft = 20855531.0;  ///< r0 of the geopotential conversion
 
 /// Air density at geometric altitude z above sea level, slug/ft^3. Altitudes below 0 use the
 /// troposphere formula extended downward; above the top, the stratosphere layer's.

@@ -27,9 +27,9 @@ using CrewMode = model::CrewCode;
 
 /// The rail's split of the effective force F_eff = F - m a_frame (docs/model.md §6.1).
 struct RailForces {
-  double along_lbf;    ///< F_t = F_eff . u
-  double friction_lbf; ///< f = CFR1C |F_eff - F_t u|
-  Vec3 normal_E;       ///< F_eff - F_t u, taken by the rail
+  double along_lbf;     ///< F_t = F_eff . u
+  double friction_lbf;  ///< f = CFR1C |F_eff - F_t u|
+  Vec3 normal_E;        ///< F_eff - F_t u, taken by the rail
 };
 [[nodiscard]] RailForces rail_forces(const Parameters& p, const Vec3& F_eff_E, const Vec3& u_E);
 

@@ -33,14 +33,13 @@ class Dopri5 {
     constexpr double a21 = 1.0 / 5.0;
     constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
     constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
-    constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
-                     a54 = -212.0 / 729.0;
-    constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
-                     a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
-    constexpr double a71 = 35.0 / 384.0, a73 = 500.0 / 1113.0, a74 = 125.0 / 192.0,
-                     a75 = -2187.0 / 6784.0, a76 = 11.0 / 84.0;
-    constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
-                     e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+    constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0, a54 = -212.0 / 729.0;
+    constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0, a64 = 49.0 / 176.0,
+                     a65 = -5103.0 / 18656.0;
+    constexpr double a71 = 35.0 / 384.0, a73 = 500.0 / 1113.0, a74 = 125.0 / 192.0, a75 = -2187.0 / 6784.0,
+                     a76 = 11.0 / 84.0;
+    constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0, e5 = -17253.0 / 339200.0,
+                     e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
 
     t0_ = t;
     h_ = h;
@@ -136,11 +135,13 @@ double locate_root(G&& g, double t_before, double t_after, double g_before, doub
     if (!(t > a + margin && t < b - margin)) t = 0.5 * (a + b);
     const double gt = g(t);
     if (after_positive ? gt >= 0.0 : gt <= 0.0) {
-      b = t; gb = gt;
+      b = t;
+      gb = gt;
       if (side == +1) ga *= 0.5;
       side = +1;
     } else {
-      a = t; ga = gt;
+      a = t;
+      ga = gt;
       if (side == -1) gb *= 0.5;
       side = -1;
     }

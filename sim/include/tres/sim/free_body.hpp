@@ -14,7 +14,7 @@ using BodyVector = Eigen::Matrix<double, 13, 1>;
 
 struct BodyView {
   Vec3 p_E, v_E;
-  Quat q_EB;       ///< normalised
+  Quat q_EB;  ///< normalised
   Mat3 R_EB;
   Vec3 w_B;
 };
@@ -38,7 +38,8 @@ struct Wrench {
 };
 
 /// d/dt of the 13 numbers (diagonal inertia J in body axes).
-[[nodiscard]] inline BodyVector free_body_rate(const BodyView& b, double mass_slug, const Vec3& J_diag, const Wrench& w) {
+[[nodiscard]] inline BodyVector free_body_rate(const BodyView& b, double mass_slug, const Vec3& J_diag,
+                                               const Wrench& w) {
   BodyVector dx;
   dx.segment<3>(0) = b.v_E;
   dx.segment<3>(3) = w.F_E / mass_slug;

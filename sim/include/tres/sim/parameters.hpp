@@ -21,6 +21,9 @@ enum class JudgeHorizon { exit, end };
 /// aerodynamic damping of rotation), or `distributed`, four stations along the body [choice].
 enum class AeroLaw { cg, distributed };
 
+// One field a line, its comment the parameter table's entry: tests/sim/test_scenario_parameter_doc.cpp
+// reads them, so the formatter leaves the struct as written.
+// clang-format off
 struct Parameters {
   // Towline (docs/model.md §5)
   double TL = 10.0;          ///< ft, towline length
@@ -85,16 +88,17 @@ struct Parameters {
   JudgeHorizon JUDGE_HORIZON = JudgeHorizon::exit;  ///< strikes decide until the first box exit (exit) or to the run's end (end) [choice]
   double SNATCH_WINDOW = 0.06;  ///< s, the snatch window after the line first comes taut [choice]
 };
+// clang-format on
 
 /// One row of the parameter table: how a numeric field is named, read, checked and shown.
 struct ParameterInfo {
   std::string_view name;
-  double Parameters::*field;       ///< nullptr for the non-numeric `ignition` and optional TRF
-  FieldUnit unit;                  ///< dimension and the unit of a bare number (the table's)
+  double Parameters::*field;  ///< nullptr for the non-numeric `ignition` and optional TRF
+  FieldUnit unit;             ///< dimension and the unit of a bare number (the table's)
   std::string_view meaning;
-  bool choice;                     ///< marked [choice] in docs/model.md: filled in where the report is silent
-  double min, max;                 ///< allowed range, in the bare unit
-  bool min_exclusive;              ///< min itself is not allowed
+  bool choice;         ///< marked [choice] in docs/model.md: filled in where the report is silent
+  double min, max;     ///< allowed range, in the bare unit
+  bool min_exclusive;  ///< min itself is not allowed
 };
 
 /// Every numeric parameter of docs/model.md §9 in the table's order (TRF, ignition, JUDGE_HORIZON,
@@ -111,7 +115,7 @@ struct NamedParameterInfo {
   std::string_view default_text;  ///< "deploy", "-" (none)
   std::string_view unit;          ///< of a number, or ""
   std::string_view meaning;
-  bool choice;                    ///< marked [choice] in docs/model.md
+  bool choice;  ///< marked [choice] in docs/model.md
 };
 
 /// ignition, TRF, JUDGE_HORIZON, ROCKET_AERO and CREW_AERO, in `tres params` order.

@@ -17,8 +17,8 @@ namespace tres::sim {
 /// The burn schedule once the ignition time is known.
 struct Burn {
   double t_ignition_s;
-  double t_burnout_s;   ///< t_ignition + TBR
-  double t_release_s;   ///< when the tail-off falls to RELEASE_FRACTION * LJTMAX
+  double t_burnout_s;  ///< t_ignition + TBR
+  double t_release_s;  ///< when the tail-off falls to RELEASE_FRACTION * LJTMAX
 };
 [[nodiscard]] Burn burn_schedule(const Parameters& p, double t_ignition_s);
 

@@ -25,17 +25,17 @@ struct AircraftInput {
   std::optional<Vec3> DPA_E_ft_s;               ///< or the ground velocity directly
   double THAV_rad = 0.0, THAB_rad = 0.0, THAR_rad = 0.0;
   Interpolation interpolation = Interpolation::hold;
-  std::vector<std::string> columns;             ///< as given (T first)
+  std::vector<std::string> columns;  ///< as given (T first)
   std::vector<AircraftRow> table;
-  std::string table_csv;                        ///< the file, when the table came from one
+  std::string table_csv;  ///< the file, when the table came from one
   Vec3 wind_E_ft_s = Vec3::Zero();
-  double start_s = 0.0;                         ///< aircraft.start: the ejection instant in table time
-  std::string start_where;                      ///< FILE:LINE of `start:` in the file, for messages
+  double start_s = 0.0;     ///< aircraft.start: the ejection instant in table time
+  std::string start_where;  ///< FILE:LINE of `start:` in the file, for messages
 };
 
 struct Scenario {
   std::string title;
-  std::string source;            ///< the file as given ("<string>" when parsed from text)
+  std::string source;  ///< the file as given ("<string>" when parsed from text)
   nlohmann::json meta = nlohmann::json::object();
   AircraftInput aircraft;
   Parameters params;

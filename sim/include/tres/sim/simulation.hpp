@@ -15,8 +15,8 @@ namespace tres::sim {
 
 /// How much of the run to keep.
 enum class Recording {
-  none,      ///< events and peaks only (benchmarks)
-  history,   ///< every output row
+  none,     ///< events and peaks only (benchmarks)
+  history,  ///< every output row
 };
 
 /// The integration method. DOPRI5 is the model's; BS23 is there for the work-precision study
@@ -27,7 +27,8 @@ enum class Integrator {
 };
 
 struct RunOptions {
-  double rtol = 1e-8;          ///< integrator relative tolerance: deploy and emergence to ~1e-10 s, apogee to ~6e-8 s (docs/verification.md)
+  double rtol =
+      1e-8;  ///< integrator relative tolerance: deploy and emergence to ~1e-10 s, apogee to ~6e-8 s (docs/verification.md)
   double atol = 1e-9;          ///< absolute tolerance, internal units
   double output_dt_s = 0.005;  ///< history interval
   Recording recording = Recording::history;

@@ -26,9 +26,9 @@ inline constexpr Dimension acceleration{1, 0, -2, 0};
 inline constexpr Dimension angular_rate{0, 0, -1, 1};
 inline constexpr Dimension area{2, 0, 0, 0};
 inline constexpr Dimension inertia{2, 1, 0, 0};
-inline constexpr Dimension stiffness{0, 1, -2, 0};       ///< lbf/ft
-inline constexpr Dimension damping{0, 1, -1, 0};         ///< lbf/(ft/s)
-inline constexpr Dimension force_rate{1, 1, -3, 0};      ///< lbf/s (burn rate of weight)
+inline constexpr Dimension stiffness{0, 1, -2, 0};   ///< lbf/ft
+inline constexpr Dimension damping{0, 1, -1, 0};     ///< lbf/(ft/s)
+inline constexpr Dimension force_rate{1, 1, -3, 0};  ///< lbf/s (burn rate of weight)
 }  // namespace dim
 
 /// A parsed unit expression: multiply a number in it by `scale` to get internal units.
@@ -47,15 +47,14 @@ struct Unit {
 /// may stand for a weight (converted with standard gravity, docs/model.md §9).
 struct FieldUnit {
   Dimension dimension;
-  std::string_view bare_unit;      ///< the unit of a bare number, e.g. "deg/s"
-  bool weight = false;             ///< force field that also accepts mass (and mass/time) units
+  std::string_view bare_unit;  ///< the unit of a bare number, e.g. "deg/s"
+  bool weight = false;         ///< force field that also accepts mass (and mass/time) units
 };
 
 /// Reads text that is either a bare number (in field.bare_unit) or "NUMBER UNIT". Returns the
 /// value in internal units; on failure returns nullopt and a message saying what is wrong and
 /// what was expected.
-[[nodiscard]] std::optional<double> parse_quantity(std::string_view text, const FieldUnit& field,
-                                                   std::string& error);
+[[nodiscard]] std::optional<double> parse_quantity(std::string_view text, const FieldUnit& field, std::string& error);
 
 /// Scale of a field's bare unit (e.g. pi/180 for "deg"): internal = bare * scale.
 [[nodiscard]] double bare_scale(const FieldUnit& field);

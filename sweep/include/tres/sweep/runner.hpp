@@ -22,15 +22,15 @@ namespace tres::sweep {
 inline constexpr std::int64_t kChunkRuns = 16;
 
 struct Progress {
-  std::int64_t done = 0, total = 0;   ///< runs of this invocation's share (resumed ones included)
-  std::int64_t resumed = 0;           ///< runs found finished at the start
+  std::int64_t done = 0, total = 0;  ///< runs of this invocation's share (resumed ones included)
+  std::int64_t resumed = 0;          ///< runs found finished at the start
   double elapsed_s = 0.0;
 };
 
 struct RunOptions {
-  int jobs = 1;                       ///< worker threads (1 or more)
+  int jobs = 1;  ///< worker threads (1 or more)
   Shard shard{};
-  bool histories = false;             ///< also write DIR/runs/run-NNNNNN/
+  bool histories = false;  ///< also write DIR/runs/run-NNNNNN/
   /// Called from the coordinating thread about twice a second and once at the end.
   std::function<void(const Progress&)> progress{};
   /// Stop after this many chunks have been finished by this invocation (tests of resume;
@@ -40,9 +40,9 @@ struct RunOptions {
 
 struct RunReport {
   std::int64_t runs = 0, resumed = 0, computed = 0;
-  bool complete = false;              ///< results.csv written
+  bool complete = false;  ///< results.csv written
   double elapsed_s = 0.0;
-  std::vector<std::string> redone;    ///< what a resume found damaged and redid, and why
+  std::vector<std::string> redone;  ///< what a resume found damaged and redid, and why
 };
 
 /// One results.csv row (no newline) of run `index`.

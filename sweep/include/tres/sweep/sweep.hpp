@@ -34,12 +34,12 @@ struct Distribution {
 };
 
 struct Variable {
-  std::string name;           ///< as apply_setting knows it ("airspeed", "WA1", "THARV")
-  std::string unit;           ///< display unit ("kt", "deg/s"); empty for a dimensionless parameter
-  std::string where;          ///< "FILE:LINE" of its key, for messages
-  std::string field;          ///< its place in the file ("grid.airspeed"), for messages
+  std::string name;            ///< as apply_setting knows it ("airspeed", "WA1", "THARV")
+  std::string unit;            ///< display unit ("kt", "deg/s"); empty for a dimensionless parameter
+  std::string where;           ///< "FILE:LINE" of its key, for messages
+  std::string field;           ///< its place in the file ("grid.airspeed"), for messages
   std::vector<double> values;  ///< grid: the axis values in order; one_at_a_time: low, high
-  Distribution distribution;  ///< latin_hypercube, monte_carlo
+  Distribution distribution;   ///< latin_hypercube, monte_carlo
   /// A choice (one_at_a_time's ROCKET_AERO, CREW_AERO): its level names; its values are
   /// indices into them. Empty for a number.
   std::vector<std::string> levels;
@@ -54,17 +54,17 @@ struct Variable {
 };
 
 struct Sweep {
-  std::filesystem::path file;        ///< the sweep file as given
-  std::string text;                  ///< its text (recorded in sweep.json)
-  std::filesystem::path base_file;   ///< the base scenario, resolved against the sweep file's folder
-  sim::Scenario base;                ///< with the `set:` block applied
+  std::filesystem::path file;       ///< the sweep file as given
+  std::string text;                 ///< its text (recorded in sweep.json)
+  std::filesystem::path base_file;  ///< the base scenario, resolved against the sweep file's folder
+  sim::Scenario base;               ///< with the `set:` block applied
   std::vector<std::pair<std::string, std::string>> fixed;  ///< the `set:` block, name -> value text
   Sampling sampling = Sampling::grid;
-  std::vector<Variable> variables;   ///< grid: first varies slowest, last fastest
+  std::vector<Variable> variables;  ///< grid: first varies slowest, last fastest
   /// Number of runs. one_at_a_time: 1 + 2N for N factors; run 0 is the base, run 2i+1 factor i
   /// at its low value and run 2i+2 at its high value, every other factor at the base's value.
   std::int64_t runs = 0;
-  std::uint64_t seed = 0;            ///< latin_hypercube and monte_carlo
+  std::uint64_t seed = 0;                                          ///< latin_hypercube and monte_carlo
   nlohmann::ordered_json plot = nlohmann::ordered_json::object();  ///< optional `plot:` hints, as given
   /// Latin hypercube: per variable, the stratum of each run (a permutation of 0..runs-1).
   std::vector<std::vector<std::uint32_t>> strata;
