@@ -539,6 +539,21 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
   check_history_rows(s, where, name);
 }
 
+std::span<const SettableField> settable_fields() {
+  static const std::vector<SettableField> fields = [] {
+    std::vector<SettableField> f;
+    for (const AircraftField& a : kAircraftFields)
+      if (a.name != "dt") f.push_back({a.name, a.unit});  // dt is the output's interval, not the aircraft's
+    for (const std::string_view prefix : {"WA", "DVA"})   // rates first, as `tres sweep` has always listed them
+      for (const std::string_view c : kTableColumns)
+        if (c.starts_with(prefix)) f.push_back({c, column_unit(c)});
+    f.push_back({"TRF", kTime});
+    f.push_back({"start", kTime});
+    return f;
+  }();
+  return fields;
+}
+
 void set_table_column(Scenario& s, const std::string& column, double value) {
   if ((column != "WA1" && column != "WA2" && column != "WA3" && column != "DVA1" && column != "DVA2" &&
        column != "DVA3"))

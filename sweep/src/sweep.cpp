@@ -37,24 +37,17 @@ constexpr std::string_view kRangeKeys[] = {"from", "to", "steps"};
 constexpr std::string_view kDistributions[] = {"uniform", "normal"};
 constexpr std::int64_t kMaxRuns = 100'000'000;
 
-/// The unit a variable's values are read in (same tables as the scenario reader).
+/// The unit a variable's values are read in: the scenario reader's settable fields, then the parameters.
 std::optional<sim::FieldUnit> variable_unit(std::string_view name) {
-  using namespace sim;
-  if (name == "PA2") return FieldUnit{dim::length, "ft"};
-  if (name == "airspeed") return FieldUnit{dim::speed, "ft/s"};
-  if (name == "flight_path_angle" || name == "THAV" || name == "THAB" || name == "THAR")
-    return FieldUnit{dim::angle, "deg"};
-  if (name == "WA1" || name == "WA2" || name == "WA3") return FieldUnit{dim::angular_rate, "deg/s"};
-  if (name == "DVA1" || name == "DVA2" || name == "DVA3") return FieldUnit{dim::acceleration, "ft/s^2"};
-  if (name == "TRF" || name == "start") return FieldUnit{dim::time, "s"};
-  if (const ParameterInfo* p = find_parameter(name)) return p->unit;
+  for (const sim::SettableField& f : sim::settable_fields())
+    if (f.name == name) return f.unit;
+  if (const sim::ParameterInfo* p = sim::find_parameter(name)) return p->unit;
   return std::nullopt;
 }
 
 std::vector<std::string_view> variable_names() {
-  std::vector<std::string_view> names{
-      "PA2", "airspeed", "flight_path_angle", "THAV", "THAB", "THAR", "WA1", "WA2", "WA3", "DVA1", "DVA2", "DVA3",
-      "TRF", "start"};
+  std::vector<std::string_view> names;
+  for (const sim::SettableField& f : sim::settable_fields()) names.push_back(f.name);
   for (const auto& p : sim::parameter_table()) names.push_back(p.name);
   return names;
 }

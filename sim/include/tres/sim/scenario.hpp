@@ -66,6 +66,17 @@ void apply_set_option(Scenario& s, const std::string& name_equals_value, const s
 /// Replaces an aircraft table column (WA1..WA3, DVA1..DVA3) by a constant, internal units.
 void set_table_column(Scenario& s, const std::string& column, double value);
 
+/// A name a setting (--set, a sweep variable) takes besides the parameters' and the named
+/// choices: the aircraft's numeric fields, the table columns given as constants and the timing
+/// fields, with the unit a bare number of it is read in. From the reader's own tables, so that a
+/// sweep knows exactly what the reader accepts.
+struct SettableField {
+  std::string_view name;
+  FieldUnit unit;
+};
+/// PA2, airspeed, flight_path_angle, THAV, THAB, THAR, WA1..WA3, DVA1..DVA3, TRF, start, in that order.
+[[nodiscard]] std::span<const SettableField> settable_fields();
+
 /// Every value as used, with units, defaults and whether each parameter differs from its
 /// default (scenario.resolved.yaml, docs/file-format.md).
 [[nodiscard]] std::string resolved_yaml(const Scenario& s);
