@@ -73,7 +73,7 @@ def main():
         legend.append(f'<text x="{ML + i * 110 + 20}" y="14">{method}</text>')
     legend.append(f'<text x="{2 * W - MR}" y="14" text-anchor="end">condition 1; points labelled by rtol; '
                   f'atol = rtol / 10</text>')
-    svg = (f'<svg xmlns="http://www.w3.org/2000/svg" width="{2 * W}" height="{2 * H}" '
+    svg = (f'<svg xmlns="http://www.w3.org/2000/svg" width="{2 * W + 30}" height="{2 * H}" '
            f'font-family="DejaVu Sans, sans-serif" font-size="12">\n'
            f'<rect width="100%" height="100%" fill="white"/>\n' + "\n".join(legend + body) + "\n</svg>\n")
     open(sys.argv[2], "w").write(svg)
