@@ -55,21 +55,21 @@ std::array<Quantity, kQuantities> sheet_quantities() {
 Series condition_series(const RunData& run) {
   const History& h = run.history;
   const auto& w = run.scenario.wind_ft_s;
-  const auto& d1 = h.column("DPA1");
-  const auto& d2 = h.column("DPA2");
-  const auto& d3 = h.column("DPA3");
+  const auto& d1 = h.column(model::Column::DPA1);
+  const auto& d2 = h.column(model::Column::DPA2);
+  const auto& d3 = h.column(model::Column::DPA3);
   Series s;
   for (std::size_t i = 0; i < h.rows(); ++i) {
     // True airspeed: the ground velocity less the wind.
     s[0].push_back(std::hypot(d1[i] - w[0], d2[i] - w[1], d3[i] - w[2]) / kFtPerSecondPerKnot);
   }
-  s[1] = h.column("PA2");
-  s[2] = unwrap_deg(h.column("THAV"));
-  s[3] = unwrap_deg(h.column("THAB"));
-  s[4] = unwrap_deg(h.column("THAR"));
-  s[5] = h.column("WA1");
-  s[6] = h.column("WA2");
-  s[7] = h.column("WA3");
+  s[1] = h.column(model::Column::PA2);
+  s[2] = unwrap_deg(h.column(model::Column::THAV));
+  s[3] = unwrap_deg(h.column(model::Column::THAB));
+  s[4] = unwrap_deg(h.column(model::Column::THAR));
+  s[5] = h.column(model::Column::WA1);
+  s[6] = h.column(model::Column::WA2);
+  s[7] = h.column(model::Column::WA3);
   return s;
 }
 
@@ -156,7 +156,7 @@ void draw_panels(DrawList& list, TextEngine& text, const Page& page, std::span<c
                           .y_ticks = yt};
     draw_grid(list, axes, decor, page.style);
     for (std::size_t r = runs.size(); r-- > 0;) {
-      plot_series(list, axes, runs[r].history.column("T"), series[r][q], condition_stroke(r, page.k));
+      plot_series(list, axes, runs[r].history.column(model::Column::T), series[r][q], condition_stroke(r, page.k));
     }
     draw_frame(list, text, axes, decor, page.style);
   }
@@ -187,7 +187,7 @@ Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetO
   double t_max = 0.0;
   for (const auto& run : runs) {
     series.push_back(condition_series(run));
-    t_max = std::max(t_max, run.history.column("T").back());
+    t_max = std::max(t_max, run.history.column(model::Column::T).back());
   }
   std::vector<std::string> labels;
   for (const auto& run : runs) labels.push_back(run.condition());

@@ -183,8 +183,8 @@ class SheetPainter {
       }
       return box;
     }
-    const auto& t = run_.history.column("T");
-    const auto& x = run_.history.column("AMA1");
+    const auto& t = run_.history.column(model::Column::T);
+    const auto& x = run_.history.column(model::Column::AMA1);
     box_exit_s_ = run_.summary.event("box_exit");
     for (std::size_t r = 0; r < run_.history.rows() && !over_fin_s_; ++r) {
       if (x[r] < kFinTipLeadingEdge_ft) over_fin_s_ = t[r];
@@ -321,7 +321,7 @@ class SheetPainter {
     exit_marks(panel, rocket_stroke.color, labels, /*crew=*/false);
     exit_marks(panel, crew_stroke.color, labels, /*crew=*/true);
     // Bodies every 0.1 s, with the time beside the crewman.
-    const auto& t = run_.history.column("T");
+    const auto& t = run_.history.column(model::Column::T);
     const TextStyle tstyle{.size_px = std::max(8, style_.tick_font_px - 4), .color = rgb(0x1A2F66)};
     const double t_end = t.back();
     for (int i = 0; i * kMarkInterval_s <= t_end + 1e-9; ++i) {
@@ -378,7 +378,7 @@ class SheetPainter {
   void exit_marks(const ViewPanel& panel, Color color, std::vector<Rect>& labels, bool crew) {
     const Axes& axes = panel.axes;
     const Eigen::AlignedBox2d win(Eigen::Vector2d(axes.x_lo(), axes.y_lo()), Eigen::Vector2d(axes.x_hi(), axes.y_hi()));
-    const auto& t = run_.history.column("T");
+    const auto& t = run_.history.column(model::Column::T);
     double last_exit = -1.0;
     int marks = 0;
     Eigen::Vector2d prev;
@@ -565,7 +565,7 @@ class SheetPainter {
   }
 
   void time_panels(const Rect& force, const Rect& direction) {
-    const auto& t = run_.history.column("T");
+    const auto& t = run_.history.column(model::Column::T);
     const Ticks xt = loose_ticks(t.front(), t.back(), 8);
     std::vector<std::pair<std::string, double>> events;
     for (const char* name : {"deploy", "ignition", "emergence", "burnout", "release"}) {
@@ -634,8 +634,8 @@ class SheetPainter {
           LegendEntry{"GMMB (in the chest-right plane, from chest)",
                       {.width_px = px(2.2), .color = rgb(0x9467BD), .dash = {px(12), px(6)}}},
       };
-      plot_series(list_, axes, t, run_.history.column("GMMB"), series[1].stroke, 180.0);
-      plot_series(list_, axes, t, run_.history.column("GMMV"), series[0].stroke);
+      plot_series(list_, axes, t, run_.history.column(model::Column::GMMB), series[1].stroke, 180.0);
+      plot_series(list_, axes, t, run_.history.column(model::Column::GMMV), series[0].stroke);
       draw_legend(list_, text_, {direction.x1 - px(10), direction.y0 + px(10)}, series, style_);
       draw_frame(list_, text_, axes, decor, style_);
     }

@@ -383,7 +383,7 @@ History read_history(const fs::path& file) {
   }
   if (h.rows() == 0) throw InputError(file.string(), "", "no data rows after the header");
   if (h.has("T")) {
-    const auto& t = h.column("T");
+    const auto& t = h.column(model::Column::T);
     for (std::size_t r = 0; r < t.size(); ++r) {
       if (!std::isfinite(t[r])) throw InputError(location(file.string(), static_cast<int>(r) + 2), "T", "empty time");
       if (r > 0 && t[r] < t[r - 1]) {

@@ -43,7 +43,7 @@ SceneTrack::SceneTrack(const History& history, const BodySizes& sizes) : history
 }
 
 std::size_t SceneTrack::row_at(double t_s) const {
-  const auto& t = history_.column("T");
+  const auto& t = history_.column(model::Column::T);
   const auto it = std::lower_bound(t.begin(), t.end(), t_s - 1e-9);
   return it == t.end() ? t.size() - 1 : static_cast<std::size_t>(it - t.begin());
 }
@@ -105,7 +105,7 @@ std::span<const std::string_view> StateTrack::required_columns() {
 StateTrack::StateTrack(const History& history) : history_(history), t_(nullptr) {
   history.require(required_columns(), "the animation");
   if (history.rows() == 0) throw InputError(history.file.string(), "", "no rows: nothing to animate");
-  t_ = &history.column("T");
+  t_ = &history.column(model::Column::T);
 }
 
 SceneState StateTrack::at_row(std::size_t r) const {
@@ -154,7 +154,7 @@ SceneState StateTrack::at(double t_s) const {
 
 double StateTrack::max_rail_travel_ft() const noexcept {
   double m = 0.0;
-  for (const double v : history_.column("S")) {
+  for (const double v : history_.column(model::Column::S)) {
     if (std::isfinite(v)) m = std::max(m, v);
   }
   return m;

@@ -121,7 +121,7 @@ std::vector<double> sequence_times(double t_start_s, double t_end_s, double inte
 }
 
 double sequence_end_s(const RunData& run) {
-  const auto& t = run.history.column("T");
+  const auto& t = run.history.column(model::Column::T);
   if (t.empty()) throw InputError(run.history.file.string(), "", "no rows: nothing to draw");
   std::optional<double> end = run.summary.outcome.window_end_s;
   if (!end) end = run.summary.event("box_exit");
@@ -358,7 +358,7 @@ SequenceStill render_sequence(FigureMaker& maker, const RunData& run, const Sequ
   // aircraft reference point at launch.
   const SceneState launch = track.at_row(0);
   layout.p_EW_E = launch.p_EA_E;
-  const double psi = run.history.column("THAB").front() * kDeg;
+  const double psi = run.history.column(model::Column::THAB).front() * kDeg;
   const Eigen::Vector3d back(-std::sin(psi), 0.0, std::cos(psi));  // toward the eye: the launch right wing, level
   const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
   const Eigen::Vector3d right = up.cross(back);  // the launch heading, level

@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "tres/model/history_schema.hpp"
+
 namespace tres::render {
 
 struct History {
@@ -24,6 +26,8 @@ struct History {
   [[nodiscard]] bool has(std::string_view name) const noexcept;
   /// The column's values; throws tres::InputError naming the file if it is absent.
   [[nodiscard]] const std::vector<double>& column(std::string_view name) const;
+  /// The same by the schema's column (tres/model/history_schema.hpp): a misspelt name does not compile.
+  [[nodiscard]] const std::vector<double>& column(model::Column c) const { return column(model::name(c)); }
   /// Throws one tres::InputError listing every absent column, "needed by <purpose>".
   void require(std::span<const std::string_view> names, std::string_view purpose) const;
 };
