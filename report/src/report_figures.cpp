@@ -88,8 +88,13 @@ class RenderFigureDrawer final : public FigureDrawer {
 
   void draw_sequence(const fs::path& run_dir, const std::vector<fs::path>& pngs, const fs::path& thumb,
                      const std::string& note, std::function<void()> written) override {
-    // The three models once for all the report's stills (each load is an assimp import).
-    if (!sequence_models_) sequence_models_ = std::make_unique<render::SequenceModels>(render::SequenceModels::load());
+    // The three models once for all the report's stills (each load is an assimp import); the
+    // aircraft is the one the sheets already use.
+    if (!sequence_models_) {
+      sequence_models_ = std::make_unique<render::SequenceModels>(
+          aircraft_ ? render::SequenceModels{*aircraft_, assets::load_rocket(), assets::load_crewman()}
+                    : render::SequenceModels::load());
+    }
     auto fig = std::make_shared<render::Figure>(
         render::render_sequence(maker_, render::read_run(run_dir), *sequence_models_).figure);
     fig->metadata["reconstruction_note"] = note;
