@@ -29,6 +29,30 @@ FileRecord file_record(std::string_view name, std::string_view content) {
   return r;
 }
 
+std::string record_problem(const fs::path& root, std::string_view name, const StatedRecord& stated,
+                           std::string_view index, std::string* found_hash) {
+  const fs::path file = root / name;
+  const auto content = read_bytes_if_any(file);
+  if (!content) {
+    std::error_code ec;
+    return fs::exists(file, ec) ? fmt::format("{}: cannot be read", name)
+                                : fmt::format("{}: missing ({} lists it): deleted", name, index);
+  }
+  const FileRecord found = file_record(name, *content);
+  if (found_hash) *found_hash = found.hash;
+  if (found.bytes == 0 && stated.bytes.value_or(0) != 0)
+    return fmt::format("{}: empty, {} says {} bytes: emptied", name, index, *stated.bytes);
+  if (found.rows && stated.rows && *found.rows != *stated.rows)
+    return fmt::format("{}: {} rows, {} says {}: truncated or edited", name, *found.rows, index, *stated.rows);
+  if (stated.bytes && found.bytes != *stated.bytes)
+    return fmt::format("{}: {} bytes, {} says {}: truncated or edited", name, found.bytes, index, *stated.bytes);
+  if (found.hash != stated.hash) {
+    return fmt::format("{}: content does not match its hash in {} ({} vs {}): damaged or edited", name, index,
+                       found.hash, stated.hash);
+  }
+  return "";
+}
+
 namespace {
 constexpr std::string_view kSelfKey = "\"self_hash\": \"";
 
@@ -134,27 +158,12 @@ RunCheck check_run_directory(const fs::path& dir) {
       damaged(fmt::format("summary.json: files: entry '{}' is malformed: damaged or edited", name));
       continue;
     }
-    const auto content = read_bytes_if_any(dir / name);
-    if (!content) {
-      damaged(fs::exists(dir / name, ec) ? fmt::format("{}: cannot be read", name)
-                                         : fmt::format("{}: missing (summary.json lists it): deleted", name));
-      continue;
-    }
-    const FileRecord found = file_record(name, *content);
-    c.hashes[name] = found.hash;
-    const auto stated_bytes = rec["bytes"].get<std::uint64_t>();
-    if (found.bytes == 0 && stated_bytes != 0) {
-      damaged(fmt::format("{}: empty, summary.json says {} bytes: emptied", name, stated_bytes));
-    } else if (found.rows && rec.contains("rows") && rec["rows"].is_number_unsigned() &&
-               *found.rows != rec["rows"].get<std::uint64_t>()) {
-      damaged(fmt::format("{}: {} rows, summary.json says {}: truncated or edited", name, *found.rows,
-                          rec["rows"].get<std::uint64_t>()));
-    } else if (found.bytes != stated_bytes) {
-      damaged(fmt::format("{}: {} bytes, summary.json says {}: truncated or edited", name, found.bytes, stated_bytes));
-    } else if (found.hash != rec["hash"].get<std::string>()) {
-      damaged(fmt::format("{}: content does not match its hash in summary.json ({} vs {}): damaged or edited", name,
-                          found.hash, rec["hash"].get<std::string>()));
-    }
+    StatedRecord stated{rec["bytes"].get<std::uint64_t>(), std::nullopt, rec["hash"].get<std::string>()};
+    if (rec.contains("rows") && rec["rows"].is_number_unsigned()) stated.rows = rec["rows"].get<std::uint64_t>();
+    std::string found_hash;
+    if (std::string why = record_problem(dir, name, stated, "summary.json", &found_hash); !why.empty())
+      damaged(std::move(why));
+    if (!found_hash.empty()) c.hashes[name] = found_hash;
   }
   return c;
 }

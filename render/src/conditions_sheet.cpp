@@ -15,8 +15,9 @@
 namespace tres::render {
 namespace {
 
-constexpr std::array<std::string_view, 11> kColumns = {"T",    "PA2",  "DPA1", "DPA2", "DPA3", "THAV",
-                                                       "THAB", "THAR", "WA1",  "WA2",  "WA3"};
+using C = model::Column;
+constexpr std::array<model::Column, 11> kColumns = {C::T,    C::PA2,  C::DPA1, C::DPA2, C::DPA3, C::THAV,
+                                                    C::THAB, C::THAR, C::WA1,  C::WA2,  C::WA3};
 constexpr double kFtPerSecondPerKnot = 1.6878098571011957;  // 1852 m / 3600 s in ft/s
 
 /// One look per condition: colour and dash, distinct in grey print too.
@@ -164,7 +165,7 @@ void draw_panels(DrawList& list, TextEngine& text, const Page& page, std::span<c
 
 }  // namespace
 
-std::span<const std::string_view> conditions_sheet_columns() { return kColumns; }
+std::span<const model::Column> conditions_sheet_columns() { return kColumns; }
 
 Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetOptions& options) {
   if (runs.empty()) throw InputError("tres plot conditions", "", "no run directories given");

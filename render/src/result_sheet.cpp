@@ -24,9 +24,10 @@
 namespace tres::render {
 namespace {
 
-constexpr std::array<std::string_view, 25> kColumns = {
-    "T",   "THAV", "THAB", "THAR", "AMA1", "AMA2", "AMA3", "ARA1", "ARA2", "ARA3", "QM0",  "QM1", "QM2",
-    "QM3", "QR0",  "QR1",  "QR2",  "QR3",  "GMM1", "GMM2", "GMM3", "GEES", "GMMV", "GMMB", "CREW"};
+using C = model::Column;
+constexpr std::array<model::Column, 25> kColumns = {
+    C::T,   C::THAV, C::THAB, C::THAR, C::AMA1, C::AMA2, C::AMA3, C::ARA1, C::ARA2, C::ARA3, C::QM0,  C::QM1, C::QM2,
+    C::QM3, C::QR0,  C::QR1,  C::QR2,  C::QR3,  C::GMM1, C::GMM2, C::GMM3, C::GEES, C::GMMV, C::GMMB, C::CREW};
 
 constexpr Color kCrewColor = rgb(0x1F4FB4);
 constexpr Color kRocketColor = rgb(0xC0302A);
@@ -693,7 +694,7 @@ std::vector<OutcomeTableRow> outcome_table(const Outcome& o) {
   return rows;
 }
 
-std::span<const std::string_view> result_sheet_columns() { return kColumns; }
+std::span<const model::Column> result_sheet_columns() { return kColumns; }
 
 ResultSheetLayout FigureMaker::result_sheet_layout(const RunData& run, const assets::Model* aircraft,
                                                    const SheetOptions& options) {

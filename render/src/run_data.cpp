@@ -303,12 +303,12 @@ const std::vector<double>& History::column(std::string_view name) const {
   throw InputError(file.string(), "", fmt::format("missing column {}", name));
 }
 
-void History::require(std::span<const std::string_view> wanted, std::string_view purpose) const {
+void History::require(std::span<const model::Column> wanted, std::string_view purpose) const {
   std::string missing;
   int n = 0;
-  for (const auto w : wanted) {
-    if (!has(w)) {
-      missing += (n++ ? ", " : "") + std::string(w);
+  for (const model::Column c : wanted) {
+    if (!has(model::name(c))) {
+      missing += (n++ ? ", " : "") + std::string(model::name(c));
     }
   }
   if (n > 0) {

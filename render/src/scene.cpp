@@ -15,9 +15,10 @@
 namespace tres::render {
 namespace {
 constexpr double kDeg = model::kDegToRad;
-constexpr std::array<std::string_view, 18> kColumns = {"T",    "THAV", "THAB", "THAR", "AMA1", "AMA2",
-                                                       "AMA3", "ARA1", "ARA2", "ARA3", "QM0",  "QM1",
-                                                       "QM2",  "QM3",  "QR0",  "QR1",  "QR2",  "QR3"};
+using C = model::Column;
+constexpr std::array<model::Column, 18> kColumns = {C::T,    C::THAV, C::THAB, C::THAR, C::AMA1, C::AMA2,
+                                                    C::AMA3, C::ARA1, C::ARA2, C::ARA3, C::QM0,  C::QM1,
+                                                    C::QM2,  C::QM3,  C::QR0,  C::QR1,  C::QR2,  C::QR3};
 }  // namespace
 
 BodySizes BodySizes::from(const Scenario& scenario) {
@@ -36,7 +37,7 @@ BodySizes BodySizes::from(const Scenario& scenario) {
   return b;
 }
 
-std::span<const std::string_view> SceneTrack::required_columns() { return kColumns; }
+std::span<const model::Column> SceneTrack::required_columns() { return kColumns; }
 
 SceneTrack::SceneTrack(const History& history, const BodySizes& sizes) : history_(history), sizes_(sizes) {
   history.require(kColumns, "the trajectory views");
@@ -49,20 +50,21 @@ std::size_t SceneTrack::row_at(double t_s) const {
 }
 
 ScenePose SceneTrack::at_row(std::size_t r) const {
-  const auto v = [&](std::string_view name) { return history_.column(name)[r]; };
+  const auto v = [&](model::Column c) { return history_.column(c)[r]; };
+  using enum model::Column;
   ScenePose p;
-  p.t_s = v("T");
+  p.t_s = v(T);
   const Eigen::Matrix3d R_EA =
-      model::q_EA_from_angles(v("THAB") * kDeg, v("THAV") * kDeg, v("THAR") * kDeg).toRotationMatrix();
-  const Eigen::Quaterniond q_EM(v("QM0"), v("QM1"), v("QM2"), v("QM3"));
-  const Eigen::Quaterniond q_ER(v("QR0"), v("QR1"), v("QR2"), v("QR3"));
+      model::q_EA_from_angles(v(THAB) * kDeg, v(THAV) * kDeg, v(THAR) * kDeg).toRotationMatrix();
+  const Eigen::Quaterniond q_EM(v(QM0), v(QM1), v(QM2), v(QM3));
+  const Eigen::Quaterniond q_ER(v(QR0), v(QR1), v(QR2), v(QR3));
   const Eigen::Matrix3d R_AM = R_EA.transpose() * q_EM.normalized().toRotationMatrix();
   const Eigen::Matrix3d R_AR = R_EA.transpose() * q_ER.normalized().toRotationMatrix();
-  p.p_AM_A = {v("AMA1"), v("AMA2"), v("AMA3")};
+  p.p_AM_A = {v(AMA1), v(AMA2), v(AMA3)};
   p.head_A = model::head_point(p.p_AM_A, R_AM.col(1), sizes_);
   p.feet_A = model::feet_point(p.p_AM_A, R_AM.col(1), sizes_);
   p.m1_A = R_AM.col(0);
-  p.p_AR_A = {v("ARA1"), v("ARA2"), v("ARA3")};
+  p.p_AR_A = {v(ARA1), v(ARA2), v(ARA3)};
   // The tie point (tail end) is XLR behind the CG; the nose the rest of the length ahead.
   p.tail_A = model::tie_point(p.p_AR_A, R_AR.col(0), sizes_);
   p.nose_A = model::nose_point(p.p_AR_A, R_AR.col(0), sizes_);
@@ -74,10 +76,10 @@ ScenePose SceneTrack::at_row(std::size_t r) const {
 
 namespace {
 
-constexpr std::array<std::string_view, 24> kStateColumns = {
-    "T",    "PA1",    "PA2",  "PA3", "THAV", "THAB", "THAR", "AMA1", "AMA2", "AMA3", "ARA1", "ARA2",
-    "ARA3", "THRUST", "GEES", "S",   "LINE", "CREW", "QR0",  "QR1",  "QR2",  "QR3",  "QM0",  "QM1"};
-constexpr std::array<std::string_view, 2> kMoreStateColumns = {"QM2", "QM3"};
+constexpr std::array<model::Column, 26> kStateColumns = {
+    C::T,    C::PA1,  C::PA2,  C::PA3,  C::THAV,   C::THAB, C::THAR, C::AMA1, C::AMA2,
+    C::AMA3, C::ARA1, C::ARA2, C::ARA3, C::THRUST, C::GEES, C::S,    C::LINE, C::CREW,
+    C::QR0,  C::QR1,  C::QR2,  C::QR3,  C::QM0,    C::QM1,  C::QM2,  C::QM3};
 
 constexpr std::array<std::string_view, 6> kCameras = {"follow", "aircraft", "chase", "side", "rear", "top"};
 
@@ -92,15 +94,7 @@ Eigen::Quaterniond aircraft_attitude(double thav_deg, double thab_deg, double th
   return model::q_EA_from_angles(thab_deg * kDeg, thav_deg * kDeg, thar_deg * kDeg);
 }
 
-std::span<const std::string_view> StateTrack::required_columns() {
-  static const auto all = [] {
-    std::array<std::string_view, kStateColumns.size() + kMoreStateColumns.size()> a{};
-    std::copy(kStateColumns.begin(), kStateColumns.end(), a.begin());
-    std::copy(kMoreStateColumns.begin(), kMoreStateColumns.end(), a.begin() + kStateColumns.size());
-    return a;
-  }();
-  return all;
-}
+std::span<const model::Column> StateTrack::required_columns() { return kStateColumns; }
 
 StateTrack::StateTrack(const History& history) : history_(history), t_(nullptr) {
   history.require(required_columns(), "the animation");
@@ -109,20 +103,21 @@ StateTrack::StateTrack(const History& history) : history_(history), t_(nullptr) 
 }
 
 SceneState StateTrack::at_row(std::size_t r) const {
-  const auto v = [&](std::string_view name) { return history_.column(name)[r]; };
+  const auto v = [&](model::Column c) { return history_.column(c)[r]; };
+  using enum model::Column;
   SceneState s;
-  s.t_s = v("T");
-  s.p_EA_E = {v("PA1"), v("PA2"), v("PA3")};
-  s.q_EA = aircraft_attitude(v("THAV"), v("THAB"), v("THAR"));
-  s.p_AM_A = {v("AMA1"), v("AMA2"), v("AMA3")};
-  s.p_AR_A = {v("ARA1"), v("ARA2"), v("ARA3")};
-  s.q_EM = Eigen::Quaterniond(v("QM0"), v("QM1"), v("QM2"), v("QM3")).normalized();
-  s.q_ER = Eigen::Quaterniond(v("QR0"), v("QR1"), v("QR2"), v("QR3")).normalized();
-  s.thrust_lbf = v("THRUST");
-  s.gees = v("GEES");
-  s.s_ft = v("S");
-  s.line = static_cast<int>(std::lround(v("LINE")));
-  s.crew = static_cast<int>(std::lround(v("CREW")));
+  s.t_s = v(T);
+  s.p_EA_E = {v(PA1), v(PA2), v(PA3)};
+  s.q_EA = aircraft_attitude(v(THAV), v(THAB), v(THAR));
+  s.p_AM_A = {v(AMA1), v(AMA2), v(AMA3)};
+  s.p_AR_A = {v(ARA1), v(ARA2), v(ARA3)};
+  s.q_EM = Eigen::Quaterniond(v(QM0), v(QM1), v(QM2), v(QM3)).normalized();
+  s.q_ER = Eigen::Quaterniond(v(QR0), v(QR1), v(QR2), v(QR3)).normalized();
+  s.thrust_lbf = v(THRUST);
+  s.gees = v(GEES);
+  s.s_ft = v(S);
+  s.line = static_cast<int>(std::lround(v(LINE)));
+  s.crew = static_cast<int>(std::lround(v(CREW)));
   return s;
 }
 

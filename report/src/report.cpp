@@ -148,12 +148,10 @@ std::map<std::string, std::string> hash_files(const fs::path& root, const std::v
 /// Why the files recorded in `e` are not to be trusted ("thumbs/fig-10.png: missing"), or "".
 std::string files_problem(const fs::path& root, const Manifest::Entry& e) {
   for (const auto& [f, h] : e.files) {
-    const auto bytes = read_bytes_if_any(root / f);
-    if (!bytes) return fmt::format("{}: missing", f);
-    if (const std::string found = xxh3_hex(*bytes); found != h) {
-      return fmt::format("{}: does not match its hash in manifest.json ({} vs {}, {} bytes): damaged or edited", f,
-                         found, h, bytes->size());
-    }
+    if (std::string why =
+            record_problem(root, f, {.bytes = std::nullopt, .rows = std::nullopt, .hash = h}, "manifest.json");
+        !why.empty())
+      return why;
   }
   return "";
 }

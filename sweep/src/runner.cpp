@@ -98,27 +98,16 @@ std::optional<std::string> verified_part(const fs::path& p, const Chunk& c, cons
 
 /// What is wrong with DIR/results.csv against DIR/results.check.json, or "".
 std::string results_problem(const fs::path& dir) {
-  const auto csv = read_bytes_if_any(dir / "results.csv");
-  if (!csv) return "results.csv: cannot be read";
   const auto check = read_bytes_if_any(dir / "results.check.json");
   if (!check) return "results.check.json: missing: results.csv cannot be checked";
+  StatedRecord stated;
   try {
     const auto j = nlohmann::json::parse(*check).at("results.csv");
-    const FileRecord found = file_record("results.csv", *csv);
-    const auto rows = j.at("rows").get<std::uint64_t>(), bytes = j.at("bytes").get<std::uint64_t>();
-    if (found.rows != rows)
-      return fmt::format("results.csv: {} rows, results.check.json says {}: truncated or edited", *found.rows, rows);
-    if (found.bytes != bytes)
-      return fmt::format("results.csv: {} bytes, results.check.json says {}: truncated or edited", found.bytes, bytes);
-    if (found.hash != j.at("hash").get<std::string>()) {
-      return fmt::format(
-          "results.csv: content does not match its hash in results.check.json ({} vs {}): damaged or edited",
-          found.hash, j.at("hash").get<std::string>());
-    }
+    stated = {j.at("bytes").get<std::uint64_t>(), j.at("rows").get<std::uint64_t>(), j.at("hash").get<std::string>()};
   } catch (const nlohmann::json::exception&) {
     return "results.check.json: damaged (not the JSON tres writes)";
   }
-  return "";
+  return record_problem(dir, "results.csv", stated, "results.check.json");
 }
 
 /// Writes results.csv and then its check file.

@@ -18,7 +18,8 @@ namespace tres::render::test_support {
 inline History make_history(const std::map<std::string, std::vector<double>>& rows) {
   History h;
   h.file = "memory/history.csv";
-  for (const auto name : StateTrack::required_columns()) {
+  for (const model::Column c : StateTrack::required_columns()) {
+    const std::string_view name = model::name(c);
     h.names.emplace_back(name);
     const auto it = rows.find(std::string(name));
     h.columns.push_back(it != rows.end() ? it->second : std::vector<double>{});

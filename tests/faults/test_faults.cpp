@@ -381,8 +381,8 @@ TEST(FaultsReport, ARerunRedoesWhatIsDamagedAndSaysWhy) {
       {"runs/1/scenario.resolved.yaml", 6,
        "run 1: redone: scenario.resolved.yaml: missing (summary.json lists it): deleted", "(1 simulated)", "(0 drawn)"},
       {"runs/1", std::string::npos, "run 1: redone: {W}/runs/1 is missing", "(1 simulated)", "(0 drawn)"},
-      {fig, 1, "figures " + fig + ": redone: " + fig + ": does not match its hash in manifest.json", "(0 simulated)",
-       "(1 drawn)"},
+      {fig, 1, "figures " + fig + ": redone: " + fig + ": content does not match its hash in manifest.json",
+       "(0 simulated)", "(1 drawn)"},
       {"thumbs/" + fig, 6, "figures " + fig + ": redone: thumbs/" + fig + ": missing", "(0 simulated)", "(1 drawn)"},
       {"manifest.json", 1, "{W}/manifest.json: damaged (not valid JSON", "(0 simulated)", all_drawn},
       {"manifest.json", 5,
@@ -448,7 +448,7 @@ TEST(FaultsSweep, AResumeRedoesDamagedResultsAndParts) {
        "{W}/results.csv: {ROWS} rows, results.check.json says 4: truncated or edited: the sweep is run again"},
       {"results.csv", 4, "{W}/results.csv: content does not match its hash in results.check.json"},
       {"results.csv", 5,
-       "{W}/results.csv: 0 rows, results.check.json says 4: truncated or edited: the sweep is run again"},
+       "{W}/results.csv: empty, results.check.json says {BYTES} bytes: emptied: the sweep is run again"},
       {"results.check.json", 6,
        "{W}/results.check.json: missing: results.csv cannot be checked: the sweep is run again"},
       {"results.check.json", 1, "{W}/results.check.json: damaged (not the JSON tres writes): the sweep is run again"},
@@ -464,6 +464,8 @@ TEST(FaultsSweep, AResumeRedoesDamagedResultsAndParts) {
     note.replace(note.find("{W}"), 3, w.string());
     if (const auto at = note.find("{ROWS}"); at != std::string::npos)
       note.replace(at, 6, std::to_string(rows_of(slurp(w / c.file))));
+    if (const auto at = note.find("{BYTES}"); at != std::string::npos)
+      note.replace(at, 7, std::to_string(results.size()));
     if (c.file == "results.csv") {  // merge refuses it too
       const auto m = run_tres("sweep merge " + w.string() + " -o " + (tmp / "m").string(), tmp);
       ++counts.tried;

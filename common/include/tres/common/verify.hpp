@@ -29,6 +29,25 @@ struct FileRecord {
 /// The record of a file named `name` holding `content` (rows counted when the name ends in .csv).
 [[nodiscard]] FileRecord file_record(std::string_view name, std::string_view content);
 
+/// A file's record as an index of tres's outputs states it: summary.json (a run directory) and
+/// results.check.json (a sweep) give its size, rows and hash; the report's manifest.json only
+/// the hash.
+struct StatedRecord {
+  std::optional<std::uint64_t> bytes;
+  std::optional<std::uint64_t> rows;  ///< CSV only
+  std::string hash;
+};
+
+/// The one staleness test of tres's outputs: whether the file `root`/`name` still is what the
+/// index `index` ("summary.json", "results.check.json", "manifest.json") recorded of it when it
+/// was written. "" when it is; otherwise why, in the same words whichever index recorded it
+/// ("history.csv: 311 rows, summary.json says 725: truncated or edited"). Size and rows are
+/// compared before the hash because they say how the file was damaged. `found_hash`, when
+/// given, gets the file's hash as found (when it could be read).
+[[nodiscard]] std::string record_problem(const std::filesystem::path& root, std::string_view name,
+                                         const StatedRecord& stated, std::string_view index,
+                                         std::string* found_hash = nullptr);
+
 /// Puts the self hash into `text`, which holds `"self_hash": "0000000000000000"` exactly once:
 /// the hash of `text` as given replaces the zeros. Throws InternalError if the placeholder is
 /// not there exactly once.

@@ -29,7 +29,7 @@ struct History {
   /// The same by the schema's column (tres/model/history_schema.hpp): a misspelt name does not compile.
   [[nodiscard]] const std::vector<double>& column(model::Column c) const { return column(model::name(c)); }
   /// Throws one tres::InputError listing every absent column, "needed by <purpose>".
-  void require(std::span<const std::string_view> names, std::string_view purpose) const;
+  void require(std::span<const model::Column> wanted, std::string_view purpose) const;
 };
 
 /// A named event time from summary.json (null times are left out).

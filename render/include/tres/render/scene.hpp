@@ -37,7 +37,7 @@ struct ScenePose {
 class SceneTrack {
  public:
   /// The history columns a scene needs.
-  static std::span<const std::string_view> required_columns();
+  static std::span<const model::Column> required_columns();
   /// Throws tres::InputError (via History::require) when a column is missing.
   SceneTrack(const History& history, const BodySizes& sizes);
   [[nodiscard]] ScenePose at_row(std::size_t row) const;
@@ -79,7 +79,7 @@ struct SceneState {
 /// earlier row's value between rows; everything else is interpolated.
 class StateTrack {
  public:
-  static std::span<const std::string_view> required_columns();
+  static std::span<const model::Column> required_columns();
   /// Throws tres::InputError naming history.csv when a column is missing or it has no rows.
   explicit StateTrack(const History& history);
   [[nodiscard]] SceneState at_row(std::size_t row) const;

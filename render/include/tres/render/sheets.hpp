@@ -100,8 +100,8 @@ class FigureMaker {
 };
 
 /// Columns each sheet needs (an absent one is an InputError naming history.csv).
-[[nodiscard]] std::span<const std::string_view> result_sheet_columns();
-[[nodiscard]] std::span<const std::string_view> conditions_sheet_columns();
+[[nodiscard]] std::span<const model::Column> result_sheet_columns();
+[[nodiscard]] std::span<const model::Column> conditions_sheet_columns();
 
 /// "Nos. 1, 22, and 23", "Nos. 2 through 5", "No. 17", "Nos. 20 and 21".
 [[nodiscard]] std::string condition_list(std::span<const std::string> conditions);
