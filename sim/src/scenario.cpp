@@ -62,17 +62,6 @@ double read_value(const YamlContext& c, const YAML::Node& n, const std::string& 
   return *v;
 }
 
-// The numeric aircraft and output fields: the one table of their units and ranges, which a
-// scenario file (parse_aircraft) and a setting (apply_setting: --set, a sweep) both read.
-struct AircraftField {
-  std::string_view name;
-  FieldUnit unit;               ///< how the value is read
-  double lo, hi;                ///< its range, in range_unit
-  bool lo_exclusive;            ///< lo itself is not allowed
-  std::string_view range_unit;  ///< the unit the range and its message are in
-  double to_range;              ///< internal value * to_range = the value in range_unit
-};
-
 constexpr AircraftField kAircraftFields[] = {
     {"PA2", kAltitude, 0.0, checks::kMaxAltitude_ft, true, "ft", 1.0},
     {"airspeed", kSpeed, 0.0, 3000.0, false, "ft/s", 1.0},
@@ -538,6 +527,8 @@ void apply_setting(Scenario& s, const std::string& name, const std::string& valu
   check_start(s, where);
   check_history_rows(s, where, name);
 }
+
+std::span<const AircraftField> aircraft_fields() { return kAircraftFields; }
 
 std::span<const SettableField> settable_fields() {
   static const std::vector<SettableField> fields = [] {

@@ -10,7 +10,10 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "tres/sim/parameters.hpp"
+#include "tres/sim/scenario.hpp"
 
 namespace tres::sim {
 namespace {
@@ -77,6 +80,73 @@ TEST(ParameterDoc, ChoiceMarksFollowTheModelDocument) {
   // in the header but had it in `tres params`).
   ASSERT_NE(find_parameter("XJR1"), nullptr);
   EXPECT_TRUE(find_parameter("XJR1")->choice);
+}
+
+std::string read_source(const std::string& relative) {
+  std::ifstream in(std::string(TRES_SOURCE_DIR) + "/" + relative);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// A number as docs/scenario-format.md writes it: shortest form, U+2212 for the minus.
+std::string doc_number(double v) {
+  const std::string t = fmt::format("{:g}", std::abs(v));
+  return v < 0 ? "\u2212" + t : t;
+}
+
+// The aircraft fields' table (sim::aircraft_fields(), which the reader and --set check with)
+// is the one docs/scenario-format.md's `aircraft` table and its output table state: each row's
+// unit is the table's and its "allowed" column starts with the table's range.
+TEST(AircraftFieldDoc, EveryRangeInTheFormatDocumentIsTheTables) {
+  const std::string doc = read_source("docs/scenario-format.md");
+  ASSERT_FALSE(doc.empty()) << "docs/scenario-format.md not found";
+  ASSERT_FALSE(aircraft_fields().empty());
+  for (const AircraftField& f : aircraft_fields()) {
+    SCOPED_TRACE(std::string(f.name));
+    const std::string start = fmt::format("| `{}` | ", f.name);
+    const auto at = doc.find(start);
+    ASSERT_NE(at, std::string::npos) << "no row for the field";
+    const std::string row = doc.substr(at, doc.find('\n', at) - at);
+    std::vector<std::string> cells;
+    for (std::size_t b = 1, e; (e = row.find('|', b)) != std::string::npos; b = e + 1) {
+      std::string c = row.substr(b, e - b);
+      c.erase(0, c.find_first_not_of(' '));
+      c.erase(c.find_last_not_of(' ') + 1);
+      cells.push_back(c);
+    }
+    ASSERT_EQ(cells.size(), 4U) << row;
+    EXPECT_EQ(cells[2], f.range_unit) << row;
+    const std::string range = f.lo_exclusive
+                                  ? fmt::format("{} < {} \u2264 {}", doc_number(f.lo), f.name, doc_number(f.hi))
+                                  : fmt::format("{} to {}", doc_number(f.lo), doc_number(f.hi));
+    EXPECT_TRUE(cells[3].starts_with(range)) << "the document says '" << cells[3] << "', the table " << range;
+  }
+}
+
+bool is_parameter(std::string_view name) {
+  if (find_parameter(name) != nullptr) return true;
+  for (const auto& named : named_parameter_table())
+    if (named.name == name) return true;
+  return false;
+}
+
+// And every name a setting takes besides the parameters is in the document's list of overrides.
+TEST(AircraftFieldDoc, EverySettableFieldIsListedUnderOverrides) {
+  const std::string doc = read_source("docs/scenario-format.md");
+  const auto begin = doc.find("## Overrides");
+  ASSERT_NE(begin, std::string::npos);
+  const std::string section = doc.substr(begin, doc.find("\n## ", begin + 1) - begin);
+  for (const SettableField& f : settable_fields()) {
+    const std::string name(f.name);
+    if (name.starts_with("WA")) {
+      EXPECT_NE(section.find("`WA1..WA3`"), std::string::npos);
+    } else if (name.starts_with("DVA")) {
+      EXPECT_NE(section.find("`DVA1..DVA3`"), std::string::npos);
+    } else if (!is_parameter(name)) {  // a parameter (TRF) is "any parameter name above"
+      EXPECT_NE(section.find("`" + name + "`"), std::string::npos) << name;
+    }
+  }
 }
 
 }  // namespace

@@ -66,6 +66,20 @@ void apply_set_option(Scenario& s, const std::string& name_equals_value, const s
 /// Replaces an aircraft table column (WA1..WA3, DVA1..DVA3) by a constant, internal units.
 void set_table_column(Scenario& s, const std::string& column, double value);
 
+/// A numeric aircraft or output field: the one table of their units and ranges, which a scenario
+/// file and a setting (--set, a sweep) both read, and which docs/scenario-format.md's tables are
+/// held to by a test (tests/sim/test_scenario_parameter_doc.cpp).
+struct AircraftField {
+  std::string_view name;
+  FieldUnit unit;               ///< how the value is read
+  double lo, hi;                ///< its range, in range_unit
+  bool lo_exclusive;            ///< lo itself is not allowed
+  std::string_view range_unit;  ///< the unit the range and its message are in
+  double to_range;              ///< internal value * to_range = the value in range_unit
+};
+/// PA2, airspeed, flight_path_angle, THAV, THAB, THAR, dt.
+[[nodiscard]] std::span<const AircraftField> aircraft_fields();
+
 /// A name a setting (--set, a sweep variable) takes besides the parameters' and the named
 /// choices: the aircraft's numeric fields, the table columns given as constants and the timing
 /// fields, with the unit a bare number of it is read in. From the reader's own tables, so that a
