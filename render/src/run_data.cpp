@@ -317,6 +317,18 @@ void History::require(std::span<const model::Column> wanted, std::string_view pu
   }
 }
 
+HistoryColumns::HistoryColumns(const History& history, std::span<const model::Column> wanted,
+                               std::string_view purpose) {
+  history.require(wanted, purpose);
+  for (const model::Column c : wanted) columns_[model::index(c)] = &history.column(c);
+}
+
+const std::vector<double>& HistoryColumns::operator[](model::Column c) const {
+  const std::vector<double>* column = columns_[model::index(c)];
+  if (column == nullptr) throw InternalError(fmt::format("column {} was not asked for", model::name(c)));
+  return *column;
+}
+
 bool Outcome::has(std::string_view key) const noexcept { return std::binary_search(keys.begin(), keys.end(), key); }
 
 std::optional<double> Summary::event(std::string_view name) const {

@@ -39,18 +39,17 @@ BodySizes BodySizes::from(const Scenario& scenario) {
 
 std::span<const model::Column> SceneTrack::required_columns() { return kColumns; }
 
-SceneTrack::SceneTrack(const History& history, const BodySizes& sizes) : history_(history), sizes_(sizes) {
-  history.require(kColumns, "the trajectory views");
-}
+SceneTrack::SceneTrack(const History& history, const BodySizes& sizes)
+    : columns_(history, kColumns, "the trajectory views"), sizes_(sizes) {}
 
 std::size_t SceneTrack::row_at(double t_s) const {
-  const auto& t = history_.column(model::Column::T);
+  const auto& t = columns_[model::Column::T];
   const auto it = std::lower_bound(t.begin(), t.end(), t_s - 1e-9);
   return it == t.end() ? t.size() - 1 : static_cast<std::size_t>(it - t.begin());
 }
 
 ScenePose SceneTrack::at_row(std::size_t r) const {
-  const auto v = [&](model::Column c) { return history_.column(c)[r]; };
+  const auto v = [&](model::Column c) { return columns_[c][r]; };
   using enum model::Column;
   ScenePose p;
   p.t_s = v(T);
@@ -96,14 +95,13 @@ Eigen::Quaterniond aircraft_attitude(double thav_deg, double thab_deg, double th
 
 std::span<const model::Column> StateTrack::required_columns() { return kStateColumns; }
 
-StateTrack::StateTrack(const History& history) : history_(history), t_(nullptr) {
-  history.require(required_columns(), "the animation");
+StateTrack::StateTrack(const History& history) : columns_(history, required_columns(), "the animation"), t_(nullptr) {
   if (history.rows() == 0) throw InputError(history.file.string(), "", "no rows: nothing to animate");
   t_ = &history.column(model::Column::T);
 }
 
 SceneState StateTrack::at_row(std::size_t r) const {
-  const auto v = [&](model::Column c) { return history_.column(c)[r]; };
+  const auto v = [&](model::Column c) { return columns_[c][r]; };
   using enum model::Column;
   SceneState s;
   s.t_s = v(T);
@@ -149,7 +147,7 @@ SceneState StateTrack::at(double t_s) const {
 
 double StateTrack::max_rail_travel_ft() const noexcept {
   double m = 0.0;
-  for (const double v : history_.column(model::Column::S)) {
+  for (const double v : columns_[model::Column::S]) {
     if (std::isfinite(v)) m = std::max(m, v);
   }
   return m;

@@ -100,7 +100,7 @@ class RenderFigureDrawer final : public FigureDrawer {
     fig->metadata["reconstruction_note"] = note;
     writer_.post([fig, pngs, thumb, note, written = std::move(written)] {
       for (const fs::path& png : pngs) {
-        image::write_png(png, fig->image, fig->metadata, {.compression_level = 6, .filter = image::PngFilter::kSub});
+        image::write_png(png, fig->image, fig->metadata, {.compression_level = 1, .filter = image::PngFilter::kSub});
       }
       if (!thumb.empty()) {
         image::write_png(thumb, shrink(fig->image, kThumbFactor),

@@ -32,6 +32,19 @@ struct History {
   void require(std::span<const model::Column> wanted, std::string_view purpose) const;
 };
 
+/// The columns a drawing reads row by row, each looked up by name once: a track that looked up
+/// its 18 to 26 columns by name for every row spent a twentieth of `tres report` comparing
+/// strings. Checks them with History::require on construction (one error listing the absent).
+class HistoryColumns {
+ public:
+  HistoryColumns(const History& history, std::span<const model::Column> wanted, std::string_view purpose);
+  /// One of the `wanted` columns (any other is a bug: InternalError).
+  [[nodiscard]] const std::vector<double>& operator[](model::Column c) const;
+
+ private:
+  std::array<const std::vector<double>*, model::kColumnCount> columns_{};
+};
+
 /// A named event time from summary.json (null times are left out).
 struct Event {
   std::string name;

@@ -45,7 +45,7 @@ class SceneTrack {
   [[nodiscard]] std::size_t row_at(double t_s) const;
 
  private:
-  const History& history_;
+  HistoryColumns columns_;
   BodySizes sizes_;
 };
 
@@ -91,7 +91,7 @@ class StateTrack {
   [[nodiscard]] double max_rail_travel_ft() const noexcept;
 
  private:
-  const History& history_;
+  HistoryColumns columns_;
   const std::vector<double>* t_;
 };
 
