@@ -22,7 +22,7 @@ endforeach()
 add_executable(bench_change_one_pixel change_one_pixel.cpp)
 target_link_libraries(bench_change_one_pixel PRIVATE tres::image tres_warnings)
 
-# Not a Google Benchmark either: the work-precision study of docs/integrator.md (DOPRI5 and BS23
+# Not a Google Benchmark either: the work-precision study of docs/integrator.md (DOPRI5, BS23, DOP853
 # at rtol 1e-5 to 1e-10 against a tight solution); bench/work_precision_svg.py draws its CSV.
 add_executable(work_precision work_precision.cpp)
 target_link_libraries(work_precision PRIVATE tres::sim tres_warnings fmt::fmt)

@@ -1,11 +1,16 @@
 // The work-precision study of docs/integrator.md (issue 18, item 3): condition 1
-// (report/conditions/condition-01.yaml) integrated by DOPRI5 and by Bogacki-Shampine 3(2) at
-// rtol 1e-5 to 1e-10 (atol = rtol / 10, the default's ratio), each against a tight DOPRI5
-// solution (rtol 1e-12, atol 1e-13). For each: the largest event-time error (every named event
-// and every rail and line event), the largest track error (the crewman's and the rocket's CG
-// in E, ft, over the output rows both runs have), derivative evaluations, and the fastest of N
-// runs without output (the benchmark's measure). Prints a Markdown table; with a file argument
-// also writes it as CSV (bench/work_precision_svg.py draws the diagram from that).
+// (report/conditions/condition-01.yaml) integrated by DOPRI5, by Bogacki-Shampine 3(2) and by
+// Dormand-Prince 8(5,3) at rtol 1e-5 to 1e-10 (atol = rtol / 10, the default's ratio), each
+// against a tight DOPRI5 solution (rtol 1e-12, atol 1e-13). For each: the largest event-time
+// error (every named event and every rail and line event), the largest track error (the
+// crewman's and the rocket's CG in E, ft, over the output rows both runs have), derivative
+// evaluations (with the output rows), accepted and rejected steps, and the fastest of N runs
+// without output (the benchmark's measure). Prints a Markdown table; with a file argument also
+// writes it as CSV (bench/work_precision_svg.py draws the diagram from that).
+//
+// Then the head-to-head: DOPRI5 at the default rtol 1e-8 against DOP853 at the loosest rtol that
+// keeps the model's accuracy (events within 1e-7 s, tracks within 1e-4 ft), timed alternately,
+// run for run, so that a shared machine's changing load falls on both alike.
 //
 //   build/bin/work_precision [CSV] [N]      (N repetitions for the time, default 20)
 #include <algorithm>
@@ -32,6 +37,7 @@ struct Point {
   double rtol;
   long evaluations;
   long steps;
+  long rejected;
   double event_error_s;
   double track_error_ft;
   double time_ms;
@@ -82,18 +88,29 @@ double track_error(const History& h, const History& ref) {
   return worst;
 }
 
+double run_ms(const Scenario& s, const RunOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunResult r = simulate(s.params, s.motion(), o);
+  const auto t1 = std::chrono::steady_clock::now();
+  if (r.events.end_s <= 0.0) std::abort();  // keeps the run
+  return std::chrono::duration<double, std::milli>(t1 - t0).count();
+}
+
 double fastest_ms(const Scenario& s, RunOptions o, int n) {
   o.recording = Recording::none;
   double best = 1e300;
-  for (int i = 0; i < n; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const RunResult r = simulate(s.params, s.motion(), o);
-    const auto t1 = std::chrono::steady_clock::now();
-    if (r.events.end_s <= 0.0) std::abort();  // keeps the run
-    best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
-  }
+  for (int i = 0; i < n; ++i) best = std::min(best, run_ms(s, o));
   return best;
 }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+/// The model's accuracy (docs/integrator.md): every event within 1e-7 s, every track within 1e-4 ft.
+bool accurate(const Point& p) { return p.events_match && p.event_error_s <= 1e-7 && p.track_error_ft <= 1e-4; }
 
 }  // namespace
 
@@ -110,14 +127,15 @@ int main(int argc, char** argv) {
   const RunResult ref = simulate(s.params, s.motion(), tight);
 
   std::vector<Point> points;
-  for (const auto& [name, method] : {std::pair{"DOPRI5", Integrator::dopri5}, std::pair{"BS23", Integrator::bs23}}) {
+  for (const auto& [name, method] : {std::pair{"DOPRI5", Integrator::dopri5}, std::pair{"BS23", Integrator::bs23},
+                                     std::pair{"DOP853", Integrator::dop853}}) {
     for (const double rtol : {1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
       RunOptions o = base;
       o.integrator = method;
       o.rtol = rtol;
       o.atol = rtol / 10.0;
       const RunResult r = simulate(s.params, s.motion(), o);
-      Point p{name, rtol, r.derivative_evaluations, r.steps_accepted, 0.0, 0.0, 0.0, true};
+      Point p{name, rtol, r.derivative_evaluations, r.steps_accepted, r.steps_rejected, 0.0, 0.0, 0.0, true};
       p.event_error_s = event_error(r.events, ref.events, p.events_match);
       p.track_error_ft = track_error(r.history, ref.history);
       p.time_ms = fastest_ms(s, o, n);
@@ -127,18 +145,47 @@ int main(int argc, char** argv) {
 
   fmt::print("Condition 1 against DOPRI5 at rtol 1e-12 ({} evaluations); atol = rtol / 10; time: fastest of {}\n\n",
              ref.derivative_evaluations, n);
-  fmt::print("| method | rtol | evaluations | steps | event error (s) | track error (ft) | time (ms) |\n");
-  fmt::print("|---|---:|---:|---:|---:|---:|---:|\n");
+  fmt::print("| method | rtol | evaluations | steps | rejected | event error (s) | track error (ft) | time (ms) |\n");
+  fmt::print("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Point& p : points) {
-    fmt::print("| {} | {:.0e} | {} | {} | {:.1e}{} | {:.1e} | {:.3f} |\n", p.method, p.rtol, p.evaluations, p.steps,
-               p.event_error_s, p.events_match ? "" : " (events differ)", p.track_error_ft, p.time_ms);
+    fmt::print("| {} | {:.0e} | {} | {} | {} | {:.1e}{} | {:.1e} | {:.3f} |\n", p.method, p.rtol, p.evaluations,
+               p.steps, p.rejected, p.event_error_s, p.events_match ? "" : " (events differ)", p.track_error_ft,
+               p.time_ms);
   }
+
+  // The head-to-head, alternately: DOPRI5 at 1e-8, DOP853 at its loosest accurate rtol, 10 n times.
+  const Point* dop853 = nullptr;
+  for (const Point& p : points)
+    if (std::string(p.method) == "DOP853" && accurate(p) && (!dop853 || p.rtol > dop853->rtol)) dop853 = &p;
+  if (dop853) {
+    RunOptions a = base, b = base;
+    a.recording = b.recording = Recording::none;
+    b.integrator = Integrator::dop853;
+    b.rtol = dop853->rtol;
+    b.atol = dop853->rtol / 10.0;
+    std::vector<double> ta, tb;
+    for (int i = 0; i < 10 * n; ++i) {
+      ta.push_back(run_ms(s, a));
+      tb.push_back(run_ms(s, b));
+    }
+    // Without output rows, as timed: DOP853 then forms its dense output only for the events.
+    const long ea = simulate(s.params, s.motion(), a).derivative_evaluations;
+    const long eb = simulate(s.params, s.motion(), b).derivative_evaluations;
+    fmt::print(
+        "\nAlternately, {} runs each without output: DOPRI5 at rtol 1e-08 ({} evaluations) fastest {:.3f} ms, "
+        "median {:.3f} ms; DOP853 at rtol {:.0e} ({} evaluations) fastest {:.3f} ms, median {:.3f} ms\n",
+        ta.size(), ea, *std::min_element(ta.begin(), ta.end()), median(ta), dop853->rtol, eb,
+        *std::min_element(tb.begin(), tb.end()), median(tb));
+  } else {
+    fmt::print("\nDOP853 meets the accuracy at none of these rtol\n");
+  }
+
   if (!csv.empty()) {
     std::ofstream out(csv);
-    out << "method,rtol,evaluations,steps,event_error_s,track_error_ft,time_ms,events_match\n";
+    out << "method,rtol,evaluations,steps,rejected,event_error_s,track_error_ft,time_ms,events_match\n";
     for (const Point& p : points) {
-      out << fmt::format("{},{:g},{},{},{:.6e},{:.6e},{:.6f},{}\n", p.method, p.rtol, p.evaluations, p.steps,
-                         p.event_error_s, p.track_error_ft, p.time_ms, p.events_match ? 1 : 0);
+      out << fmt::format("{},{:g},{},{},{},{:.6e},{:.6e},{:.6f},{}\n", p.method, p.rtol, p.evaluations, p.steps,
+                         p.rejected, p.event_error_s, p.track_error_ft, p.time_ms, p.events_match ? 1 : 0);
     }
     if (!out) {
       std::fprintf(stderr, "work_precision: cannot write %s\n", csv.c_str());

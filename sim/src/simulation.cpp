@@ -17,6 +17,7 @@
 #include "tres/common/error.hpp"
 #include "tres/sim/bs23.hpp"
 #include "tres/sim/constants.hpp"
+#include "tres/sim/dop853.hpp"
 #include "tres/sim/dopri5.hpp"
 #include "tres/sim/validate.hpp"
 
@@ -109,6 +110,19 @@ class Runner {
   void f(double t, const State& y, State& dy) {
     sys_.evaluate(t, y, ph_, *last_);
     dy = last_->dy;
+  }
+  // The state at t inside the step just taken. A stepper whose dense output needs stages of its
+  // own (Dop853) forms them on the first call of a step, with a derivative that evaluates into a
+  // snapshot of its own: *last_ must stay the step's end, the next step's start.
+  State dense(double t) {
+    if constexpr (requires(Stepper & s, void (*rhs)(double, const State&, State&)) { s.prepare_dense(rhs); }) {
+      rk_.prepare_dense([this](double ts, const State& y, State& dy) {
+        Snapshot s;
+        sys_.evaluate(ts, y, ph_, s);
+        dy = s.dy;
+      });
+    }
+    return rk_.dense(t);
   }
   // k1 at the current (t, y), and the snapshot it came from, after a change of equations.
   void restart() {
@@ -401,7 +415,7 @@ class Runner {
       const double te = locate_root(
           [&](double t) {
             Snapshot s;
-            sys_.evaluate(t, rk_.dense(t), ph_, s);
+            sys_.evaluate(t, dense(t), ph_, s);
             rk_.count_evaluation();
             return values(s)[i];
           },
@@ -414,7 +428,7 @@ class Runner {
 
     if (first != Ev::count) {
       emit_outputs_before(t_event);
-      y_ = rk_.dense(t_event);
+      y_ = dense(t_event);
       normalize(y_, t_event);
       t_ = t_event;
       apply(first, t_event);
@@ -486,7 +500,7 @@ class Runner {
     for (;;) {
       const double to = output_time(next_output_);
       if (to >= t_end - kSameInstant_s) break;
-      record(to, rk_.dense(to));  // advances next_output_
+      record(to, dense(to));  // advances next_output_
     }
   }
   void emit_output_at(double t) {
@@ -588,6 +602,10 @@ RunResult simulate(const Parameters& params, const AircraftMotion& aircraft, con
     throw InputError("", std::move(problems));
   if (options.integrator == Integrator::bs23) {
     Runner<Bs23<kStateSize>> runner(params, aircraft, options);
+    return runner.run();
+  }
+  if (options.integrator == Integrator::dop853) {
+    Runner<Dop853<kStateSize>> runner(params, aircraft, options);
     return runner.run();
   }
   Runner<Dopri5<kStateSize>> runner(params, aircraft, options);

@@ -19,11 +19,12 @@ enum class Recording {
   history,  ///< every output row
 };
 
-/// The integration method. DOPRI5 is the model's; BS23 is there for the work-precision study
-/// (docs/integrator.md) and is not offered by the command line.
+/// The integration method. DOPRI5 is the model's; BS23 and DOP853 are there for the
+/// work-precision study (docs/integrator.md) and are not offered by the command line.
 enum class Integrator {
   dopri5,  ///< Dormand-Prince 5(4), six derivatives a step (dopri5.hpp)
   bs23,    ///< Bogacki-Shampine 3(2), three a step (bs23.hpp)
+  dop853,  ///< Dormand-Prince 8(5,3), twelve a step and three for a dense output (dop853.hpp)
 };
 
 struct RunOptions {
