@@ -13,10 +13,14 @@
 // run for run, so that a shared machine's changing load falls on both alike.
 //
 //   build/bin/work_precision [CSV] [N]      (N repetitions for the time, default 20)
+//   build/bin/work_precision --all-conditions
+//                       every report condition, DOPRI5 at 1e-8 and DOP853 at 1e-8 and 1e-7 against
+//                       its own tight solution: whether the accuracy holds beyond condition 1
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -112,9 +116,60 @@ double median(std::vector<double> v) {
 /// The model's accuracy (docs/integrator.md): every event within 1e-7 s, every track within 1e-4 ft.
 bool accurate(const Point& p) { return p.events_match && p.event_error_s <= 1e-7 && p.track_error_ft <= 1e-4; }
 
+/// Each report condition at the default and DOP853's candidates, against its own tight solution.
+int all_conditions() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(TRES_SOURCE_DIR "/report/conditions"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  struct Candidate {
+    const char* method;
+    Integrator integrator;
+    double rtol;
+  };
+  const Candidate candidates[] = {
+      {"DOPRI5", Integrator::dopri5, 1e-8}, {"DOP853", Integrator::dop853, 1e-8}, {"DOP853", Integrator::dop853, 1e-7}};
+  fmt::print("| condition | method | rtol | evaluations | event error (s) | track error (ft) | time (ms) |\n");
+  fmt::print("|---|---|---:|---:|---:|---:|---:|\n");
+  double worst_event[3] = {}, worst_track[3] = {}, total_ms[3] = {};
+  bool all_match[3] = {true, true, true};
+  for (const auto& file : files) {
+    const Scenario s = load_scenario(file);
+    RunOptions base;
+    base.output_dt_s = s.output_dt_s;
+    RunOptions tight = base;
+    tight.rtol = 1e-12;
+    tight.atol = 1e-13;
+    const RunResult ref = simulate(s.params, s.motion(), tight);
+    for (std::size_t k = 0; k < std::size(candidates); ++k) {
+      RunOptions o = base;
+      o.integrator = candidates[k].integrator;
+      o.rtol = candidates[k].rtol;
+      o.atol = candidates[k].rtol / 10.0;
+      const RunResult r = simulate(s.params, s.motion(), o);
+      bool match = true;
+      const double ev = event_error(r.events, ref.events, match), tr = track_error(r.history, ref.history);
+      const double ms = fastest_ms(s, o, 5);
+      worst_event[k] = std::max(worst_event[k], ev);
+      worst_track[k] = std::max(worst_track[k], tr);
+      total_ms[k] += ms;
+      all_match[k] = all_match[k] && match;
+      fmt::print("| {} | {} | {:.0e} | {} | {:.1e}{} | {:.1e} | {:.3f} |\n", file.stem().string(), candidates[k].method,
+                 candidates[k].rtol, r.derivative_evaluations, ev, match ? "" : " (events differ)", tr, ms);
+    }
+  }
+  for (std::size_t k = 0; k < std::size(candidates); ++k) {
+    fmt::print("{} at {:.0e}: worst event error {:.1e} s, worst track error {:.1e} ft{}, {:.1f} ms for all {}\n",
+               candidates[k].method, candidates[k].rtol, worst_event[k], worst_track[k],
+               all_match[k] ? "" : ", some events differ", total_ms[k], files.size());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--all-conditions") return all_conditions();
   const std::string csv = argc > 1 ? argv[1] : "";
   const int n = argc > 2 ? std::max(1, std::atoi(argv[2])) : 20;
   const Scenario s = load_scenario(TRES_SOURCE_DIR "/report/conditions/condition-01.yaml");
