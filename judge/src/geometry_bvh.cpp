@@ -271,10 +271,36 @@ std::int32_t TriangleBvh::build(std::int32_t first, std::int32_t count, std::vec
   return index;
 }
 
+namespace {
+/// The triangle nearest to the last segment query of a tree on this thread: a direct-mapped
+/// cache of a few trees. A clearance sweep asks one part about one primitive at closely spaced
+/// instants, so last time's nearest triangle is nearly always near this time's too.
+struct NearestHint {
+  const void* tree = nullptr;
+  std::int32_t triangle = -1;
+};
+NearestHint& nearest_hint(const void* tree) {
+  thread_local std::array<NearestHint, 16> hints{};
+  return hints[(reinterpret_cast<std::uintptr_t>(tree) >> 4) % hints.size()];
+}
+}  // namespace
+
 Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, double cutoff) const {
   Closest best;
   best.dist = cutoff;
   bool found = false;
+  std::int32_t best_i = -1;
+  // The hinted triangle's distance d_w is at least the answer's d*, so a node whose bound
+  // exceeds d_w holds nothing as near as d* and is skipped. Nodes whose bound is at most d_w
+  // are visited in the same order as without the hint, and a triangle is taken only on the
+  // same strict improvement, so the answer (the first nearest triangle in that order, its
+  // point and distance) is the one the plain walk finds, bit for bit; the hint only saves
+  // boxes and triangles. The bounds are below every contained triangle's distance by
+  // kBoundSlack, so a node holding a triangle at d* = d_w is never skipped.
+  NearestHint& hint = nearest_hint(this);
+  double warm = kInf;
+  if (hint.tree == this && hint.triangle >= 0 && static_cast<std::size_t>(hint.triangle) < tris_.size())
+    warm = segment_triangle(p0, p1, tris_[static_cast<std::size_t>(hint.triangle)]).dist;
   const Vector3d lo = p0.cwiseMin(p1);
   const Vector3d hi = p0.cwiseMax(p1);
   std::array<std::pair<std::int32_t, double>, 64> stack{};
@@ -282,15 +308,19 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
   stack[top++] = {0, segment_box_bound(p0, p1, lo, hi, nodes_[0].box)};
   while (top > 0) {
     const auto [n, bound] = stack[--top];
-    if (bound >= best.dist) continue;
+    if (bound >= best.dist || bound > warm) continue;
     const Node& node = nodes_[static_cast<std::size_t>(n)];
     if (node.count > 0) {
       for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
         const Closest c = segment_triangle(p0, p1, tris_[static_cast<std::size_t>(i)]);
         if (c.dist < best.dist) {
           best = c;
+          best_i = i;
           found = true;
-          if (best.dist == 0.0) return best;
+          if (best.dist == 0.0) {
+            hint = {this, i};
+            return best;
+          }
         }
       }
       continue;
@@ -308,6 +338,7 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
       stack[top++] = {r, br};
     }
   }
+  if (found) hint = {this, best_i};
   if (!found) best.dist = kInf;
   return best;
 }
