@@ -8,14 +8,14 @@
 // without output (the benchmark's measure). Prints a Markdown table; with a file argument also
 // writes it as CSV (bench/work_precision_svg.py draws the diagram from that).
 //
-// Then the head-to-head: DOPRI5 at the default rtol 1e-8 against DOP853 at the loosest rtol that
-// keeps the model's accuracy (events within 1e-7 s, tracks within 1e-4 ft), timed alternately,
-// run for run, so that a shared machine's changing load falls on both alike.
+// Then the head-to-head: DOPRI5 at rtol 1e-8 (the default until issue 18) against the default,
+// DOP853 at rtol 5e-9, timed alternately, run for run, so that a shared machine's changing load
+// falls on both alike.
 //
 //   build/bin/work_precision [CSV] [N]      (N repetitions for the time, default 20)
 //   build/bin/work_precision --all-conditions
-//                       every report condition, DOPRI5 at 1e-8 and DOP853 at 1e-8 and 1e-7 against
-//                       its own tight solution: whether the accuracy holds beyond condition 1
+//                       every report condition, DOPRI5 at 1e-8, the default (DOP853 at 5e-9) and
+//                       DOP853 at 1e-8 and 1e-7 against its own tight DOPRI5 solution
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -113,9 +113,6 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-/// The model's accuracy (docs/integrator.md): every event within 1e-7 s, every track within 1e-4 ft.
-bool accurate(const Point& p) { return p.events_match && p.event_error_s <= 1e-7 && p.track_error_ft <= 1e-4; }
-
 /// Each report condition at the default and DOP853's candidates, against its own tight solution.
 int all_conditions() {
   std::vector<std::filesystem::path> files;
@@ -127,15 +124,18 @@ int all_conditions() {
     Integrator integrator;
     double rtol;
   };
-  const Candidate candidates[] = {
-      {"DOPRI5", Integrator::dopri5, 1e-8}, {"DOP853", Integrator::dop853, 1e-8}, {"DOP853", Integrator::dop853, 1e-7}};
+  const Candidate candidates[] = {{"DOPRI5 (the default until issue 18)", Integrator::dopri5, 1e-8},
+                                  {"DOP853 (the default)", Integrator::dop853, RunOptions{}.rtol},
+                                  {"DOP853", Integrator::dop853, 1e-8},
+                                  {"DOP853", Integrator::dop853, 1e-7}};
   fmt::print("| condition | method | rtol | evaluations | event error (s) | track error (ft) | time (ms) |\n");
   fmt::print("|---|---|---:|---:|---:|---:|---:|\n");
-  double worst_event[3] = {}, worst_track[3] = {}, total_ms[3] = {};
-  bool all_match[3] = {true, true, true};
+  double worst_event[4] = {}, worst_track[4] = {}, total_ms[4] = {};
+  bool all_match[4] = {true, true, true, true};
   for (const auto& file : files) {
     const Scenario s = load_scenario(file);
     RunOptions base;
+    base.integrator = Integrator::dopri5;  // the reference's; each candidate sets its own
     base.output_dt_s = s.output_dt_s;
     RunOptions tight = base;
     tight.rtol = 1e-12;
@@ -174,6 +174,7 @@ int main(int argc, char** argv) {
   const int n = argc > 2 ? std::max(1, std::atoi(argv[2])) : 20;
   const Scenario s = load_scenario(TRES_SOURCE_DIR "/report/conditions/condition-01.yaml");
   RunOptions base;
+  base.integrator = Integrator::dopri5;  // the reference's; each row sets its own
   base.output_dt_s = s.output_dt_s;
 
   RunOptions tight = base;
@@ -208,32 +209,25 @@ int main(int argc, char** argv) {
                p.time_ms);
   }
 
-  // The head-to-head, alternately: DOPRI5 at 1e-8, DOP853 at its loosest accurate rtol, 10 n times.
-  const Point* dop853 = nullptr;
-  for (const Point& p : points)
-    if (std::string(p.method) == "DOP853" && accurate(p) && (!dop853 || p.rtol > dop853->rtol)) dop853 = &p;
-  if (dop853) {
-    RunOptions a = base, b = base;
-    a.recording = b.recording = Recording::none;
-    b.integrator = Integrator::dop853;
-    b.rtol = dop853->rtol;
-    b.atol = dop853->rtol / 10.0;
-    std::vector<double> ta, tb;
-    for (int i = 0; i < 10 * n; ++i) {
-      ta.push_back(run_ms(s, a));
-      tb.push_back(run_ms(s, b));
-    }
-    // Without output rows, as timed: DOP853 then forms its dense output only for the events.
-    const long ea = simulate(s.params, s.motion(), a).derivative_evaluations;
-    const long eb = simulate(s.params, s.motion(), b).derivative_evaluations;
-    fmt::print(
-        "\nAlternately, {} runs each without output: DOPRI5 at rtol 1e-08 ({} evaluations) fastest {:.3f} ms, "
-        "median {:.3f} ms; DOP853 at rtol {:.0e} ({} evaluations) fastest {:.3f} ms, median {:.3f} ms\n",
-        ta.size(), ea, *std::min_element(ta.begin(), ta.end()), median(ta), dop853->rtol, eb,
-        *std::min_element(tb.begin(), tb.end()), median(tb));
-  } else {
-    fmt::print("\nDOP853 meets the accuracy at none of these rtol\n");
+  // The head-to-head, alternately, 10 n times: the default until issue 18 (DOPRI5 at rtol 1e-8,
+  // atol 1e-9) and today's (RunOptions{}: DOP853 at 5e-9), without output rows, as timed.
+  RunOptions a = base, b;
+  a.rtol = 1e-8;
+  a.atol = 1e-9;
+  b.output_dt_s = s.output_dt_s;
+  a.recording = b.recording = Recording::none;
+  std::vector<double> ta, tb;
+  for (int i = 0; i < 10 * n; ++i) {
+    ta.push_back(run_ms(s, a));
+    tb.push_back(run_ms(s, b));
   }
+  const long ea = simulate(s.params, s.motion(), a).derivative_evaluations;
+  const long eb = simulate(s.params, s.motion(), b).derivative_evaluations;
+  fmt::print(
+      "\nAlternately, {} runs each without output: DOPRI5 at rtol 1e-08 ({} evaluations) fastest {:.3f} ms, "
+      "median {:.3f} ms; the default, DOP853 at rtol {:.0e} ({} evaluations), fastest {:.3f} ms, median {:.3f} ms\n",
+      ta.size(), ea, *std::min_element(ta.begin(), ta.end()), median(ta), b.rtol, eb,
+      *std::min_element(tb.begin(), tb.end()), median(tb));
 
   if (!csv.empty()) {
     std::ofstream out(csv);

@@ -126,19 +126,20 @@ std::vector<std::optional<double>> named(const tres::sim::Events& e) {
 }
 }  // namespace
 
-TEST(Dop853, ConditionOneEventsAgreeWithTheDefaultDopri5) {
-  // The whole model with DOP853 at rtol 1e-9 (atol 1e-10): the same events, in the same order, as
-  // the default run (DOPRI5 at 1e-8), each within 1e-7 s (the accuracy docs/integrator.md asks
-  // for; the default run itself is within 2.8e-8 s of a tight solution).
+TEST(Dop853, TheDefaultAgreesWithDopri5AndIsCheaper) {
+  // The whole model with the default (DOP853 at rtol 5e-9, atol 5e-10): the same events, in the
+  // same order, as DOPRI5 at rtol 1e-8 (the default until issue 18), each within 1e-7 s (the
+  // accuracy docs/integrator.md asks for; both are within 3e-8 s of a tight solution).
   namespace sim = tres::sim;
   const sim::Scenario s = sim::load_scenario(std::string(TRES_SOURCE_DIR) + "/report/conditions/condition-01.yaml");
   sim::RunOptions o;
   o.output_dt_s = s.output_dt_s;
-  const sim::RunResult ref = sim::simulate(s.params, s.motion(), o);
-  o.integrator = sim::Integrator::dop853;
-  o.rtol = 1e-9;
-  o.atol = 1e-10;
+  ASSERT_EQ(o.integrator, sim::Integrator::dop853);
   const sim::RunResult r = sim::simulate(s.params, s.motion(), o);
+  o.integrator = sim::Integrator::dopri5;
+  o.rtol = 1e-8;
+  o.atol = 1e-9;
+  const sim::RunResult ref = sim::simulate(s.params, s.motion(), o);
 
   EXPECT_EQ(r.end_reason, ref.end_reason);
   EXPECT_EQ(r.extracted, ref.extracted);
@@ -157,7 +158,7 @@ TEST(Dop853, ConditionOneEventsAgreeWithTheDefaultDopri5) {
   };
   same_list(r.events.rail, ref.events.rail);
   same_list(r.events.line, ref.events.line);
-  EXPECT_LT(worst, 1e-7);  // measured: 2.5e-8 (355 steps, 105 rejected)
-  // And it is cheaper: fewer evaluations than the default run's.
-  EXPECT_LT(r.derivative_evaluations, ref.derivative_evaluations);  // measured: 6,052 against 6,755
+  EXPECT_LT(worst, 1e-7);
+  // And it is cheaper: fewer evaluations than DOPRI5's.
+  EXPECT_LT(r.derivative_evaluations, ref.derivative_evaluations);
 }

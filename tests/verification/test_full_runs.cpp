@@ -64,8 +64,9 @@ EventTimes run_with(sim::RunOptions o) {
   return {r.events.deploy.value_or(NAN), r.events.emergence.value_or(NAN), r.events.apogee.value_or(NAN)};
 }
 
-EventTimes run_at(double rtol, double atol) {
+EventTimes run_at(double rtol, double atol, sim::Integrator integrator) {
   sim::RunOptions o;
+  o.integrator = integrator;
   o.rtol = rtol;
   o.atol = atol;
   return run_with(o);
@@ -77,13 +78,15 @@ EventTimes difference(const EventTimes& a, const EventTimes& b) {
 
 // The ladder rtol = 1e-6 ... 1e-11 with atol = rtol (fixed_atol < 0) or a fixed atol (what
 // `tres run --rtol` does: it sets rtol only); prints the table, returns the runs.
-std::vector<EventTimes> ladder(const std::vector<double>& rtols, double fixed_atol) {
+std::vector<EventTimes> ladder(const std::vector<double>& rtols, double fixed_atol,
+                               sim::Integrator integrator = sim::RunOptions{}.integrator) {
   std::vector<EventTimes> runs;
-  for (const double rtol : rtols) runs.push_back(run_at(rtol, fixed_atol < 0.0 ? rtol : fixed_atol));
+  for (const double rtol : rtols) runs.push_back(run_at(rtol, fixed_atol < 0.0 ? rtol : fixed_atol, integrator));
+  const char* method = integrator == sim::Integrator::dopri5 ? "DOPRI5" : "DOP853";
   if (fixed_atol < 0.0)
-    std::printf("  atol = rtol\n");
+    std::printf("  %s, atol = rtol\n", method);
   else
-    std::printf("  atol = %g\n", fixed_atol);
+    std::printf("  %s, atol = %g\n", method, fixed_atol);
   std::printf("  rtol     deploy (s)        |err|      emergence (s)     |err|      apogee (s)        |err|\n");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const EventTimes e = difference(runs[i], runs.back());
@@ -96,9 +99,10 @@ std::vector<EventTimes> ladder(const std::vector<double>& rtols, double fixed_at
 TEST(FullRun, EventTimesConvergeAsTheToleranceTightens) {
   // rtol (= atol) from 1e-6 to 1e-11; each run's event times against the 1e-11 run's. The
   // differences shrink with rtol down to the event location's own floor: events are bracketed
-  // to 1e-10 s (simulation.cpp kEventTol_s), so below ~2e-10 s they are noise, not trend.
+  // to 1e-10 s (simulation.cpp kEventTol_s), so below ~2e-10 s they are noise, not trend. The
+  // ladder is DOPRI5's (the model's method until issue 18, whose errors fall regularly).
   const std::vector<double> rtols{1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11};
-  const std::vector<EventTimes> runs = ladder(rtols, -1.0);
+  const std::vector<EventTimes> runs = ladder(rtols, -1.0, sim::Integrator::dopri5);
   const EventTimes& ref = runs.back();
   std::vector<EventTimes> err;
   for (const EventTimes& r : runs) err.push_back(difference(r, ref));
@@ -108,14 +112,29 @@ TEST(FullRun, EventTimesConvergeAsTheToleranceTightens) {
     EXPECT_LE(err[i].emergence, std::max(err[i - 1].emergence, kFloor_s)) << "rtol " << rtols[i];
     EXPECT_LE(err[i].apogee, std::max(err[i - 1].apogee, kFloor_s)) << "rtol " << rtols[i];
   }
+  // The default method's ladder: DOP853's errors fall less regularly (docs/integrator.md); below
+  // rtol 1e-9 its apogee settles at about 1e-9 s from the 1e-11 run (measured: 9.0e-10 s at
+  // 1e-9, 1.0e-9 s at 1e-10), so the apogee's floor there is 2e-9 s.
+  {
+    const std::vector<EventTimes> d853 = ladder(rtols, -1.0, sim::Integrator::dop853);
+    std::vector<EventTimes> e853;
+    for (const EventTimes& r : d853) e853.push_back(difference(r, d853.back()));
+    for (std::size_t i = 1; i + 1 < d853.size(); ++i) {
+      EXPECT_LE(e853[i].deploy, std::max(e853[i - 1].deploy, kFloor_s)) << "DOP853 rtol " << rtols[i];
+      EXPECT_LE(e853[i].emergence, std::max(e853[i - 1].emergence, kFloor_s)) << "DOP853 rtol " << rtols[i];
+      EXPECT_LE(e853[i].apogee, std::max(e853[i - 1].apogee, 2e-9)) << "DOP853 rtol " << rtols[i];
+    }
+    EXPECT_GT(e853[0].apogee, 10.0 * e853[3].apogee);
+  }
   // A trend, not noise: from 1e-6 to 1e-9 the emergence and apogee errors fall by more than
   // 10x (measured: emergence 7.2e-9 s -> 4.9e-11 s, apogee 1.2e-5 s -> 8.7e-9 s).
   EXPECT_GT(err[0].emergence, 10.0 * err[3].emergence);
   EXPECT_GT(err[0].apogee, 10.0 * err[3].apogee);
 
-  // At the default RunOptions tolerances the event times are within 1e-6 s of the tightest
-  // run (the issue's requirement). Measured with rtol 1e-8, atol 1e-9: 5.7e-11 s (deploy),
-  // 1.3e-10 s (emergence), 6.0e-8 s (apogee).
+  // At the default RunOptions (DOP853, rtol 5e-9, atol 5e-10) the event times are within 1e-6 s
+  // of DOPRI5's tightest run (the issue's requirement). Measured: 7.1e-11 s (deploy), 2.0e-11 s
+  // (emergence), 9.9e-10 s (apogee); DOPRI5 at rtol 1e-8, atol 1e-9, the default until issue 18:
+  // 5.7e-11, 1.3e-10 and 6.0e-8 s.
   const sim::RunOptions defaults;
   const EventTimes d = difference(run_with(defaults), ref);
   std::printf("  default RunOptions (rtol %g, atol %g): |err| deploy %.1e s, emergence %.1e s, apogee %.1e s\n",
@@ -129,7 +148,7 @@ TEST(FullRun, EventTimesConvergeAsTheToleranceTightens) {
 
   // For choosing the default: the same ladder with atol held at 1e-9, as `tres run --rtol`
   // does (information only; below rtol ~1e-9 the fixed atol dominates the error control).
-  (void)ladder(rtols, 1e-9);
+  (void)ladder(rtols, 1e-9, sim::Integrator::dopri5);
 }
 
 TEST(FullRun, TheReportsNumbersForTheStaticCase) {

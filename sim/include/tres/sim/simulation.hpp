@@ -19,8 +19,10 @@ enum class Recording {
   history,  ///< every output row
 };
 
-/// The integration method. DOPRI5 is the model's; BS23 and DOP853 are there for the
-/// work-precision study (docs/integrator.md) and are not offered by the command line.
+/// The integration method. DOP853 is the model's (since issue 18: at least the accuracy of DOPRI5 at
+/// rtol 1e-8 on every report condition, in 60 % of its time: docs/integrator.md, "Work and
+/// precision"); DOPRI5 and BS23 are there for the work-precision study and are not offered by
+/// the command line.
 enum class Integrator {
   dopri5,  ///< Dormand-Prince 5(4), six derivatives a step (dopri5.hpp)
   bs23,    ///< Bogacki-Shampine 3(2), three a step (bs23.hpp)
@@ -28,12 +30,13 @@ enum class Integrator {
 };
 
 struct RunOptions {
-  double rtol =
-      1e-8;  ///< integrator relative tolerance: deploy and emergence to ~1e-10 s, apogee to ~6e-8 s (docs/verification.md)
-  double atol = 1e-9;          ///< absolute tolerance, internal units
+  /// Integrator relative tolerance: every event of the 31 report conditions within 4e-8 s of a
+  /// tight solution (docs/integrator.md, docs/verification.md).
+  double rtol = 5e-9;
+  double atol = 5e-10;         ///< absolute tolerance, internal units (rtol / 10)
   double output_dt_s = 0.005;  ///< history interval
   Recording recording = Recording::history;
-  Integrator integrator = Integrator::dopri5;
+  Integrator integrator = Integrator::dop853;
   /// The aircraft's bounding box in A axes (ft) for the box_exit event (docs/model.md §7). By
   /// default the extent of the docs/aircraft.md layout; tres run passes the loaded model's bounds.
   Eigen::AlignedBox3d aircraft_box_A = model::fallback_aircraft_box_A();
