@@ -4,32 +4,19 @@
 
 #include <cmath>
 
+#include "oscillator.hpp"
 #include "tres/sim/bs23.hpp"
 
 using tres::sim::Bs23;
-using Vec2 = Eigen::Matrix<double, 2, 1>;
+using tres::sim::test::Oscillator;
+using tres::sim::test::Vec2;
 
 namespace {
-// Harmonic oscillator x'' = -w^2 x, x(0) = 1, x'(0) = 0: x = cos wt.
-struct Oscillator {
-  double w = 3.0;
-  void operator()(double, const Vec2& y, Vec2& dy) const { dy << y(1), -w * w * y(0); }
-};
-
 double error_at_2s(int steps) {
-  Oscillator f;
   Bs23<2> rk;
-  Vec2 y(1.0, 0.0), k1;
-  f(0.0, y, k1);
-  const double h = 2.0 / steps;
-  double t = 0.0;
-  for (int i = 0; i < steps; ++i) {
-    (void)rk.step(f, t, y, k1, h, {1e-300, 1e-300});
-    y = rk.y1();
-    k1 = rk.k7();
-    t += h;
-  }
-  return std::abs(y(0) - std::cos(3.0 * t));
+  Vec2 y(1.0, 0.0);
+  (void)tres::sim::test::fixed_steps(rk, y, 2.0 / steps, steps, Bs23<2>::Tolerance{1e-300, 1e-300});
+  return std::abs(y(0) - std::cos(3.0 * 2.0));
 }
 }  // namespace
 

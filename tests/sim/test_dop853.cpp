@@ -8,36 +8,23 @@
 #include <string>
 #include <vector>
 
+#include "oscillator.hpp"
 #include "tres/sim/dop853.hpp"
 #include "tres/sim/scenario.hpp"
 #include "tres/sim/simulation.hpp"
 
 using tres::sim::Dop853;
-using Vec2 = Eigen::Matrix<double, 2, 1>;
+using tres::sim::test::Oscillator;
+using tres::sim::test::Vec2;
 
 namespace {
-// Harmonic oscillator x'' = -w^2 x, x(0) = 1, x'(0) = 0: x = cos wt (as in test_bs23.cpp).
-struct Oscillator {
-  double w = 3.0;
-  void operator()(double, const Vec2& y, Vec2& dy) const { dy << y(1), -w * w * y(0); }
-};
-
 // Fixed steps to t = 2 s. The tolerance is loose so that every step counts as accepted and its
 // end derivative (FSAL) is formed: a rejected step does not make it.
 double error_at_2s(int steps) {
-  Oscillator f;
   Dop853<2> rk;
-  Vec2 y(1.0, 0.0), k1;
-  f(0.0, y, k1);
-  const double h = 2.0 / steps;
-  double t = 0.0;
-  for (int i = 0; i < steps; ++i) {
-    EXPECT_LE(rk.step(f, t, y, k1, h, {1.0, 1.0}), 1.0);
-    y = rk.y1();
-    k1 = rk.k7();
-    t += h;
-  }
-  return std::abs(y(0) - std::cos(3.0 * t));
+  Vec2 y(1.0, 0.0);
+  EXPECT_LE(tres::sim::test::fixed_steps(rk, y, 2.0 / steps, steps, Dop853<2>::Tolerance{1.0, 1.0}), 1.0);
+  return std::abs(y(0) - std::cos(3.0 * 2.0));
 }
 
 // The largest dense-output error over 20 interior points of one step of size h from t = 0.

@@ -3,30 +3,17 @@
 
 #include <cmath>
 
+#include "oscillator.hpp"
 #include "tres/sim/dopri5.hpp"
 
 using tres::sim::Dopri5;
-using Vec2 = Eigen::Matrix<double, 2, 1>;
+using tres::sim::test::Oscillator;
+using tres::sim::test::Vec2;
 
 namespace {
-// Harmonic oscillator x'' = -w^2 x, x(0) = 1, x'(0) = 0: x = cos wt.
-struct Oscillator {
-  double w = 3.0;
-  void operator()(double, const Vec2& y, Vec2& dy) const { dy << y(1), -w * w * y(0); }
-};
-
 double integrate(double h, int steps, Dopri5<2>& rk, Vec2& y) {
-  Oscillator f;
-  double t = 0.0;
-  Vec2 k1;
-  f(t, y, k1);
-  for (int i = 0; i < steps; ++i) {
-    (void)rk.step(f, t, y, k1, h, {1e-300, 1e-300});
-    y = rk.y1();
-    k1 = rk.k7();
-    t += h;
-  }
-  return t;
+  (void)tres::sim::test::fixed_steps(rk, y, h, steps, Dopri5<2>::Tolerance{1e-300, 1e-300});
+  return h * steps;
 }
 }  // namespace
 
