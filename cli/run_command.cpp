@@ -76,7 +76,9 @@ void add_run_commands(CLI::App& app, int& exit_code) {
                       "Override a parameter or aircraft field: NAME=VALUE (repeatable), e.g. THARV=63deg");
   run_cmd->add_option(
       "--rtol", args->rtol,
-      "Integrator relative tolerance (default 1e-8: every event time within 1e-7 s, apogee the least accurate)");
+      fmt::format("Integrator relative tolerance (default {:g}, with DOP853: every event of the report's conditions "
+                  "within 4e-8 s of a tight solution; docs/integrator.md)",
+                  sim::RunOptions{}.rtol));
   run_cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   run_cmd->footer("Writes DIR atomically: a temporary folder renamed into place when complete.");
   run_cmd->callback([args, &exit_code] {
