@@ -288,8 +288,7 @@ NearestHint& nearest_hint(const void* tree) {
 Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, double cutoff) const {
   Closest best;
   best.dist = cutoff;
-  bool found = false;
-  std::int32_t best_i = -1;
+  std::int32_t best_i = -1;  // the answer's triangle; -1 while none is nearer than the cutoff
   // The hinted triangle's distance d_w is at least the answer's d*, so a node whose bound
   // exceeds d_w holds nothing as near as d* and is skipped. Nodes whose bound is at most d_w
   // are visited in the same order as without the hint, and a triangle is taken only on the
@@ -316,7 +315,6 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
         if (c.dist < best.dist) {
           best = c;
           best_i = i;
-          found = true;
           if (best.dist == 0.0) {
             hint = {this, i};
             return best;
@@ -338,8 +336,10 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
       stack[top++] = {r, br};
     }
   }
-  if (found) hint = {this, best_i};
-  if (!found) best.dist = kInf;
+  if (best_i >= 0)
+    hint = {this, best_i};
+  else
+    best.dist = kInf;
   return best;
 }
 

@@ -95,9 +95,8 @@ Eigen::Quaterniond aircraft_attitude(double thav_deg, double thab_deg, double th
 
 std::span<const model::Column> StateTrack::required_columns() { return kStateColumns; }
 
-StateTrack::StateTrack(const History& history) : columns_(history, required_columns(), "the animation"), t_(nullptr) {
+StateTrack::StateTrack(const History& history) : columns_(history, required_columns(), "the animation") {
   if (history.rows() == 0) throw InputError(history.file.string(), "", "no rows: nothing to animate");
-  t_ = &history.column(model::Column::T);
 }
 
 SceneState StateTrack::at_row(std::size_t r) const {
@@ -120,7 +119,7 @@ SceneState StateTrack::at_row(std::size_t r) const {
 }
 
 SceneState StateTrack::at(double t_s) const {
-  const auto& t = *t_;
+  const auto& t = columns_[model::Column::T];
   if (!(t_s > t.front())) return at_row(0);
   if (t_s >= t.back()) return at_row(t.size() - 1);
   // Row i is the last at or before t_s; an event row shares its instant with the next state.

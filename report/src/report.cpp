@@ -145,7 +145,8 @@ std::map<std::string, std::string> hash_files(const fs::path& root, const std::v
   return out;
 }
 
-/// Why the files recorded in `e` are not to be trusted ("thumbs/fig-10.png: missing"), or "".
+/// Why the files recorded in `e` are not to be trusted ("thumbs/fig-10.png: missing (manifest.json
+/// lists it): deleted"), or "": record_problem, the test every index of tres's outputs shares.
 std::string files_problem(const fs::path& root, const Manifest::Entry& e) {
   for (const auto& [f, h] : e.files) {
     if (std::string why =

@@ -85,14 +85,13 @@ class StateTrack {
   [[nodiscard]] SceneState at_row(std::size_t row) const;
   /// Clamped to the history's time span.
   [[nodiscard]] SceneState at(double t_s) const;
-  [[nodiscard]] double t_first() const noexcept { return t_->front(); }
-  [[nodiscard]] double t_last() const noexcept { return t_->back(); }
+  [[nodiscard]] double t_first() const { return columns_[model::Column::T].front(); }
+  [[nodiscard]] double t_last() const { return columns_[model::Column::T].back(); }
   /// The largest rail travel S in the history (0 when never on the rail).
   [[nodiscard]] double max_rail_travel_ft() const noexcept;
 
  private:
   HistoryColumns columns_;
-  const std::vector<double>* t_;
 };
 
 /// "payout" (LINE 0), "rail" (deployed, crewman not yet free), "free" (deployed, free),

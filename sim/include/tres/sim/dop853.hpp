@@ -2,7 +2,8 @@
 // Dormand-Prince 8(5,3) with its 7th-order dense output (Hairer, Norsett & Wanner, "Solving ODEs
 // I", 2nd ed., II.10 and Hairer's dop853.f; the same tableau as SciPy's
 // scipy/integrate/_ivp/dop853_coefficients.py, from which the digits below are taken): the
-// higher-order alternative of the work-precision study (docs/integrator.md) beside Dopri5.
+// model's integrator since issue 18 (docs/integrator.md, "Work and precision", says why), with
+// Dopri5 and Bs23 beside it for the work-precision study.
 //
 // Twelve stages a step, the thirteenth (f at the step's end) being the next step's first (FSAL):
 // 12 new derivatives an accepted step against DOPRI5's 6, for an 8th-order step, so it pays once
@@ -16,7 +17,7 @@
 // passes a derivative that does not touch the snapshot of the step's end
 // (sim/src/simulation.cpp), and the stages count as evaluations when they are made.
 //
-// Otherwise the same interface as Dopri5, so the simulation's runner takes either.
+// Otherwise the same interface as Dopri5, so the simulation's runner takes any of the three.
 #include <algorithm>
 #include <array>
 #include <cmath>
