@@ -92,6 +92,22 @@ double track_error(const History& h, const History& ref) {
   return worst;
 }
 
+/// The study's options: `method` at `rtol`, atol = rtol / 10 (the default's ratio), the scenario's
+/// output interval.
+RunOptions options_for(const Scenario& s, Integrator method, double rtol) {
+  RunOptions o;
+  o.integrator = method;
+  o.rtol = rtol;
+  o.atol = rtol / 10.0;
+  o.output_dt_s = s.output_dt_s;
+  return o;
+}
+
+/// The tight solution every row is compared with: DOPRI5 at rtol 1e-12, atol 1e-13.
+RunResult tight_reference(const Scenario& s) {
+  return simulate(s.params, s.motion(), options_for(s, Integrator::dopri5, 1e-12));
+}
+
 double run_ms(const Scenario& s, const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const RunResult r = simulate(s.params, s.motion(), o);
@@ -130,38 +146,32 @@ int all_conditions() {
                                   {"DOP853", Integrator::dop853, 1e-7}};
   fmt::print("| condition | method | rtol | evaluations | event error (s) | track error (ft) | time (ms) |\n");
   fmt::print("|---|---|---:|---:|---:|---:|---:|\n");
-  double worst_event[4] = {}, worst_track[4] = {}, total_ms[4] = {};
-  bool all_match[4] = {true, true, true, true};
+  struct Tally {
+    double worst_event_s = 0.0, worst_track_ft = 0.0, total_ms = 0.0;
+    bool all_match = true;
+  };
+  std::vector<Tally> tally(std::size(candidates));
   for (const auto& file : files) {
     const Scenario s = load_scenario(file);
-    RunOptions base;
-    base.integrator = Integrator::dopri5;  // the reference's; each candidate sets its own
-    base.output_dt_s = s.output_dt_s;
-    RunOptions tight = base;
-    tight.rtol = 1e-12;
-    tight.atol = 1e-13;
-    const RunResult ref = simulate(s.params, s.motion(), tight);
+    const RunResult ref = tight_reference(s);
     for (std::size_t k = 0; k < std::size(candidates); ++k) {
-      RunOptions o = base;
-      o.integrator = candidates[k].integrator;
-      o.rtol = candidates[k].rtol;
-      o.atol = candidates[k].rtol / 10.0;
+      const RunOptions o = options_for(s, candidates[k].integrator, candidates[k].rtol);
       const RunResult r = simulate(s.params, s.motion(), o);
       bool match = true;
       const double ev = event_error(r.events, ref.events, match), tr = track_error(r.history, ref.history);
       const double ms = fastest_ms(s, o, 5);
-      worst_event[k] = std::max(worst_event[k], ev);
-      worst_track[k] = std::max(worst_track[k], tr);
-      total_ms[k] += ms;
-      all_match[k] = all_match[k] && match;
+      tally[k].worst_event_s = std::max(tally[k].worst_event_s, ev);
+      tally[k].worst_track_ft = std::max(tally[k].worst_track_ft, tr);
+      tally[k].total_ms += ms;
+      tally[k].all_match = tally[k].all_match && match;
       fmt::print("| {} | {} | {:.0e} | {} | {:.1e}{} | {:.1e} | {:.3f} |\n", file.stem().string(), candidates[k].method,
                  candidates[k].rtol, r.derivative_evaluations, ev, match ? "" : " (events differ)", tr, ms);
     }
   }
   for (std::size_t k = 0; k < std::size(candidates); ++k) {
     fmt::print("{} at {:.0e}: worst event error {:.1e} s, worst track error {:.1e} ft{}, {:.1f} ms for all {}\n",
-               candidates[k].method, candidates[k].rtol, worst_event[k], worst_track[k],
-               all_match[k] ? "" : ", some events differ", total_ms[k], files.size());
+               candidates[k].method, candidates[k].rtol, tally[k].worst_event_s, tally[k].worst_track_ft,
+               tally[k].all_match ? "" : ", some events differ", tally[k].total_ms, files.size());
   }
   return 0;
 }
@@ -173,23 +183,13 @@ int main(int argc, char** argv) {
   const std::string csv = argc > 1 ? argv[1] : "";
   const int n = argc > 2 ? std::max(1, std::atoi(argv[2])) : 20;
   const Scenario s = load_scenario(TRES_SOURCE_DIR "/report/conditions/condition-01.yaml");
-  RunOptions base;
-  base.integrator = Integrator::dopri5;  // the reference's; each row sets its own
-  base.output_dt_s = s.output_dt_s;
-
-  RunOptions tight = base;
-  tight.rtol = 1e-12;
-  tight.atol = 1e-13;
-  const RunResult ref = simulate(s.params, s.motion(), tight);
+  const RunResult ref = tight_reference(s);
 
   std::vector<Point> points;
   for (const auto& [name, method] : {std::pair{"DOPRI5", Integrator::dopri5}, std::pair{"BS23", Integrator::bs23},
                                      std::pair{"DOP853", Integrator::dop853}}) {
     for (const double rtol : {1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
-      RunOptions o = base;
-      o.integrator = method;
-      o.rtol = rtol;
-      o.atol = rtol / 10.0;
+      const RunOptions o = options_for(s, method, rtol);
       const RunResult r = simulate(s.params, s.motion(), o);
       Point p{name, rtol, r.derivative_evaluations, r.steps_accepted, r.steps_rejected, 0.0, 0.0, 0.0, true};
       p.event_error_s = event_error(r.events, ref.events, p.events_match);
@@ -211,9 +211,7 @@ int main(int argc, char** argv) {
 
   // The head-to-head, alternately, 10 n times: the default until issue 18 (DOPRI5 at rtol 1e-8,
   // atol 1e-9) and today's (RunOptions{}: DOP853 at 5e-9), without output rows, as timed.
-  RunOptions a = base, b;
-  a.rtol = 1e-8;
-  a.atol = 1e-9;
+  RunOptions a = options_for(s, Integrator::dopri5, 1e-8), b;
   b.output_dt_s = s.output_dt_s;
   a.recording = b.recording = Recording::none;
   std::vector<double> ta, tb;

@@ -40,6 +40,35 @@ double yiq_delta2(const std::uint8_t* a, const std::uint8_t* b) noexcept {
   return 0.5053 * y * y + 0.299 * i * i + 0.1957 * q * q;
 }
 
+/// How far below white an unchanged pixel is drawn in a diff picture, 0-25: its luma over white,
+/// faded to 10 %, as pixelmatch draws the unchanged pixels.
+unsigned faded_darkness(const std::uint8_t* p) noexcept {
+  const unsigned a = p[3];
+  const unsigned luma = (77U * p[0] + 150U * p[1] + 29U * p[2] + 128U) >> 8;
+  const unsigned over_white = 255U - ((255U - luma) * a + 127U) / 255U;
+  return (255U - over_white) / 10U;
+}
+
+/// Calls put(x, y) for each pixel, inside the width x height picture, of a 2-pixel frame just
+/// outside `box` (3 px out), so that the red pixels within stay visible.
+template <class Put>
+void for_each_frame_pixel(const Box& box, int width, int height, Put&& put) {
+  const int x0 = box.x0 - 3, x1 = box.x1 + 3, y0 = box.y0 - 3, y1 = box.y1 + 3;
+  const auto at = [&](int x, int y) {
+    if (x >= 0 && y >= 0 && x < width && y < height) put(x, y);
+  };
+  for (int t = 0; t < 2; ++t) {
+    for (int x = x0; x <= x1; ++x) {
+      at(x, y0 + t);
+      at(x, y1 - t);
+    }
+    for (int y = y0; y <= y1; ++y) {
+      at(x0 + t, y);
+      at(x1 - t, y);
+    }
+  }
+}
+
 std::uint32_t load32(const std::uint8_t* p) noexcept {
   std::uint32_t v;
   std::memcpy(&v, p, 4);
@@ -316,35 +345,18 @@ image::Image diff_image(const Image& base, std::span<const std::uint8_t> mask, c
       std::memset(q, 0xFF, 4);
       continue;
     }
-    // Luma faded to 10 % over white, as pixelmatch draws the unchanged pixels.
-    const unsigned a = p[3];
-    const unsigned luma = (77U * p[0] + 150U * p[1] + 29U * p[2] + 128U) >> 8;
-    const unsigned over_white = 255U - ((255U - luma) * a + 127U) / 255U;
-    const auto v = static_cast<std::uint8_t>(255U - (255U - over_white) / 10U);
+    const auto v = static_cast<std::uint8_t>(255U - faded_darkness(p));
     q[0] = q[1] = q[2] = v;
     q[3] = 255;
   }
   if (!highlight.empty()) {
-    // A 2-pixel orange frame just outside the box, so the red pixels stay visible.
-    const int x0 = highlight.x0 - 3, x1 = highlight.x1 + 3, y0 = highlight.y0 - 3, y1 = highlight.y1 + 3;
-    auto put = [&](int x, int y) {
-      if (x < 0 || y < 0 || x >= base.width || y >= base.height) return;
+    for_each_frame_pixel(highlight, base.width, base.height, [&](int x, int y) {
       std::uint8_t* px = out.at(x, y);
       px[0] = 255;
       px[1] = 140;
       px[2] = 0;
       px[3] = 255;
-    };
-    for (int t = 0; t < 2; ++t) {
-      for (int x = x0; x <= x1; ++x) {
-        put(x, y0 + t);
-        put(x, y1 - t);
-      }
-      for (int y = y0; y <= y1; ++y) {
-        put(x0 + t, y);
-        put(x1 - t, y);
-      }
-    }
+    });
   }
   return out;
 }
@@ -368,29 +380,14 @@ image::IndexedImage diff_image_indexed(const Image& base, std::span<const std::u
       q[k] = kRed;
     } else if (load32(p) == 0xFFFFFFFFU) {
       q[k] = 0;
-    } else {  // as diff_image: luma faded to 10 % over white
-      const unsigned a = p[3];
-      const unsigned luma = (77U * p[0] + 150U * p[1] + 29U * p[2] + 128U) >> 8;
-      const unsigned over_white = 255U - ((255U - luma) * a + 127U) / 255U;
-      q[k] = static_cast<std::uint8_t>((255U - over_white) / 10U);
+    } else {  // as diff_image: grey 255 - darkness is index darkness
+      q[k] = static_cast<std::uint8_t>(faded_darkness(p));
     }
   }
   if (!highlight.empty()) {
-    const int x0 = highlight.x0 - 3, x1 = highlight.x1 + 3, y0 = highlight.y0 - 3, y1 = highlight.y1 + 3;
-    auto put = [&](int x, int y) {
-      if (x < 0 || y < 0 || x >= base.width || y >= base.height) return;
+    for_each_frame_pixel(highlight, base.width, base.height, [&](int x, int y) {
       q[static_cast<std::size_t>(y) * static_cast<std::size_t>(base.width) + static_cast<std::size_t>(x)] = kOrange;
-    };
-    for (int t = 0; t < 2; ++t) {
-      for (int x = x0; x <= x1; ++x) {
-        put(x, y0 + t);
-        put(x, y1 - t);
-      }
-      for (int y = y0; y <= y1; ++y) {
-        put(x0 + t, y);
-        put(x1 - t, y);
-      }
-    }
+    });
   }
   return out;
 }

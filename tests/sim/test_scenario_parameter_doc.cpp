@@ -4,7 +4,6 @@
 // documentation cannot disagree with the table again (XJR1's [choice] mark once did).
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -12,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "tres/common/verify.hpp"
 #include "tres/sim/parameters.hpp"
 #include "tres/sim/scenario.hpp"
 
@@ -28,6 +28,11 @@ std::string internal_unit(const ParameterInfo& info) {
   return bare;
 }
 
+/// A file of the source tree, "" when it cannot be read (each test asserts it found something).
+std::string read_source(const std::string& relative) {
+  return tres::read_bytes_if_any(std::string(TRES_SOURCE_DIR) + "/" + relative).value_or("");
+}
+
 std::string expected_comment(std::string_view unit, std::string_view meaning, bool choice) {
   std::string c = unit.empty() ? "" : std::string(unit) + ", ";
   c += meaning;
@@ -36,11 +41,8 @@ std::string expected_comment(std::string_view unit, std::string_view meaning, bo
 }
 
 TEST(ParameterDoc, EveryFieldCommentIsTheTablesEntry) {
-  std::ifstream in(std::string(TRES_SOURCE_DIR) + "/sim/include/tres/sim/parameters.hpp");
-  ASSERT_TRUE(in) << "parameters.hpp not found";
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = read_source("sim/include/tres/sim/parameters.hpp");
+  ASSERT_FALSE(text.empty()) << "parameters.hpp not found";
   const auto begin = text.find("struct Parameters {");
   const auto end = text.find("};", begin);
   ASSERT_NE(begin, std::string::npos);
@@ -80,13 +82,6 @@ TEST(ParameterDoc, ChoiceMarksFollowTheModelDocument) {
   // in the header but had it in `tres params`).
   ASSERT_NE(find_parameter("XJR1"), nullptr);
   EXPECT_TRUE(find_parameter("XJR1")->choice);
-}
-
-std::string read_source(const std::string& relative) {
-  std::ifstream in(std::string(TRES_SOURCE_DIR) + "/" + relative);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// A number as docs/scenario-format.md writes it: shortest form, U+2212 for the minus.

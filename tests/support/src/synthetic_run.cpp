@@ -12,23 +12,16 @@
 
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/numfmt.hpp"
+#include "tres/model/history_schema.hpp"
 
 namespace tres::render {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr const char* kColumns[] = {"T",    "PA1",  "PA2",  "PA3",  "DPA1", "DPA2", "DPA3",    "THAV",   "THAB", "THAR",
-                                    "WA1",  "WA2",  "WA3",  "TL",   "PR1",  "PR2",  "PR3",     "DPR1",   "DPR2", "DPR3",
-                                    "THRV", "THRB", "WR1",  "WR2",  "WR3",  "PM1",  "PM2",     "PM3",    "DPM1", "DPM2",
-                                    "DPM3", "WM1",  "WM2",  "WM3",  "AMA1", "AMA2", "AMA3",    "GMM1",   "GMM2", "GMM3",
-                                    "GEES", "GMMV", "GMMB", "ARA1", "ARA2", "ARA3", "TENSION", "THRUST", "S",    "LINE",
-                                    "CREW", "QR0",  "QR1",  "QR2",  "QR3",  "QM0",  "QM1",     "QM2",    "QM3"};
-constexpr const char* kUnits[] = {"s",     "ft",    "ft",    "ft",    "ft/s",  "ft/s", "ft/s", "deg",  "deg",  "deg",
-                                  "deg/s", "deg/s", "deg/s", "ft",    "ft",    "ft",   "ft",   "ft/s", "ft/s", "ft/s",
-                                  "deg",   "deg",   "deg/s", "deg/s", "deg/s", "ft",   "ft",   "ft",   "ft/s", "ft/s",
-                                  "ft/s",  "deg/s", "deg/s", "deg/s", "ft",    "ft",   "ft",   "g",    "g",    "g",
-                                  "g",     "deg",   "deg",   "ft",    "ft",    "ft",   "lbf",  "lbf",  "ft",   "",
-                                  "",      "",      "",      "",      "",      "",     "",     "",     ""};
+// The history's columns and units are the schema's (tres/model/history_schema.hpp): this writer
+// stands in for the simulation, whose file format it must match.
+constexpr auto& kColumns = model::kColumnNames;
+constexpr auto& kUnits = model::kColumnUnits;
 
 constexpr double kDeploy = 0.0901, kEmerge = 0.29, kBurnout = 0.59, kRelease = 0.73;
 
