@@ -106,10 +106,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     options.dpi = args->dpi;
     if (args->figure > 0) options.figure = args->figure;
     options.window = render::parse_window(args->window);
+    render::FigureMaker maker;  // first: its GL context starts while the run is read and laid out
     std::vector<std::string> stamped;
     const render::RunData run = read_checked_run(args->runs.at(0), args->accept_damaged, stamped);
     const auto aircraft = try_load_aircraft();
-    render::FigureMaker maker;
     write_figure(maker, maker.result_sheet(run, aircraft.get(), options), stamped, args->out, args->dpi);
     exit_code = kExitOk;
   });
@@ -125,10 +125,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     render::SheetOptions options;
     options.dpi = args->dpi;
     if (args->figure > 0) options.figure = args->figure;
+    render::FigureMaker maker;  // first: its GL context starts while the runs are read
     std::vector<std::string> stamped;
     std::vector<render::RunData> runs;
     for (const auto& dir : args->runs) runs.push_back(read_checked_run(dir, args->accept_damaged, stamped));
-    render::FigureMaker maker;
     write_figure(maker, maker.conditions_sheet(runs, options), stamped, args->out, args->dpi);
     exit_code = kExitOk;
   });
@@ -147,12 +147,12 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     check_output(args->out);
     render::SequenceOptions options;
     parse_size(args->size, options.width_px, options.height_px);
+    render::FigureMaker maker;  // first: its GL context starts while the run and the models are read
     std::vector<std::string> stamped;
     const render::RunData run = read_checked_run(args->runs.at(0), args->accept_damaged, stamped);
     // The check's warnings go into the title panel (as on the animation's frames), not a band
     // across the top that would cover it.
     options.warnings = stamped;
-    render::FigureMaker maker;
     const render::SequenceModels models{aircraft_model(), assets::load_rocket(), assets::load_crewman()};
     write_figure(maker, render::render_sequence(maker, run, models, options).figure, {}, args->out, 0.0);
     exit_code = kExitOk;

@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "png_idat.hpp"
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
@@ -153,8 +154,14 @@ std::string encode_job(EncodeJob& job, const Metadata& metadata, const PngOption
     }
     texts.push_back(t);
   }
+  const int in_bytes = job.color_type == PNG_COLOR_TYPE_PALETTE ? 1 : 4;
+  const std::string image_data = detail::png_image_data({.rows = job.rows,
+                                                         .width = static_cast<std::size_t>(job.width),
+                                                         .in_bytes = in_bytes,
+                                                         .out_bytes = job.strip_filler ? 3 : in_bytes},
+                                                        options.filter, options.compression_level);
   std::string out;
-  out.reserve(job.rows.size() * static_cast<std::size_t>(job.width));
+  out.reserve(image_data.size() + 4096);
   ErrorSink sink;
 
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_png_error, on_png_warning);
@@ -172,17 +179,17 @@ std::string encode_job(EncodeJob& job, const Metadata& metadata, const PngOption
   png_set_IHDR(png, info, static_cast<png_uint_32>(job.width), static_cast<png_uint_32>(job.height), 8, job.color_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (!job.palette.empty()) png_set_PLTE(png, info, job.palette.data(), static_cast<int>(job.palette.size()));
-  png_set_compression_level(png, options.compression_level);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, options.filter == PngFilter::kSub ? PNG_FILTER_SUB : PNG_FILTER_NONE);
   if (options.dpi > 0.0) {
     const auto ppm = static_cast<png_uint_32>(std::lround(options.dpi / kMetresPerInch));
     png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
   }
   if (!texts.empty()) png_set_text(png, info, texts.data(), static_cast<int>(texts.size()));
-  png_write_info(png, info);
-  if (job.strip_filler) png_set_filler(png, 0, PNG_FILLER_AFTER);
-  png_write_image(png, job.rows.data());
-  png_write_end(png, info);
+  png_write_info(png, info);  // signature, header, palette, pHYs and the text chunks
+  // The image data is deflated already (png_idat.hpp), so it goes in as one IDAT chunk, and
+  // IEND after it: png_write_end would refuse a stream whose IDAT it did not write itself.
+  png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), reinterpret_cast<png_const_bytep>(image_data.data()),
+                  image_data.size());
+  png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   png_destroy_write_struct(&png, &info);
   return out;
 }

@@ -198,8 +198,7 @@ Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetO
   const double caption_top = draw_caption(list, text, page, caption);
   draw_panels(list, text, page, runs, series, t_max, legend_y + page.px(140), caption_top);
 
-  fig.image = renderer_->render(list, text.atlas(),
-                                {.width_px = page.width, .height_px = page.height, .samples = options.samples});
+  fig.image = draw(list, {.width_px = page.width, .height_px = page.height, .samples = options.samples});
   std::string conditions;
   for (std::size_t i = 0; i < labels.size(); ++i) conditions += (i ? "," : "") + labels[i];
   fig.metadata = {
@@ -208,7 +207,7 @@ Figure FigureMaker::conditions_sheet(std::span<const RunData> runs, const SheetO
       {"tres_version", runs[0].summary.tres_version.empty() ? std::string(version()) : runs[0].summary.tres_version},
       {"conditions", conditions},
       {"figure", options.figure ? std::to_string(*options.figure) : ""},
-      {"stack_fingerprint", fingerprint_},
+      {"stack_fingerprint", fingerprint()},
   };
   return fig;
 }

@@ -1,23 +1,82 @@
 // What both sheets share: the FigureMaker, text wrapping, condition lists, --window.
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "huge_page_heap.hpp"
 #include "tres/common/error.hpp"
 #include "tres/render/sheets.hpp"
 
 namespace tres::render {
 
-FigureMaker::FigureMaker() : FigureMaker(std::make_unique<Renderer>(), std::make_unique<TextEngine>()) {}
+namespace {
+
+/// Set at exit before Mesa tears itself down. Mesa registers its exit handlers when the first
+/// context is made, which for a FigureMaker with static storage (a test's shared one) is now
+/// after that FigureMaker's destructor was registered, so the destructor would run after them
+/// and reach a torn-down Mesa (it crashed in OSMesaMakeCurrent). The handler setting this is
+/// registered after the first context, so it runs before Mesa's; a FigureMaker destroyed after
+/// it leaves its context to the operating system.
+std::atomic<bool> g_exiting{false};
+
+/// FigureMaker's worker: the renderer made on this thread and released from it.
+std::unique_ptr<Renderer> start_renderer() {
+  // Mesa allocates 6.6 MB while making the context and program: on huge pages, not 1,700 faults.
+  detail::prepare_heap_for(std::size_t{12} << 20);
+  auto renderer = std::make_unique<Renderer>();
+  static const int registered = std::atexit([] { g_exiting = true; });
+  (void)registered;
+  renderer->release_context();  // bound again by whichever thread draws
+  return renderer;
+}
+
+}  // namespace
+
+FigureMaker::FigureMaker()
+    : starting_(std::async(std::launch::async, start_renderer)), text_(std::make_unique<TextEngine>()) {}
 
 FigureMaker::FigureMaker(std::unique_ptr<Renderer> renderer, std::unique_ptr<TextEngine> text)
-    : renderer_(std::move(renderer)), text_(std::move(text)), fingerprint_(stack_fingerprint(*renderer_, *text_)) {}
+    : renderer_(std::move(renderer)), text_(std::move(text)) {
+  if (!renderer_) throw InternalError("FigureMaker: no renderer");
+}
 
-FigureMaker::~FigureMaker() = default;
+FigureMaker::~FigureMaker() {
+  if (starting_.valid()) {
+    try {
+      renderer_ = starting_.get();  // the worker is joined either way; the context goes with renderer_
+    } catch (...) {                 // NOLINT(bugprone-empty-catch): nothing was drawn, so nothing was lost
+    }
+  }
+  if (g_exiting) (void)renderer_.release();  // NOLINT(bugprone-unused-return-value): see g_exiting
+}
+
+Renderer& FigureMaker::started() const {
+  if (starting_.valid()) renderer_ = starting_.get();
+  return *renderer_;
+}
+
+image::Image FigureMaker::draw(const DrawList& list, const RenderOptions& options) {
+  image::Image out;
+  if (options.width_px > 0 && options.height_px > 0) {
+    out.width = options.width_px;
+    out.height = options.height_px;
+    image::resize_for_overwrite(
+        out.rgba, 4 * static_cast<std::size_t>(options.width_px) * static_cast<std::size_t>(options.height_px));
+  }
+  started().render_into(out, {}, {}, list, text_->atlas(), options);
+  return out;
+}
+
+const std::string& FigureMaker::fingerprint() const {
+  if (fingerprint_.empty()) fingerprint_ = stack_fingerprint(started(), *text_);
+  return fingerprint_;
+}
 
 void FigureMaker::stamp_warning(Figure& fig, std::span<const std::string> lines) {
   if (lines.empty() || fig.image.empty()) return;
@@ -36,7 +95,7 @@ void FigureMaker::stamp_warning(Figure& fig, std::span<const std::string> lines)
     list.text(*text_, {0.02 * fig.image.width, line_px * (static_cast<double>(i) + 1.0)}, wrapped[i],
               {.size_px = size_px, .color = rgb(0xFFFFFF), .font = FontStyle::kBold});
   }
-  const image::Image strip = renderer_->render(list, text_->atlas(), {.width_px = fig.image.width, .height_px = band});
+  const image::Image strip = draw(list, {.width_px = fig.image.width, .height_px = band});
   std::copy(strip.rgba.begin(), strip.rgba.end(), fig.image.rgba.begin());  // the top `band` rows
   std::string all;
   for (const auto& l : lines) all += (all.empty() ? "" : "\n") + l;

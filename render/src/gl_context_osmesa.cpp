@@ -113,7 +113,7 @@ class OsmesaContext final : public GlContext {
     }
   }
   ~OsmesaContext() override {
-    if (api_.GetCurrentContext() == context_) api_.MakeCurrent(nullptr, nullptr, 0, 0, 0);
+    release();
     api_.DestroyContext(context_);
   }
 
@@ -123,6 +123,9 @@ class OsmesaContext final : public GlContext {
     if (api_.MakeCurrent(context_, stub_.data(), GL_UNSIGNED_BYTE, 1, 1) == 0) {
       throw InternalError("OSMesa: cannot make the context current");
     }
+  }
+  void release() override {
+    if (api_.GetCurrentContext() == context_) api_.MakeCurrent(nullptr, nullptr, 0, 0, 0);
   }
   [[nodiscard]] std::string_view backend() const noexcept override { return "osmesa"; }
 

@@ -331,7 +331,7 @@ Figure launch_figure(FigureMaker& maker, const LaunchFigureData& data, double dp
   }
 
   Figure fig;
-  fig.image = maker.renderer().render(list, text.atlas(), {.width_px = layout.width_px, .height_px = layout.height_px});
+  fig.image = maker.draw(list, {.width_px = layout.width_px, .height_px = layout.height_px});
   std::string outcomes;
   for (const auto& s : data.series) {
     const Counted c = count(s);

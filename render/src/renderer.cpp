@@ -2,9 +2,6 @@
 // framebuffer objects sized to the image. Everything goes through the GlFunctions table.
 #include "tres/render/renderer.hpp"
 
-#include <malloc.h>
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -16,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "fxaa.hpp"
+#include "huge_page_heap.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
 
@@ -128,28 +126,6 @@ GLuint link(const GlFunctions& gl, const char* vertex_source, const char* fragme
   return program;
 }
 
-/// llvmpipe mallocs each renderbuffer and zeroes it at once, so a page-sized colour buffer
-/// lands on fresh 4 KiB pages: 3,700 page faults for a 1700 x 2200 sheet, about 50 ms on this
-/// VM (docs/rendering-stack.md's "context" cost of a cold sheet). This serves it from heap memory already
-/// advised for transparent huge pages instead: allocations up to 32 MB come from the heap
-/// rather than a private mmap each, freed heap memory is kept, and the heap's top is grown by
-/// `bytes` and advised before the renderbuffers are made, so llvmpipe's malloc is carved from
-/// it. Contents and results are unchanged (malloc'd memory either way); only the page size.
-void prepare_heap_for(std::size_t bytes) {
-  constexpr std::size_t kHuge = std::size_t{2} << 20;
-  constexpr int kLargestFromHeap = 32 << 20;  // glibc's ceiling for M_MMAP_THRESHOLD on 64-bit
-  if (bytes < 2 * kHuge || bytes > static_cast<std::size_t>(kLargestFromHeap)) return;
-  (void)mallopt(M_MMAP_THRESHOLD, kLargestFromHeap);
-  (void)mallopt(M_TRIM_THRESHOLD, 4 * kLargestFromHeap);
-  void* block = std::malloc(bytes + kHuge);
-  if (block == nullptr) return;
-  const auto begin = reinterpret_cast<std::uintptr_t>(block);
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t last = (begin + bytes + kHuge) & ~(kHuge - 1);
-  if (last > first) (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-  std::free(block);  // back to the heap's top, where the renderbuffers are carved from next
-}
-
 }  // namespace
 
 struct Renderer::Impl {
@@ -235,7 +211,8 @@ struct Renderer::Impl {
     if (w == fb_width && h == fb_height && samples == fb_samples && (fb_depth || !depth)) return;
     release_framebuffers();
     const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    if (samples <= 1) prepare_heap_for(4 * pixels * (depth ? 2 : 1));
+    // The renderbuffers and the first draw's allocations on huge pages (huge_page_heap.hpp).
+    if (samples <= 1) detail::prepare_heap_for(4 * pixels * (depth ? 2 : 1));
     make_target(resolved_fbo, resolved_rb, resolved_depth, w, h, 1, depth);
     if (samples > 1) make_target(msaa_fbo, msaa_rb, msaa_depth, w, h, samples, depth);
     fb_width = w;
@@ -448,6 +425,8 @@ void Renderer::render_into(image::Image& out, std::span<const MeshVertex> backgr
 DeferredFxaa::DeferredFxaa() : scratch_(std::make_unique<FxaaScratch>()) {}
 DeferredFxaa::~DeferredFxaa() = default;
 void DeferredFxaa::run(image::Image& frame) { fxaa_in_place(frame, keep_, *scratch_); }
+
+void Renderer::release_context() { impl_->context->release(); }
 
 std::string Renderer::gl_renderer() const {
   impl_->context->make_current();

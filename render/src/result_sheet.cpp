@@ -715,8 +715,7 @@ Figure FigureMaker::result_sheet(const RunData& run, const assets::Model* aircra
   SheetPainter painter(*text_, run, aircraft, options);
   painter.paint();
   fig.image =
-      renderer_->render(painter.list(), text_->atlas(),
-                        {.width_px = painter.width(), .height_px = painter.height(), .samples = options.samples});
+      draw(painter.list(), {.width_px = painter.width(), .height_px = painter.height(), .samples = options.samples});
   fig.metadata = {
       {"Software", fmt::format("tres {}", version())},
       {"Title", fmt::format("Simulation Results, Condition {}", run.condition())},
@@ -724,7 +723,7 @@ Figure FigureMaker::result_sheet(const RunData& run, const assets::Model* aircra
       {"scenario_hash", run.summary.scenario_hash},
       {"condition", run.condition()},
       {"figure", options.figure ? std::to_string(*options.figure) : ""},
-      {"stack_fingerprint", fingerprint_},
+      {"stack_fingerprint", fingerprint()},
   };
   return fig;
 }

@@ -441,8 +441,7 @@ Figure success_map(FigureMaker& maker, const SweepData& d, const SweepPlotOption
     cy += 1.3 * csize;
   }
 
-  fig.image =
-      maker.renderer().render(list, text.atlas(), {.width_px = l.width, .height_px = l.height, .samples = o.samples});
+  fig.image = maker.draw(list, {.width_px = l.width, .height_px = l.height, .samples = o.samples});
   fig.metadata = {{"Software", fmt::format("tres {}", version())},
                   {"Title", d.title},
                   {"tres_version", d.tres_version},
@@ -677,8 +676,7 @@ Figure monte_carlo_page(FigureMaker& maker, const SweepData& d, const SweepPlotO
   histogram_panel(list, text, style, d, frame_at(0, 2), hists[2]);
   summary_cell(list, text, style, d, frame_at(1, 2), miss);
   Figure fig;
-  fig.image =
-      maker.renderer().render(list, text.atlas(), {.width_px = width, .height_px = height, .samples = o.samples});
+  fig.image = maker.draw(list, {.width_px = width, .height_px = height, .samples = o.samples});
   fig.metadata = {{"Software", fmt::format("tres {}", version())},
                   {"Title", d.title},
                   {"tres_version", d.tres_version},

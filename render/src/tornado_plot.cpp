@@ -299,8 +299,7 @@ Figure tornado_figure(FigureMaker& maker, const SweepData& d, const SweepPlotOpt
   for (const auto& p : layout.panels) draw_panel(list, text, style, pg, s, p);
   draw_notes(list, text, style, s, layout.notes);
   Figure fig;
-  fig.image = maker.renderer().render(
-      list, text.atlas(), {.width_px = layout.width_px, .height_px = layout.height_px, .samples = o.samples});
+  fig.image = maker.draw(list, {.width_px = layout.width_px, .height_px = layout.height_px, .samples = o.samples});
   fig.metadata = {{"Software", fmt::format("tres {}", version())},
                   {"Title", d.title},
                   {"tres_version", d.tres_version},

@@ -74,6 +74,46 @@ TEST(Png, SameInputSameBytes) {
   EXPECT_TRUE(tres::image::pixels_equal(tres::image::decode_png(none).image, img));
 }
 
+// A page is deflated in bands of about 1 MiB on several threads (png_idat.hpp): the bands must
+// join into one stream that decodes to the same pixels, whatever the colour type and filter.
+TEST(Png, ImagesOfManyBandsRoundTrip) {
+  Image page(1100, 900);  // RGB: 2.97 MB of filtered rows, three bands; RGBA four
+  std::uint32_t state = 12345;
+  for (auto& byte : page.rgba) {
+    state = state * 1664525U + 1013904223U;
+    byte = static_cast<std::uint8_t>(state >> 24);
+  }
+  for (std::size_t i = 3; i < page.rgba.size(); i += 4) page.rgba[i] = 255;
+  Image translucent = page;
+  translucent.rgba[3] = 7;
+  for (const Image* img : {&page, &translucent}) {
+    for (const auto filter : {tres::image::PngFilter::kNone, tres::image::PngFilter::kSub}) {
+      for (const int level : {1, 6}) {
+        const std::string bytes =
+            tres::image::encode_png(*img, {{"k", "v"}}, {.compression_level = level, .filter = filter});
+        const auto decoded = tres::image::decode_png(bytes);
+        EXPECT_TRUE(tres::image::pixels_equal(decoded.image, *img)) << "level " << level;
+        EXPECT_EQ(decoded.metadata.at("k"), "v");
+      }
+    }
+  }
+  tres::image::IndexedImage indexed{.width = 1500, .height = 1500, .index = {}, .palette_rgb = {}};
+  for (std::uint32_t c = 0; c < 200; ++c) indexed.palette_rgb.push_back(c * 0x010203U);
+  indexed.index.resize(1500 * 1500);
+  for (std::size_t i = 0; i < indexed.index.size(); ++i)
+    indexed.index[i] = static_cast<std::uint8_t>((i * 7 + i / 1500) % 200);
+  const auto decoded = tres::image::decode_png(tres::image::encode_png(indexed));
+  ASSERT_EQ(decoded.image.width, 1500);
+  for (const std::size_t i : {std::size_t{0}, std::size_t{1499}, std::size_t{700000}, std::size_t{1500 * 1500 - 1}}) {
+    const std::uint32_t c = indexed.palette_rgb[indexed.index[i]];
+    const std::uint8_t* p = decoded.image.rgba.data() + 4 * i;
+    EXPECT_EQ(p[0], static_cast<std::uint8_t>(c >> 16)) << i;
+    EXPECT_EQ(p[1], static_cast<std::uint8_t>(c >> 8)) << i;
+    EXPECT_EQ(p[2], static_cast<std::uint8_t>(c)) << i;
+    EXPECT_EQ(p[3], 255) << i;
+  }
+}
+
 TEST(Png, MissingOrCorruptFilesNameTheFile) {
   const fs::path dir = temp_dir("errors");
   try {

@@ -23,6 +23,9 @@ class GlContext {
   /// Binds this context to the calling thread. A process may hold several contexts (the CLI's
   /// sheets and an animation); the Renderer calls this before each use.
   virtual void make_current() = 0;
+  /// Unbinds this context from the calling thread, if bound, so that another thread may bind
+  /// it (a context is current on at most one thread: FigureMaker makes its own on a worker).
+  virtual void release() = 0;
   /// "osmesa" (or "egl" for a future backend).
   [[nodiscard]] virtual std::string_view backend() const noexcept = 0;
 };

@@ -79,6 +79,9 @@ class Renderer {
   void render_into(image::Image& out, std::span<const MeshVertex> background, std::span<const MeshVertex> triangles,
                    const DrawList& overlay, const GlyphAtlas& atlas, const RenderOptions& options);
 
+  /// Unbinds the context from the calling thread: a Renderer built on one thread and used on
+  /// another (FigureMaker's) is released by the first. The next call binds it where it is made.
+  void release_context();
   /// GL_RENDERER and GL_VERSION: they carry the Mesa and LLVM versions.
   [[nodiscard]] std::string gl_renderer() const;
   [[nodiscard]] std::string gl_version() const;

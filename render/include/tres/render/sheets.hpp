@@ -6,6 +6,7 @@
 //  - the flight-condition sheet (Figs. 2-9): airspeed, altitude, THAV/THAB/THAR unwrapped and
 //    WA1-3 vs time for a group of conditions.
 // Page 8.5 x 11 in at `dpi` (1700 x 2200 px at 200 dpi).
+#include <future>
 #include <memory>
 #include <optional>
 #include <span>
@@ -72,10 +73,19 @@ struct Figure {
 };
 
 /// Owns the GL context and the fonts; make one and draw many figures with it.
+///
+/// The default constructor loads the fonts at once and starts the GL context on a worker
+/// thread: opening OSMesa (and with it LLVM), creating the context and compiling the program
+/// take about 100 ms, which a cold `tres plot sheet` spends reading the run and laying the
+/// sheet out instead of waiting. The first call that draws (or asks for the renderer or the
+/// fingerprint) waits for the worker and rethrows what it threw (no OSMesa, no context).
+/// Not for use from two threads at once.
 class FigureMaker {
  public:
   FigureMaker();
   explicit FigureMaker(std::unique_ptr<Renderer> renderer, std::unique_ptr<TextEngine> text);
+  FigureMaker(const FigureMaker&) = delete;
+  FigureMaker& operator=(const FigureMaker&) = delete;
   ~FigureMaker();
 
   /// `aircraft` may be null: the views are drawn without silhouettes and a warning is added.
@@ -89,14 +99,24 @@ class FigureMaker {
   /// docs/reliability.md) and records them in its metadata ("warning").
   void stamp_warning(Figure& fig, std::span<const std::string> lines);
 
-  [[nodiscard]] const std::string& fingerprint() const noexcept { return fingerprint_; }
-  [[nodiscard]] Renderer& renderer() noexcept { return *renderer_; }
+  /// `list` drawn at the options' size with the fonts' atlas. The image's pages are touched
+  /// before waiting for the worker (a 1700 x 2200 page is 15 MB of fresh memory, 10-20 ms of
+  /// page faults here), so a cold sheet pays for them while the context is still being made.
+  [[nodiscard]] image::Image draw(const DrawList& list, const RenderOptions& options);
+
+  [[nodiscard]] const std::string& fingerprint() const;
+  [[nodiscard]] Renderer& renderer() { return started(); }
   [[nodiscard]] TextEngine& text() noexcept { return *text_; }
 
  private:
-  std::unique_ptr<Renderer> renderer_;
+  /// The renderer, once the worker has made it (waits for it the first time).
+  Renderer& started() const;
+
+  // The worker is started first (members are made in this order), then the fonts are loaded.
+  mutable std::future<std::unique_ptr<Renderer>> starting_;  ///< valid until the renderer is taken from it
+  mutable std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<TextEngine> text_;
-  std::string fingerprint_;
+  mutable std::string fingerprint_;  ///< stack_fingerprint, made on first use
 };
 
 /// Columns each sheet needs (an absent one is an InputError naming history.csv).
