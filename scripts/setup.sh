@@ -8,7 +8,7 @@ packages=(
   cmake g++ ninja-build pkg-config git python3
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core libassimp-dev libqhull-dev libxxhash-dev
+  libosmesa6-dev libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core libassimp-dev libqhull-dev libxxhash-dev
   ffmpeg
 )
 # Extra packages for the test suite only: a headless browser for the HTML checks, a
