@@ -35,6 +35,12 @@ void filter_row(const std::uint8_t* in, const PngRows& r, PngFilter filter, std:
   *out++ = filter == PngFilter::kSub ? 1 : 0;
   if (n == step) {
     std::copy(in, in + r.width * n, out);
+  } else if (n == 3 && step == 4) {  // RGBA to RGB, spelt out: a copy of a run-time 3 is a memmove call a pixel
+    for (std::size_t x = 0; x < r.width; ++x) {
+      out[3 * x] = in[4 * x];
+      out[3 * x + 1] = in[4 * x + 1];
+      out[3 * x + 2] = in[4 * x + 2];
+    }
   } else {
     for (std::size_t x = 0; x < r.width; ++x) std::copy(in + x * step, in + x * step + n, out + x * n);
   }
