@@ -1,5 +1,6 @@
 // tres: the tractor-rocket escape simulator's command line.
 #include <csignal>
+#include <cstddef>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "commands.hpp"
 #include "option_fields.hpp"
 #include "tres/common/error.hpp"
+#include "tres/common/huge_page_heap.hpp"
 #include "tres/common/version.hpp"
 
 namespace {
@@ -25,6 +27,9 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) write() then fails with EFBIG, which names the file and
   // exits 4, instead of the signal killing tres without a word.
   std::signal(SIGXFSZ, SIG_IGN);
+  // The first 8 MB of the main heap on huge pages: a command's memory is nearly all fresh, and
+  // `tres run` of the static case spent 5 of its 29 ms in 900 page faults (huge_page_heap.hpp).
+  tres::prepare_heap_for(std::size_t{8} << 20);
   CLI::App app{
       "tres: six-degree-of-freedom simulation of a tractor-rocket escape system,\n"
       "its judgement, and the report's figures.",

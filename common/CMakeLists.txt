@@ -1,6 +1,6 @@
 # tres::common: what every module shares and nothing physical: input errors with file and line,
 # bounded reading of input files and their UTF-8 check, atomic file writing, content hashing,
-# self-checking run directories (XXH3-64, libxxhash-dev), shortest round-trip number formatting, a sweep folder's results
+# self-checking run directories (XXH3-64, libxxhash-dev), heap memory on huge pages, shortest round-trip number formatting, a sweep folder's results
 # and a one_at_a_time sweep's sensitivity, the version, and where the data is at run time (data_dir.cpp).
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(tres_common
@@ -9,6 +9,7 @@ add_library(tres_common
   src/atomic_file.cpp
   src/hash.cpp
   src/html.cpp
+  src/huge_page_heap.cpp
   src/input_file.cpp
   src/names.cpp
   src/numfmt.cpp

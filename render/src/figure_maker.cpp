@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "huge_page_heap.hpp"
 #include "tres/common/error.hpp"
+#include "tres/common/huge_page_heap.hpp"
 #include "tres/render/sheets.hpp"
 
 namespace tres::render {
@@ -28,7 +28,7 @@ std::atomic<bool> g_exiting{false};
 /// FigureMaker's worker: the renderer made on this thread and released from it.
 std::unique_ptr<Renderer> start_renderer() {
   // Mesa allocates 6.6 MB while making the context and program: on huge pages, not 1,700 faults.
-  detail::prepare_heap_for(std::size_t{12} << 20);
+  prepare_heap_for(std::size_t{12} << 20);
   auto renderer = std::make_unique<Renderer>();
   static const int registered = std::atexit([] { g_exiting = true; });
   (void)registered;

@@ -13,9 +13,9 @@
 #include <fmt/format.h>
 
 #include "fxaa.hpp"
-#include "huge_page_heap.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
+#include "tres/common/huge_page_heap.hpp"
 
 namespace tres::render {
 namespace {
@@ -211,8 +211,8 @@ struct Renderer::Impl {
     if (w == fb_width && h == fb_height && samples == fb_samples && (fb_depth || !depth)) return;
     release_framebuffers();
     const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    // The renderbuffers and the first draw's allocations on huge pages (huge_page_heap.hpp).
-    if (samples <= 1) detail::prepare_heap_for(4 * pixels * (depth ? 2 : 1));
+    // The renderbuffers and the first draw's allocations on huge pages (tres/common/huge_page_heap.hpp).
+    if (samples <= 1) prepare_heap_for(4 * pixels * (depth ? 2 : 1));
     make_target(resolved_fbo, resolved_rb, resolved_depth, w, h, 1, depth);
     if (samples > 1) make_target(msaa_fbo, msaa_rb, msaa_depth, w, h, samples, depth);
     fb_width = w;

@@ -1,14 +1,31 @@
 // huge_page_heap.hpp: glibc's mallopt and Linux's madvise.
-#include "huge_page_heap.hpp"
+#include "tres/common/huge_page_heap.hpp"
 
 #include <malloc.h>
 #include <sys/mman.h>
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 
-namespace tres::render::detail {
+namespace tres {
+namespace {
+
+/// The blocks left allocated below huge-page boundaries, each holding the one kept before it: so
+/// they stay reachable from here, and a leak checker (the sanitizer build's) does not count them.
+std::atomic<void*> g_kept{nullptr};
+
+void keep(void* block) {
+  if (block == nullptr) return;
+  void* previous = g_kept.load();
+  do {
+    std::memcpy(block, &previous, sizeof previous);
+  } while (!g_kept.compare_exchange_weak(previous, block));
+}
+
+}  // namespace
 
 void prepare_heap_for(std::size_t bytes) {
   constexpr std::size_t kHuge = std::size_t{2} << 20;
@@ -16,6 +33,18 @@ void prepare_heap_for(std::size_t bytes) {
   if (bytes < 2 * kHuge || bytes > static_cast<std::size_t>(kLargestFromHeap)) return;
   (void)mallopt(M_MMAP_THRESHOLD, kLargestFromHeap);
   (void)mallopt(M_TRIM_THRESHOLD, 4 * kLargestFromHeap);
+  // What malloc hands out next starts at the heap's top, and the part of a 2 MB frame below the
+  // first boundary above it can only have small pages (the frame's lower part is in use). So a
+  // block reaching up to that boundary is left allocated: never written beyond its header, it is
+  // address space, not memory. (The probe is larger than anything the bins are likely to hold,
+  // so it comes from the top.)
+  constexpr std::size_t kProbe = std::size_t{128} << 10;
+  if (void* probe = std::malloc(kProbe)) {
+    const auto top = reinterpret_cast<std::uintptr_t>(probe);
+    std::free(probe);
+    const std::size_t gap = ((top + kHuge - 1) & ~(kHuge - 1)) - top;
+    if (gap > kProbe) keep(std::malloc(gap - 2 * sizeof(std::size_t)));
+  }
   // Two blocks, each within that ceiling (say a framebuffer's, and as much again for the first
   // draw). Each is advised on its own, so nothing depends on where malloc put them.
   const std::array<std::size_t, 2> sizes = {bytes + kHuge, bytes};
@@ -32,4 +61,4 @@ void prepare_heap_for(std::size_t bytes) {
   for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) std::free(*it);
 }
 
-}  // namespace tres::render::detail
+}  // namespace tres
