@@ -27,9 +27,6 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) write() then fails with EFBIG, which names the file and
   // exits 4, instead of the signal killing tres without a word.
   std::signal(SIGXFSZ, SIG_IGN);
-  // The first 8 MB of the main heap on huge pages: a command's memory is nearly all fresh, and
-  // `tres run` of the static case spent 5 of its 29 ms in 900 page faults (huge_page_heap.hpp).
-  tres::prepare_heap_for(std::size_t{8} << 20);
   CLI::App app{
       "tres: six-degree-of-freedom simulation of a tractor-rocket escape system,\n"
       "its judgement, and the report's figures.",
@@ -47,6 +44,14 @@ int main(int argc, char** argv) {
   tres::cli::add_compare_command(app, exit_code);
   tres::cli::add_sweep_commands(app, exit_code);
   add_exit_code_footers(app);
+  // The first 8 MB of the main heap on huge pages for every command that does work: its memory is
+  // nearly all fresh, and `tres run` of the static case spent 5 of its 29 ms in 900 page faults
+  // (huge_page_heap.hpp). Not for --version, validate and params: a few hundred KB, where the
+  // first huge page's zeroing would cost more than it saves.
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == "validate" || sub->get_name() == "params") continue;
+    sub->preparse_callback([](std::size_t) { tres::prepare_heap_for(std::size_t{8} << 20); });
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
