@@ -5,8 +5,8 @@ set(cli_libs tres::common tres::sim tres::judge tres::report tres::sweep tres::c
 if(TARGET tres::render)
   list(APPEND cli_libs tres::render)
 else()
-  # Commands that draw are left out of a build without the renderer.
-  list(FILTER cli_sources EXCLUDE REGEX "/(plot|animate)_command\\.cpp$")
+  # Commands that draw (and the text library's loader) are left out of a build without the renderer.
+  list(FILTER cli_sources EXCLUDE REGEX "/(plot_command|animate_command|freetype_on_demand)\\.cpp$")
 endif()
 add_executable(tres ${cli_sources})
 target_link_libraries(tres PRIVATE ${cli_libs} tres_warnings)
@@ -22,5 +22,14 @@ find_library(TRES_ASSIMP_LIBRARY_FILE NAMES assimp)
 tres_soname_of(tres_assimp_soname "${TRES_ASSIMP_LIBRARY_FILE}" "libassimp.so.5")
 set_source_files_properties(assimp_on_demand.cpp PROPERTIES
   COMPILE_DEFINITIONS "TRES_ASSIMP_SONAME=\"${tres_assimp_soname}\"")
+# FreeType the same way (freetype_on_demand.cpp): only the commands that draw lay out text.
+if(TARGET tres::render)
+  find_package(Freetype REQUIRED)
+  find_library(TRES_FREETYPE_LIBRARY_FILE NAMES freetype)
+  tres_soname_of(tres_freetype_soname "${TRES_FREETYPE_LIBRARY_FILE}" "libfreetype.so.6")
+  set_source_files_properties(freetype_on_demand.cpp PROPERTIES
+    COMPILE_DEFINITIONS "TRES_FREETYPE_SONAME=\"${tres_freetype_soname}\"")
+  target_include_directories(tres SYSTEM PRIVATE ${FREETYPE_INCLUDE_DIRS})
+endif()
 target_link_options(tres PRIVATE -Wl,--as-needed)
 target_link_libraries(tres PRIVATE ${CMAKE_DL_LIBS})

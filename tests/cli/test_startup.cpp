@@ -1,6 +1,6 @@
 // What a tres process loads before it does anything: commands that read no 3-D model and draw
-// nothing open neither assimp nor any GL library (cli/assimp_on_demand.cpp, and
-// render/src/gl_context_osmesa.cpp for GL). glibc's LD_DEBUG=libs lists every library the
+// nothing open neither assimp, FreeType nor any GL library (cli/assimp_on_demand.cpp,
+// cli/freetype_on_demand.cpp, and render/src/gl_context_osmesa.cpp for GL). glibc's LD_DEBUG=libs lists every library the
 // loader opens, before main and by dlopen. The timings are bench/commands.sh's, not a test's.
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ TEST(CliStartup, VersionAndValidateOpenNoModelOrGlLibrary) {
     const auto r = run_tres_with("LD_DEBUG=libs", args, tmp);
     EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
     ASSERT_TRUE(opens(r.err, "libc.so")) << "LD_DEBUG=libs printed nothing: the checks below would be vacuous";
-    for (const char* heavy : {"libassimp", "libdraco", "libOSMesa", "libLLVM", "libGL"}) {
+    for (const char* heavy : {"libassimp", "libdraco", "libOSMesa", "libLLVM", "libGL", "libfreetype"}) {
       EXPECT_FALSE(opens(r.err, heavy)) << args << " opens " << heavy;
     }
   }
@@ -37,6 +37,7 @@ TEST(CliStartup, RunOpensAssimpForTheJudgedModelButNoGl) {
   EXPECT_TRUE(opens(r.err, "libassimp")) << "the aircraft was judged without assimp?";
   EXPECT_FALSE(opens(r.err, "libOSMesa"));
   EXPECT_FALSE(opens(r.err, "libLLVM"));
+  EXPECT_FALSE(opens(r.err, "libfreetype")) << "a run lays out no text";
 }
 
 namespace {
