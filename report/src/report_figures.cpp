@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <system_error>
@@ -68,10 +69,10 @@ class RenderFigureDrawer final : public FigureDrawer {
     auto fig = std::make_shared<render::Figure>();
     if (figure.conditions_sheet) {
       std::vector<render::RunData> runs;
-      for (const auto& d : run_dirs) runs.push_back(render::read_run(d));
+      for (const auto& d : run_dirs) runs.push_back(run_data(d));
       *fig = maker_.conditions_sheet(runs, options);
     } else {
-      *fig = maker_.result_sheet(render::read_run(run_dirs.at(0)), aircraft_.get(), options);
+      *fig = maker_.result_sheet(run_data(run_dirs.at(0)), aircraft_.get(), options);
     }
     add_note(fig->image, note);
     fig->metadata["reconstruction_note"] = note;
@@ -95,8 +96,8 @@ class RenderFigureDrawer final : public FigureDrawer {
           aircraft_ ? render::SequenceModels{*aircraft_, assets::load_rocket(), assets::load_crewman()}
                     : render::SequenceModels::load());
     }
-    auto fig = std::make_shared<render::Figure>(
-        render::render_sequence(maker_, render::read_run(run_dir), *sequence_models_).figure);
+    auto fig =
+        std::make_shared<render::Figure>(render::render_sequence(maker_, run_data(run_dir), *sequence_models_).figure);
     fig->metadata["reconstruction_note"] = note;
     writer_.post([fig, pngs, thumb, note, written = std::move(written)] {
       for (const fs::path& png : pngs) {
@@ -182,7 +183,17 @@ class RenderFigureDrawer final : public FigureDrawer {
     }
   }
 
+  /// Each run directory read once: a run is drawn in its sheet, its condition group's sheet and
+  /// its still (about a hundred reads of 31 directories, each parsing history.csv and the
+  /// scenario's YAML), and make_report writes and checks every run before it draws any figure.
+  const render::RunData& run_data(const fs::path& dir) {
+    auto it = runs_.find(dir);
+    if (it == runs_.end()) it = runs_.emplace(dir, render::read_run(dir)).first;
+    return it->second;
+  }
+
   render::FigureMaker maker_;
+  std::map<fs::path, render::RunData> runs_;
   std::unique_ptr<assets::Model> aircraft_;
   std::unique_ptr<render::SequenceModels> sequence_models_;
   detail::BackgroundWriter writer_;  // last, so destroyed first: its thread ends before the maker goes
