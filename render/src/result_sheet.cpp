@@ -69,10 +69,12 @@ Eigen::Vector2d exit_point(const Eigen::Vector2d& a, const Eigen::Vector2d& b, c
 
 class SheetPainter {
  public:
-  SheetPainter(TextEngine& text, const RunData& run, const assets::Model* aircraft, const SheetOptions& options)
+  SheetPainter(TextEngine& text, const RunData& run, const assets::Model* aircraft, const SheetOptions& options,
+               SilhouetteCache& silhouettes)
       : text_(text),
         run_(run),
         aircraft_(aircraft),
+        silhouettes_(silhouettes),
         options_(options),
         style_(PlotStyle::for_dpi(options.dpi)),
         k_(options.dpi / 200.0),
@@ -282,7 +284,7 @@ class SheetPainter {
       return axes.to_px(q.x(), q.y());
     };
     if (aircraft_ != nullptr) {
-      const auto parts = silhouette(*aircraft_, panel.view);
+      const auto& parts = silhouettes_.get(*aircraft_, panel.view);
       // Propeller disc first and paler: it is see-through in the report's drawings.
       for (int pass = 0; pass < 2; ++pass) {
         for (const auto& part : parts) {
@@ -645,6 +647,7 @@ class SheetPainter {
   TextEngine& text_;
   const RunData& run_;
   const assets::Model* aircraft_;
+  SilhouetteCache& silhouettes_;
   const SheetOptions& options_;
   PlotStyle style_;
   double k_;
@@ -699,7 +702,7 @@ std::span<const model::Column> result_sheet_columns() { return kColumns; }
 ResultSheetLayout FigureMaker::result_sheet_layout(const RunData& run, const assets::Model* aircraft,
                                                    const SheetOptions& options) {
   run.history.require(kColumns, "the result sheet");
-  SheetPainter painter(*text_, run, aircraft, options);
+  SheetPainter painter(*text_, run, aircraft, options, silhouettes_);
   painter.paint();
   return painter.layout();
 }
@@ -712,7 +715,7 @@ Figure FigureMaker::result_sheet(const RunData& run, const assets::Model* aircra
   Figure fig;
   fig.warnings = run.warnings;
   if (aircraft == nullptr) fig.warnings.push_back("no aircraft model: the views have no silhouettes");
-  SheetPainter painter(*text_, run, aircraft, options);
+  SheetPainter painter(*text_, run, aircraft, options, silhouettes_);
   painter.paint();
   fig.image =
       draw(painter.list(), {.width_px = painter.width(), .height_px = painter.height(), .samples = options.samples});

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <map>
+#include <string_view>
 #include <tuple>
 
+#include "tres/common/verify.hpp"
 #include "tres/model/body.hpp"
 
 namespace tres::render {
@@ -101,5 +103,18 @@ Eigen::AlignedBox3d model_bounds_ft(const assets::Model& model) {
 }
 
 Eigen::AlignedBox3d fallback_aircraft_box() { return model::fallback_aircraft_box_A(); }
+
+const std::vector<SilhouettePart>& SilhouetteCache::get(const assets::Model& model, View view) {
+  std::string key;
+  for (const auto& part : model.parts) {
+    const auto bytes = [](const auto& v) {
+      return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
+    };
+    key += part.name + ':' + xxh3_hex(bytes(part.positions_ft)) + ':' + xxh3_hex(bytes(part.triangles)) + ';';
+  }
+  auto it = views_.find({key, view});
+  if (it == views_.end()) it = views_.emplace(std::pair{key, view}, silhouette(model, view)).first;
+  return it->second;
+}
 
 }  // namespace tres::render

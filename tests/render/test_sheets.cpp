@@ -510,3 +510,29 @@ TEST(Sheets, ViewsRiseToShowHimUntilHeLeftTheBoxAndPassedTheFin) {
   EXPECT_NEAR(ls.window_A.max().y(), bounds.max().y() + 10.0, 1e-9);
   EXPECT_LT(ls.grown_until_s, 0.0);
 }
+
+// The result sheets' silhouettes are remembered by the model's content: the same views as
+// silhouette() itself, one computation per model and view, and an edited model is a new one.
+TEST(Sheets, SilhouetteCacheKnowsAModelByItsContent) {
+  const tres::assets::Model aircraft = test_support::box_aircraft();
+  SilhouetteCache cache;
+  const auto& side = cache.get(aircraft, View::kSide);
+  EXPECT_EQ(&side, &cache.get(aircraft, View::kSide));  // remembered, not made again
+  const auto fresh = silhouette(aircraft, View::kSide);
+  ASSERT_EQ(side.size(), fresh.size());
+  for (std::size_t i = 0; i < side.size(); ++i) {
+    EXPECT_EQ(side[i].name, fresh[i].name);
+    EXPECT_EQ(side[i].triangles, fresh[i].triangles);
+    EXPECT_EQ(side[i].outline, fresh[i].outline);
+  }
+  EXPECT_NE(&side, &cache.get(aircraft, View::kTop));
+  tres::assets::Model edited = aircraft;  // one vertex moved: its silhouette must be its own
+  ASSERT_FALSE(edited.parts.empty());
+  edited.parts.front().positions_ft.front().y() += 1.0;
+  const auto& edited_side = cache.get(edited, View::kSide);
+  EXPECT_NE(&edited_side, &side);
+  const auto edited_fresh = silhouette(edited, View::kSide);
+  ASSERT_EQ(edited_side.size(), edited_fresh.size());
+  EXPECT_EQ(edited_side.front().triangles, edited_fresh.front().triangles);
+  EXPECT_NE(edited_side.front().triangles, side.front().triangles);
+}

@@ -21,6 +21,7 @@
 #include "tres/render/draw_list.hpp"
 #include "tres/render/renderer.hpp"
 #include "tres/render/run_data.hpp"
+#include "tres/render/silhouette.hpp"
 
 namespace tres::render {
 
@@ -117,6 +118,7 @@ class FigureMaker {
   mutable std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<TextEngine> text_;
   mutable std::string fingerprint_;  ///< stack_fingerprint, made on first use
+  SilhouetteCache silhouettes_;      ///< the aircraft's views, drawn on every result sheet
 };
 
 /// Columns each sheet needs (an absent one is an InputError naming history.csv).

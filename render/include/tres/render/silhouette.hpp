@@ -3,7 +3,9 @@
 // trajectory panels: each triangle projected onto the view plane (filled), plus the outline
 // edges (silhouette edges, where a front- and a back-facing triangle meet, and open edges).
 #include <array>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +29,18 @@ struct SilhouettePart {
 };
 
 [[nodiscard]] std::vector<SilhouettePart> silhouette(const assets::Model& model, View view);
+
+/// silhouette() remembered by model content and view: every result sheet of a report draws the
+/// same aircraft's three views (93 silhouettes of 3 distinct ones, 3 % of the report's CPU). A
+/// model is known by its parts' names and the XXH3 of their vertices and triangles, so another
+/// model, even one at the same address, is never mistaken for it.
+class SilhouetteCache {
+ public:
+  [[nodiscard]] const std::vector<SilhouettePart>& get(const assets::Model& model, View view);
+
+ private:
+  std::map<std::pair<std::string, View>, std::vector<SilhouettePart>> views_;
+};
 /// Bounds over every part's vertices (does not need the assets library's code).
 [[nodiscard]] Eigen::AlignedBox3d model_bounds_ft(const assets::Model& model);
 /// The aircraft's overall box (docs/aircraft.md), A axes, ft: the views' frame when the model
