@@ -10,13 +10,11 @@
 // If tres::assets starts calling another assimp function, the link still works (that symbol
 // comes from libassimp, which is then needed at start again) and the start-up test
 // (tests/cli/test_startup.cpp) fails: add the function here.
-#include <dlfcn.h>
 
 #include <cstdlib>
 #include <string>
-#include <type_traits>
 
-#include "tres/common/error.hpp"
+#include "tres/common/shared_library.hpp"
 
 #ifndef TRES_ASSIMP_SONAME
 #define TRES_ASSIMP_SONAME "libassimp.so.5"
@@ -35,18 +33,10 @@ struct AssimpApi {
 
 AssimpApi load_assimp() {
   const std::string name = TRES_ASSIMP_SONAME;
-  void* lib = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (lib == nullptr) {
-    const char* why = dlerror();
-    throw tres::InputError(name, "",
-                           std::string("cannot open the 3-D model library (") + (why != nullptr ? why : "?") +
-                               "); install assimp (Debian: libassimp5)");
-  }
+  void* lib = tres::open_shared_library(name, "the 3-D model library", "install assimp (Debian: libassimp5)");
   AssimpApi api;
   const auto resolve = [&](auto& slot, const char* symbol) {
-    // A void* to function pointer cast is what dlsym requires (POSIX guarantees it).
-    slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(dlsym(lib, symbol));
-    if (slot == nullptr) throw tres::InputError(name, symbol, "not found: not the assimp 5 tres was built with");
+    tres::resolve_symbol(slot, lib, name, symbol, "not the assimp 5 tres was built with");
   };
   resolve(api.importer_construct, "_ZN6Assimp8ImporterC1Ev");
   resolve(api.importer_destroy, "_ZN6Assimp8ImporterD1Ev");

@@ -9,15 +9,13 @@
 // If tres::render starts calling another FreeType function, the link still works (that symbol
 // comes from libfreetype, which is then needed at start again) and the start-up test
 // (tests/cli/test_startup.cpp) fails: add the function here.
-#include <dlfcn.h>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
 #include <string>
-#include <type_traits>
 
-#include "tres/common/error.hpp"
+#include "tres/common/shared_library.hpp"
 
 #ifndef TRES_FREETYPE_SONAME
 #define TRES_FREETYPE_SONAME "libfreetype.so.6"
@@ -40,18 +38,11 @@ struct FreetypeApi {
 
 FreetypeApi load_freetype() {
   const std::string name = TRES_FREETYPE_SONAME;
-  void* lib = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (lib == nullptr) {
-    const char* why = dlerror();
-    throw tres::InputError(name, "",
-                           std::string("cannot open the font library needed to draw text (") +
-                               (why != nullptr ? why : "?") + "); install FreeType (Debian: libfreetype6)");
-  }
+  void* lib = tres::open_shared_library(name, "the font library needed to draw text",
+                                        "install FreeType (Debian: libfreetype6)");
   FreetypeApi api;
   const auto resolve = [&](auto& slot, const char* symbol) {
-    // A void* to function pointer cast is what dlsym requires (POSIX guarantees it).
-    slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(dlsym(lib, symbol));
-    if (slot == nullptr) throw tres::InputError(name, symbol, "not found: not the FreeType 2 tres was built with");
+    tres::resolve_symbol(slot, lib, name, symbol, "not the FreeType 2 tres was built with");
   };
   resolve(api.init, "FT_Init_FreeType");
   resolve(api.done, "FT_Done_FreeType");

@@ -14,6 +14,7 @@ add_library(tres_common
   src/names.cpp
   src/numfmt.cpp
   src/sensitivity.cpp
+  src/shared_library.cpp
   src/sweep_results.cpp
   src/verify.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
@@ -38,3 +39,5 @@ target_link_libraries(tres_yaml PUBLIC tres::common yaml-cpp nlohmann_json::nloh
 # parallel_for.hpp, the one worker pool, starts std::threads.
 find_package(Threads REQUIRED)
 target_link_libraries(tres_common PUBLIC Threads::Threads)
+# shared_library.cpp opens OSMesa, assimp and FreeType on first use.
+target_link_libraries(tres_common PRIVATE ${CMAKE_DL_LIBS})

@@ -7,7 +7,6 @@
 // process 80-95 ms before main even when it draws nothing (docs/performance.md, "Whole
 // commands"). osmesa.h is included for its types only; every call goes through the pointers
 // below, so the binary has no DT_NEEDED on libOSMesa, libGL or libLLVM.
-#include <dlfcn.h>
 
 #include <GL/osmesa.h>
 
@@ -15,9 +14,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
-#include <type_traits>
 
 #include "tres/common/error.hpp"
+#include "tres/common/shared_library.hpp"
 #include "tres/render/gl_context.hpp"
 
 #ifndef TRES_OSMESA_SONAME
@@ -49,21 +48,11 @@ std::string osmesa_library_name() {
 /// font, not a bug in tres.
 OsmesaApi load_osmesa() {
   const std::string name = osmesa_library_name();
-  void* lib = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (lib == nullptr) {
-    const char* why = dlerror();
-    throw InputError(name, "",
-                     std::string("cannot open the OpenGL library needed to draw (") + (why != nullptr ? why : "?") +
-                         "); install Mesa's OSMesa (Debian: libosmesa6) or set TRES_OSMESA_LIBRARY to its path");
-  }
+  void* lib = open_shared_library(name, "the OpenGL library needed to draw",
+                                  "install Mesa's OSMesa (Debian: libosmesa6) or set TRES_OSMESA_LIBRARY to its path");
   OsmesaApi api;
   const auto resolve = [&](auto& slot, const char* symbol) {
-    // A void* to function pointer cast is what dlsym requires (POSIX guarantees it).
-    slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(dlsym(lib, symbol));
-    if (slot == nullptr) {
-      dlclose(lib);
-      throw InputError(name, symbol, "not found: this library is not OSMesa");
-    }
+    resolve_symbol(slot, lib, name, symbol, "this library is not OSMesa");
   };
   resolve(api.CreateContextAttribs, "OSMesaCreateContextAttribs");
   resolve(api.MakeCurrent, "OSMesaMakeCurrent");
