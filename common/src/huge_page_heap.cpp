@@ -30,7 +30,8 @@ void keep(void* block) {
 void prepare_heap_for(std::size_t bytes) {
   constexpr std::size_t kHuge = std::size_t{2} << 20;
   constexpr int kLargestFromHeap = 32 << 20;  // glibc's ceiling for M_MMAP_THRESHOLD on 64-bit
-  if (bytes < 2 * kHuge || bytes > static_cast<std::size_t>(kLargestFromHeap)) return;
+  // Each block must stay below the ceiling, or glibc maps it on its own and unmaps it when freed.
+  if (bytes < 2 * kHuge || bytes > static_cast<std::size_t>(kLargestFromHeap) - 2 * kHuge) return;
   (void)mallopt(M_MMAP_THRESHOLD, kLargestFromHeap);
   (void)mallopt(M_TRIM_THRESHOLD, 4 * kLargestFromHeap);
   // What malloc hands out next starts at the heap's top, and the part of a 2 MB frame below the
@@ -38,8 +39,12 @@ void prepare_heap_for(std::size_t bytes) {
   // block reaching up to that boundary is left allocated: never written beyond its header, it is
   // address space, not memory. (The probe is larger than anything the bins are likely to hold,
   // so it comes from the top.)
+  // Once per thread (its arena): later calls find the heap's top above the first boundary
+  // already, and a pad each time the renderer's framebuffer changes size would add up.
   constexpr std::size_t kProbe = std::size_t{128} << 10;
-  if (void* probe = std::malloc(kProbe)) {
+  thread_local bool padded = false;
+  if (void* probe = padded ? nullptr : std::malloc(kProbe)) {
+    padded = true;
     const auto top = reinterpret_cast<std::uintptr_t>(probe);
     std::free(probe);
     const std::size_t gap = ((top + kHuge - 1) & ~(kHuge - 1)) - top;

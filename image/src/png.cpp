@@ -203,8 +203,8 @@ std::string encode_png(const Image& image, const Metadata& metadata, const PngOp
         fmt::format("encode_png: {}x{} image with {} bytes", image.width, image.height, image.rgba.size()));
   }
   check_options(metadata, options);
-  // Opaque images are written as RGB (libpng strips the filler byte): a quarter less to filter
-  // and deflate, and decoders hand back the same RGBA.
+  // Opaque images are written as RGB (png_idat.cpp drops the alpha byte): a quarter less to
+  // filter and deflate, and decoders hand back the same RGBA.
   const bool opaque = [&] {
     for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
       if (image.rgba[i] != 255) return false;
@@ -219,7 +219,8 @@ std::string encode_png(const Image& image, const Metadata& metadata, const PngOp
                 .palette = {}};
   job.rows.resize(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y) {
-    job.rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.at(0, y));  // libpng's API is not const
+    job.rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(image.at(0, y));  // png_bytep: not const, never written
   }
   return encode_job(job, metadata, options);
 }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -25,6 +26,7 @@ struct Band {
   uLong adler = 1;  // of the filtered rows
   std::size_t raw_bytes = 0;
   bool failed = false;
+  std::exception_ptr error{};  // what deflate_band threw (out of memory)
 };
 
 /// One row as PNG stores it: the filter type, then the pixels' first `out_bytes` bytes, Sub
@@ -74,9 +76,11 @@ void deflate_band(const PngRows& r, PngFilter filter, int level, bool last, Band
     z.next_in = row.data();
     z.avail_in = static_cast<uInt>(row.size());
     rc = deflate(&z, Z_NO_FLUSH);
+    if (z.avail_in != 0) rc = Z_BUF_ERROR;  // the bound was not enough: never, by zlib's promise
   }
   if (rc == Z_OK) rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
-  band.failed = last ? rc != Z_STREAM_END : rc != Z_OK;
+  // A sync flush that filled the buffer may not have finished: the band would be cut short.
+  band.failed = last ? rc != Z_STREAM_END : (rc != Z_OK || z.avail_out == 0);
   band.deflated.assign(reinterpret_cast<const char*>(deflated.get()), z.total_out);
   deflateEnd(&z);
 }
@@ -93,6 +97,7 @@ std::string zlib_header(int level) {
 }  // namespace
 
 std::string png_image_data(const PngRows& r, PngFilter filter, int level) {
+  if (r.rows.empty() || r.width == 0) throw std::invalid_argument("encode_png: an image without pixels");
   const std::size_t row_bytes = 1 + r.width * static_cast<std::size_t>(r.out_bytes);
   const std::size_t rows_per_band = std::max<std::size_t>(1, kBandBytes / row_bytes);
   std::vector<Band> bands;
@@ -104,8 +109,13 @@ std::string png_image_data(const PngRows& r, PngFilter filter, int level) {
   }
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
-    for (std::size_t i = next++; i < bands.size(); i = next++)
-      deflate_band(r, filter, level, i + 1 == bands.size(), bands[i]);
+    for (std::size_t i = next++; i < bands.size(); i = next++) {
+      try {
+        deflate_band(r, filter, level, i + 1 == bands.size(), bands[i]);
+      } catch (...) {  // out of memory on a helper thread: rethrown below, on the caller's
+        bands[i].error = std::current_exception();
+      }
+    }
   };
   const std::size_t helpers =
       std::min<std::size_t>(bands.size(), std::max(1U, std::thread::hardware_concurrency())) - 1;
@@ -117,6 +127,7 @@ std::string png_image_data(const PngRows& r, PngFilter filter, int level) {
   std::string out = zlib_header(level);
   uLong adler = adler32_z(0, nullptr, 0);
   for (const Band& b : bands) {
+    if (b.error) std::rethrow_exception(b.error);
     if (b.failed) throw std::runtime_error("encode_png: zlib could not deflate the image");
     out += b.deflated;
     adler = adler32_combine(adler, b.adler, static_cast<z_off_t>(b.raw_bytes));

@@ -25,7 +25,8 @@ struct PngRows {
 /// on up to hardware_concurrency() threads; a band ends with a sync flush so the bands join into
 /// one stream, the last with the final block, and the Adler-32 of all is combined from the
 /// bands'. The bands depend only on the image, so the bytes do not depend on the thread count.
-/// Throws std::runtime_error if zlib fails (out of memory).
+/// Throws std::invalid_argument for no rows or no width, std::runtime_error if zlib fails, and
+/// std::bad_alloc (from whichever thread ran out) when memory does.
 [[nodiscard]] std::string png_image_data(const PngRows& rows, PngFilter filter, int level);
 
 }  // namespace tres::image::detail

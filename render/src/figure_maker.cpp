@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -22,8 +24,18 @@ namespace {
 /// after that FigureMaker's destructor was registered, so the destructor would run after them
 /// and reach a torn-down Mesa (it crashed in OSMesaMakeCurrent). The handler setting this is
 /// registered after the first context, so it runs before Mesa's; a FigureMaker destroyed after
-/// it leaves its context to the operating system.
+/// it leaves its context to the operating system, kept reachable in left_at_exit() so that a
+/// leak checker does not count it. (This assumes Mesa registers its handlers by the time the
+/// first context and program are made; the 3-D program, compiled later, registers none.)
 std::atomic<bool> g_exiting{false};
+
+/// Renderers left to the operating system at exit (see g_exiting): never destroyed.
+void leave_at_exit(std::unique_ptr<Renderer> renderer) {
+  static std::mutex mutex;
+  static auto* const left = new std::vector<std::unique_ptr<Renderer>>();  // NOLINT: deliberately never freed
+  const std::lock_guard lock(mutex);
+  left->push_back(std::move(renderer));
+}
 
 /// FigureMaker's worker: the renderer made on this thread and released from it.
 std::unique_ptr<Renderer> start_renderer() {
@@ -47,17 +59,22 @@ FigureMaker::FigureMaker(std::unique_ptr<Renderer> renderer, std::unique_ptr<Tex
 }
 
 FigureMaker::~FigureMaker() {
-  if (starting_.valid()) {
-    try {
-      renderer_ = starting_.get();  // the worker is joined either way; the context goes with renderer_
-    } catch (...) {                 // NOLINT(bugprone-empty-catch): nothing was drawn, so nothing was lost
-    }
+  try {
+    (void)started();  // the worker is joined either way; the context goes with renderer_
+  } catch (...) {     // NOLINT(bugprone-empty-catch): nothing was drawn, so nothing was lost
   }
-  if (g_exiting) (void)renderer_.release();  // NOLINT(bugprone-unused-return-value): see g_exiting
+  if (g_exiting && renderer_) leave_at_exit(std::move(renderer_));
 }
 
 Renderer& FigureMaker::started() const {
-  if (starting_.valid()) renderer_ = starting_.get();
+  if (starting_.valid()) {
+    try {
+      renderer_ = starting_.get();
+    } catch (...) {
+      failed_ = std::current_exception();  // a future gives its exception once; every later call gets it too
+    }
+  }
+  if (failed_) std::rethrow_exception(failed_);
   return *renderer_;
 }
 

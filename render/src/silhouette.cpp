@@ -110,7 +110,10 @@ const std::vector<SilhouettePart>& SilhouetteCache::get(const assets::Model& mod
     const auto bytes = [](const auto& v) {
       return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
     };
-    key += part.name + ':' + xxh3_hex(bytes(part.positions_ft)) + ':' + xxh3_hex(bytes(part.triangles)) + ';';
+    // Everything silhouette() reads (the normals say which way a triangle faces), the name
+    // length-prefixed so that no two lists of names run together into one key.
+    key += std::to_string(part.name.size()) + ':' + part.name + xxh3_hex(bytes(part.positions_ft)) +
+           xxh3_hex(bytes(part.normals)) + xxh3_hex(bytes(part.triangles));
   }
   auto it = views_.find({key, view});
   if (it == views_.end()) it = views_.emplace(std::pair{key, view}, silhouette(model, view)).first;

@@ -536,3 +536,24 @@ TEST(Sheets, SilhouetteCacheKnowsAModelByItsContent) {
   EXPECT_EQ(edited_side.front().triangles, edited_fresh.front().triangles);
   EXPECT_NE(edited_side.front().triangles, side.front().triangles);
 }
+
+// A FigureMaker whose worker could not make the context (here: no OSMesa) says so on every call
+// that needs the renderer, not only the first (a future gives its exception once).
+TEST(FigureMakerWorker, EveryCallAfterAFailedStartRethrowsItsError) {
+  const std::string missing = "/nonexistent-tres-test/libOSMesa.so.8";
+  ::setenv("TRES_OSMESA_LIBRARY", missing.c_str(), 1);
+  FigureMaker m;
+  const DrawList list;
+  bool first_threw = false;
+  try {
+    (void)m.draw(list, {.width_px = 8, .height_px = 8});
+  } catch (const tres::InputError& e) {
+    first_threw = true;
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+  ::unsetenv("TRES_OSMESA_LIBRARY");
+  if (!first_threw) GTEST_SKIP() << "OSMesa was already open in this process (an earlier test in it)";
+  EXPECT_THROW((void)m.draw(list, {.width_px = 8, .height_px = 8}), tres::InputError);
+  EXPECT_THROW((void)m.fingerprint(), tres::InputError);
+  EXPECT_THROW((void)m.renderer(), tres::InputError);
+}

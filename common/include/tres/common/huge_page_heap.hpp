@@ -15,12 +15,14 @@
 namespace tres {
 
 /// Grows the calling thread's malloc heap (glibc's arena: the main heap, or a thread's own) by
-/// twice `bytes`, advises it for huge pages and frees it again, so the allocations that follow
-/// on this thread are carved from it. First the heap is taken up to the next 2 MB boundary by a
-/// block that is kept (address space only: the memory below that boundary could not be a huge
-/// page), so that what follows starts on one. Also makes allocations up to 32 MB come from the heap
+/// twice `bytes` and 2 MB, advises it for huge pages and frees it again, so the allocations that
+/// follow on this thread are carved from it. The first time on a thread, the heap is first taken
+/// up to the next 2 MB boundary by a block that is kept (at most 2 MB of address space: the
+/// memory below that boundary could not be a huge page), so that what follows starts on one. Also makes allocations up to 32 MB come from the heap
 /// rather than a private mmap each, and keeps freed heap memory (both process-wide). Does
-/// nothing for less than 4 MiB or more than 32 MB; the advice is only advice.
+/// nothing for less than 4 MiB or more than 30 MiB; the advice is only advice. The kept heap
+/// (freed memory up to 128 MB per arena is not returned to the system) is the price: a command
+/// stays at its peak until it exits.
 void prepare_heap_for(std::size_t bytes);
 
 }  // namespace tres

@@ -74,8 +74,8 @@ void run_pool(int n, int threads, MakeLocal& make_local, Work& work, std::chrono
 }  // namespace detail
 
 /// Calls work(local, i) for i in [0, n) over `threads` threads (at most n), where `local` is
-/// what make_local() returned in that thread (made there, once per thread: a GL context must be
-/// made in the thread that uses it). The first exception stops the others taking new items and
+/// what make_local() returned in that thread (made there, once per thread: a drawer's GL
+/// context is bound to the thread that draws with it). The first exception stops the others taking new items and
 /// is rethrown here. With one thread everything runs on the calling thread.
 template <class MakeLocal, class Work>
 void parallel_for_with(int n, int threads, MakeLocal&& make_local, Work&& work) {

@@ -6,6 +6,7 @@
 //  - the flight-condition sheet (Figs. 2-9): airspeed, altitude, THAV/THAB/THAR unwrapped and
 //    WA1-3 vs time for a group of conditions.
 // Page 8.5 x 11 in at `dpi` (1700 x 2200 px at 200 dpi).
+#include <exception>
 #include <future>
 #include <memory>
 #include <optional>
@@ -79,7 +80,8 @@ struct Figure {
 /// thread: opening OSMesa (and with it LLVM), creating the context and compiling the program
 /// take about 100 ms, which a cold `tres plot sheet` spends reading the run and laying the
 /// sheet out instead of waiting. The first call that draws (or asks for the renderer or the
-/// fingerprint) waits for the worker and rethrows what it threw (no OSMesa, no context).
+/// fingerprint) waits for the worker; it and every later one rethrow what the worker threw (no
+/// OSMesa, no context).
 /// Not for use from two threads at once.
 class FigureMaker {
  public:
@@ -116,6 +118,7 @@ class FigureMaker {
   // The worker is started first (members are made in this order), then the fonts are loaded.
   mutable std::future<std::unique_ptr<Renderer>> starting_;  ///< valid until the renderer is taken from it
   mutable std::unique_ptr<Renderer> renderer_;
+  mutable std::exception_ptr failed_;  ///< what the worker threw, rethrown by every call that needs the renderer
   std::unique_ptr<TextEngine> text_;
   mutable std::string fingerprint_;  ///< stack_fingerprint, made on first use
   SilhouetteCache silhouettes_;      ///< the aircraft's views, drawn on every result sheet

@@ -32,8 +32,8 @@ struct SilhouettePart {
 
 /// silhouette() remembered by model content and view: every result sheet of a report draws the
 /// same aircraft's three views (93 silhouettes of 3 distinct ones, 3 % of the report's CPU). A
-/// model is known by its parts' names and the XXH3 of their vertices and triangles, so another
-/// model, even one at the same address, is never mistaken for it.
+/// model is known by its parts' names and the XXH3 of their vertices, normals and triangles, so
+/// another model, even one at the same address, is not mistaken for it.
 class SilhouetteCache {
  public:
   [[nodiscard]] const std::vector<SilhouettePart>& get(const assets::Model& model, View view);
