@@ -1,6 +1,7 @@
 // The five-panel result sheet at 1700 x 2200 from a synthetic history, including the PNG.
 // BM_ResultSheetCold also pays for the GL context, shader compile and glyph atlas (what one
-// `tres plot sheet` pays); BM_ResultSheetWarm reuses them (what a batch of sheets pays per page).
+// `tres plot sheet` pays); BM_ResultSheetWarm reuses them (what a batch of sheets pays per page);
+// BM_ResultSheetPngOnly is the PNG of a sheet alone.
 // Compare with bench/matplotlib_sheet.py on the same run directory (docs/performance.md).
 // Set TRES_BENCH_RUN_DIR to keep the run directory (to feed the matplotlib script).
 #include <benchmark/benchmark.h>
@@ -50,6 +51,22 @@ void BM_ResultSheetCold(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ResultSheetCold)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// The PNG alone, as `tres plot sheet` and the report write a sheet (zlib level 1, no filter):
+/// its image data deflated in bands on the machine's cores (image/src/png_idat.cpp), so the
+/// wall time is what counts.
+void BM_ResultSheetPngOnly(benchmark::State& state) {
+  tres::render::FigureMaker maker;
+  const auto run = tres::render::read_run(run_dir());
+  const auto model = tres::render::test_support::box_aircraft();
+  const auto fig = maker.result_sheet(run, &model, {});
+  for (auto _ : state) {
+    const std::string png = tres::image::encode_png(
+        fig.image, fig.metadata, {.compression_level = 1, .filter = tres::image::PngFilter::kNone, .dpi = 200.0});
+    benchmark::DoNotOptimize(png.data());
+  }
+}
+BENCHMARK(BM_ResultSheetPngOnly)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 }  // namespace
 
