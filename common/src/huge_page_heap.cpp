@@ -13,6 +13,8 @@
 namespace tres {
 namespace {
 
+constexpr std::size_t kHuge = std::size_t{2} << 20;  // x86-64's transparent huge page
+
 /// The blocks left allocated below huge-page boundaries, each holding the one kept before it: so
 /// they stay reachable from here, and a leak checker (the sanitizer build's) does not count them.
 std::atomic<void*> g_kept{nullptr};
@@ -27,8 +29,14 @@ void keep(void* block) {
 
 }  // namespace
 
+void advise_huge_pages(void* begin, std::size_t bytes) {
+  const auto at = reinterpret_cast<std::uintptr_t>(begin);
+  const std::uintptr_t first = (at + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t last = (at + bytes) & ~(kHuge - 1);
+  if (last > first) (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
 void prepare_heap_for(std::size_t bytes) {
-  constexpr std::size_t kHuge = std::size_t{2} << 20;
   constexpr int kLargestFromHeap = 32 << 20;  // glibc's ceiling for M_MMAP_THRESHOLD on 64-bit
   // Each block must stay below the ceiling, or glibc maps it on its own and unmaps it when freed.
   if (bytes < 2 * kHuge || bytes > static_cast<std::size_t>(kLargestFromHeap) - 2 * kHuge) return;
@@ -57,10 +65,7 @@ void prepare_heap_for(std::size_t bytes) {
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     blocks[i] = std::malloc(sizes[i]);
     if (blocks[i] == nullptr) break;
-    const auto begin = reinterpret_cast<std::uintptr_t>(blocks[i]);
-    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
-    const std::uintptr_t last = (begin + sizes[i]) & ~(kHuge - 1);
-    if (last > first) (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+    advise_huge_pages(blocks[i], sizes[i]);
   }
   // Back to the heap's top, the later block first: what is allocated next is carved from it.
   for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) std::free(*it);

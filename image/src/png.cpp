@@ -2,7 +2,6 @@
 // calls it sets its jump point before any libpng call and keeps the objects it owns outside the
 // region between setjmp and longjmp, so nothing with a destructor is skipped.
 #include <png.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +16,7 @@
 #include "tres/common/atomic_file.hpp"
 #include "tres/common/error.hpp"
 #include "tres/common/hash.hpp"
+#include "tres/common/huge_page_heap.hpp"
 #include "tres/image/image.hpp"
 
 namespace tres::image {
@@ -96,11 +96,7 @@ void resize_for_overwrite(std::vector<std::uint8_t>& bytes, std::size_t n) {
     bytes.clear();
     bytes.shrink_to_fit();
     bytes.reserve(n);  // untouched yet: the advice applies before the first fault
-    const auto begin = reinterpret_cast<std::uintptr_t>(bytes.data());
-    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
-    const std::uintptr_t last = (begin + n) & ~(kHuge - 1);
-    // Advice only: where the kernel says no, the buffer is the same with small pages.
-    if (last > first) (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+    advise_huge_pages(bytes.data(), n);
   }
   bytes.resize(n);
 }

@@ -24,7 +24,7 @@ namespace {
 /// after that FigureMaker's destructor was registered, so the destructor would run after them
 /// and reach a torn-down Mesa (it crashed in OSMesaMakeCurrent). The handler setting this is
 /// registered after the first context, so it runs before Mesa's; a FigureMaker destroyed after
-/// it leaves its context to the operating system, kept reachable in left_at_exit() so that a
+/// it leaves its context to the operating system, kept reachable by leave_at_exit() so that a
 /// leak checker does not count it. (This assumes Mesa registers its handlers by the time the
 /// first context and program are made; the 3-D program, compiled later, registers none.)
 std::atomic<bool> g_exiting{false};

@@ -105,11 +105,11 @@ Eigen::AlignedBox3d model_bounds_ft(const assets::Model& model) {
 Eigen::AlignedBox3d fallback_aircraft_box() { return model::fallback_aircraft_box_A(); }
 
 const std::vector<SilhouettePart>& SilhouetteCache::get(const assets::Model& model, View view) {
+  const auto bytes = [](const auto& v) {
+    return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
+  };
   std::string key;
   for (const auto& part : model.parts) {
-    const auto bytes = [](const auto& v) {
-      return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
-    };
     // Everything silhouette() reads (the normals say which way a triangle faces), the name
     // length-prefixed so that no two lists of names run together into one key.
     key += std::to_string(part.name.size()) + ':' + part.name + xxh3_hex(bytes(part.positions_ft)) +

@@ -25,4 +25,9 @@ namespace tres {
 /// stays at its peak until it exits.
 void prepare_heap_for(std::size_t bytes);
 
+/// Advises the 2 MB-aligned interior of [begin, begin + bytes) for transparent huge pages (what
+/// lies outside the first and last boundary keeps small pages). Advice only: where the kernel
+/// says no, the memory is the same with small pages. Must come before the first touch.
+void advise_huge_pages(void* begin, std::size_t bytes);
+
 }  // namespace tres
