@@ -27,7 +27,9 @@ namespace assets = tres::assets;
 namespace {
 
 FigureMaker& maker() {
-  static FigureMaker m;  // one context for the program, as the CLI does
+  // Made at once, not on a worker: a FigureMaker that outlives main must have Mesa set up before
+  // its destructor is registered (sheets.hpp).
+  static FigureMaker m(std::make_unique<Renderer>(), std::make_unique<TextEngine>());
   return m;
 }
 

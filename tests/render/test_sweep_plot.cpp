@@ -20,7 +20,9 @@ using namespace tres::render;
 namespace {
 
 FigureMaker& maker() {
-  static FigureMaker m;
+  // Made at once, not on a worker: a FigureMaker that outlives main must have Mesa set up before
+  // its destructor is registered (sheets.hpp).
+  static FigureMaker m(std::make_unique<Renderer>(), std::make_unique<TextEngine>());
   return m;
 }
 

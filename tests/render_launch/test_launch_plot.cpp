@@ -24,7 +24,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::uint32_t kShade = 0xCFE9CC, kWhite = 0xFFFFFF, kGreen = 0x3C9A3A, kRed = 0xC8372D, kZero = 0x101010;
 
 FigureMaker& maker() {
-  static FigureMaker m;  // one context for the program, as the CLI does
+  // Made at once, not on a worker: a FigureMaker that outlives main must have Mesa set up before
+  // its destructor is registered (sheets.hpp).
+  static FigureMaker m(std::make_unique<Renderer>(), std::make_unique<TextEngine>());
   return m;
 }
 

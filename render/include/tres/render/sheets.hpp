@@ -82,7 +82,12 @@ struct Figure {
 /// sheet out instead of waiting. The first call that draws (or asks for the renderer or the
 /// fingerprint) waits for the worker; it and every later one rethrow what the worker threw (no
 /// OSMesa, no context).
-/// Not for use from two threads at once.
+/// Not for use from two threads at once. A FigureMaker with static storage (one shared by a
+/// test program) must be given its renderer with the two-argument constructor: Mesa registers
+/// its exit handlers when the first context is made, and they must be registered before that
+/// FigureMaker's destructor is, or the destructor may run after Mesa has torn itself down
+/// (g_exiting in figure_maker.cpp covers a worker that finished before exit, not one still
+/// running then).
 class FigureMaker {
  public:
   FigureMaker();
