@@ -48,6 +48,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
+# Static archives and libstdc++ linked in, for a fast start (TRES_STATIC_DEPS).
+include(TresStaticDeps)
 
 # tres_soname_of(VAR LIBRARY_FILE DEFAULT): the SONAME of a shared library file (objdump -p),
 # for the libraries tres opens with dlopen instead of linking; DEFAULT when it cannot be read.

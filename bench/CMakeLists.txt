@@ -25,5 +25,5 @@ target_link_libraries(bench_change_one_pixel PRIVATE tres::image tres_warnings)
 # Not a Google Benchmark either: the work-precision study of docs/integrator.md (DOPRI5, BS23, DOP853
 # at rtol 1e-5 to 1e-10 against a tight solution); bench/work_precision_svg.py draws its CSV.
 add_executable(work_precision work_precision.cpp)
-target_link_libraries(work_precision PRIVATE tres::sim tres_warnings fmt::fmt)
+target_link_libraries(work_precision PRIVATE tres::sim tres_warnings tres::fmt)
 target_compile_definitions(work_precision PRIVATE TRES_SOURCE_DIR="${TRES_SOURCE_DIR}")

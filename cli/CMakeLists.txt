@@ -1,7 +1,7 @@
 # The tres executable: one file per command group (run/validate/params, plot, animate, report,
 # compare, sweep), registered in main.cpp.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(cli_libs tres::common tres::sim tres::judge tres::report tres::sweep tres::compare CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+set(cli_libs tres::common tres::sim tres::judge tres::report tres::sweep tres::compare CLI11::CLI11 nlohmann_json::nlohmann_json tres::fmt)
 if(TARGET tres::render)
   list(APPEND cli_libs tres::render)
 else()
@@ -32,3 +32,6 @@ if(TARGET tres::render)
   target_include_directories(tres SYSTEM PRIVATE ${FREETYPE_INCLUDE_DIRS})
 endif()
 target_link_options(tres PRIVATE -Wl,--as-needed)
+# libstdc++ and libgcc linked in (cmake/TresStaticDeps.cmake): the executable needs only libc
+# and libm at start. tests/cli/test_startup.cpp checks.
+tres_link_static_runtime(tres)

@@ -14,7 +14,8 @@ include(CMakePackageConfigHelpers)
 
 # The exported libraries, in dependency order. tres_warnings is among them only because the
 # static libraries link it (privately); its flags are BUILD_INTERFACE only (top CMakeLists.txt).
-set(tres_exported tres_warnings tres_common tres_yaml tres_model tres_image tres_sim tres_assets tres_judge)
+# tres_fmt is fmt's compiled part (common/src/fmt_compiled.cpp), which Debian ships only shared.
+set(tres_exported tres_warnings tres_fmt tres_common tres_yaml tres_model tres_image tres_sim tres_assets tres_judge)
 if(TARGET tres_render)
   list(APPEND tres_exported tres_render)
 endif()

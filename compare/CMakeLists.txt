@@ -11,4 +11,4 @@ add_library(tres::compare ALIAS tres_compare)
 target_include_directories(tres_compare PUBLIC include)
 target_link_libraries(tres_compare
   PUBLIC tres::image tres::common nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt tres_warnings)
+  PRIVATE tres::fmt tres_warnings)

@@ -17,4 +17,4 @@ set_source_files_properties(src/gl_context_osmesa.cpp PROPERTIES
   COMPILE_DEFINITIONS "TRES_OSMESA_SONAME=\"${tres_osmesa_soname}\"")
 target_link_libraries(tres_render
   PUBLIC tres::common tres::model tres::image tres::assets
-  PRIVATE Freetype::Freetype nlohmann_json::nlohmann_json yaml-cpp fmt::fmt tres_warnings)
+  PRIVATE Freetype::Freetype nlohmann_json::nlohmann_json ${TRES_LINK_YAML_CPP} tres::fmt tres_warnings)

@@ -10,7 +10,7 @@ endif()
 add_library(tres_report ${report_sources})
 add_library(tres::report ALIAS tres_report)
 target_include_directories(tres_report PUBLIC include)
-target_link_libraries(tres_report PUBLIC tres::common tres::sim tres::judge tres::pipeline PRIVATE tres_warnings fmt::fmt)
+target_link_libraries(tres_report PUBLIC tres::common tres::sim tres::judge tres::pipeline PRIVATE tres_warnings tres::fmt)
 target_link_libraries(tres_report PRIVATE tres::assets tres::sweep)
 # Found at run time in share/tres/conditions and share/tres/sweeps (cmake/TresData.cmake); the
 # sweeps name their base scenario as ../conditions/..., which the layout keeps.

@@ -6,4 +6,4 @@ add_library(tres::sim ALIAS tres_sim)
 target_include_directories(tres_sim PUBLIC include)
 target_link_libraries(tres_sim
   PUBLIC tres::common tres::model Eigen3::Eigen
-  PUBLIC nlohmann_json::nlohmann_json PRIVATE tres_warnings tres::yaml fmt::fmt)
+  PUBLIC nlohmann_json::nlohmann_json PRIVATE tres_warnings tres::yaml tres::fmt)

@@ -9,6 +9,6 @@ target_include_directories(tres_sweep PUBLIC include)
 find_package(Threads REQUIRED)
 target_link_libraries(tres_sweep
   PUBLIC tres::pipeline tres::sim tres::common nlohmann_json::nlohmann_json
-  PRIVATE tres::yaml fmt::fmt Threads::Threads tres_warnings)
+  PRIVATE tres::yaml tres::fmt Threads::Threads tres_warnings)
 # The samples must be the same bytes everywhere: no fused multiply-add contraction.
 target_compile_options(tres_sweep PRIVATE -ffp-contract=off)

@@ -28,6 +28,22 @@ TEST(CliStartup, VersionAndValidateOpenNoModelOrGlLibrary) {
   }
 }
 
+#ifdef TRES_TEST_STATIC_RUNTIME
+// libstdc++, libgcc, fmt (and yaml-cpp, where its archive was found) are linked in
+// (cmake/TresStaticDeps.cmake): a process maps and relocates none of them.
+TEST(CliStartup, VersionOpensNoCxxRuntimeLibrary) {
+  TempDir tmp("startup_static");
+  const auto r = run_tres_with("LD_DEBUG=libs", "--version", tmp);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(opens(r.err, "libc.so")) << "LD_DEBUG=libs printed nothing: the checks below would be vacuous";
+  std::vector<const char*> linked_in = {"libstdc++", "libgcc_s", "libfmt"};
+#ifdef TRES_TEST_STATIC_YAML_CPP
+  linked_in.push_back("libyaml-cpp");
+#endif
+  for (const char* name : linked_in) EXPECT_FALSE(opens(r.err, name)) << "--version opens " << name;
+}
+#endif
+
 TEST(CliStartup, RunOpensAssimpForTheJudgedModelButNoGl) {
   TempDir tmp("startup_run");
   const auto r = run_tres_with(  // the model's copy (below) would spare assimp

@@ -1,1 +1,1 @@
-tres_test_dir(common LIBS tres::common tres::yaml fmt::fmt)
+tres_test_dir(common LIBS tres::common tres::yaml tres::fmt)

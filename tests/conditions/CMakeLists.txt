@@ -1,1 +1,1 @@
-tres_test_dir(conditions LIBS tres::common yaml-cpp)
+tres_test_dir(conditions LIBS tres::common ${TRES_LINK_YAML_CPP})

@@ -1,1 +1,1 @@
-tres_test_dir(sim LIBS tres::sim yaml-cpp)
+tres_test_dir(sim LIBS tres::sim ${TRES_LINK_YAML_CPP})

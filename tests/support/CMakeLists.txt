@@ -6,4 +6,4 @@ add_library(tres_test_support STATIC src/synthetic_run.cpp src/brute_force.cpp)
 target_include_directories(tres_test_support PUBLIC include)
 # The brute-force twins stand on the judge's internal geometry header (judge/src/geometry_bvh.hpp).
 target_include_directories(tres_test_support PUBLIC ${PROJECT_SOURCE_DIR}/judge/src)
-target_link_libraries(tres_test_support PUBLIC tres::common tres::judge Eigen3::Eigen PRIVATE tres::model fmt::fmt tres_warnings)
+target_link_libraries(tres_test_support PUBLIC tres::common tres::judge Eigen3::Eigen PRIVATE tres::model tres::fmt tres_warnings)

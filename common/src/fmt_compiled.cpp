@@ -1,0 +1,27 @@
+// fmt's compiled part (tres::fmt, common/CMakeLists.txt). Debian ships libfmt only as a shared
+// library; linking it made every tres process load it and, through it, libstdc++.so and
+// libgcc_s, and resolve their symbols before main (docs/performance.md, "Whole commands").
+// This file is what fmt's own src/format.cc holds for fmt 9: its inline definitions
+// (format-inl.h) and the explicit instantiations the headers declare `extern`. The code is
+// fmt's, from the installed headers; only where it is compiled is ours.
+#include <fmt/format-inl.h>
+
+FMT_BEGIN_NAMESPACE
+namespace detail {
+
+template FMT_API auto dragonbox::to_decimal(float x) noexcept -> dragonbox::decimal_fp<float>;
+template FMT_API auto dragonbox::to_decimal(double x) noexcept -> dragonbox::decimal_fp<double>;
+
+#ifndef FMT_STATIC_THOUSANDS_SEPARATOR
+template FMT_API locale_ref::locale_ref(const std::locale& loc);
+template FMT_API auto locale_ref::get<std::locale>() const -> std::locale;
+#endif
+
+template FMT_API auto thousands_sep_impl(locale_ref) -> thousands_sep_result<char>;
+template FMT_API auto decimal_point_impl(locale_ref) -> char;
+template FMT_API void buffer<char>::append(const char*, const char*);
+template FMT_API void vformat_to(buffer<char>&, string_view, basic_format_args<FMT_BUFFER_CONTEXT(char)>,
+                                 locale_ref);
+
+}  // namespace detail
+FMT_END_NAMESPACE
