@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "tres/common/atomic_file.hpp"
+#include "tres/common/byte_io.hpp"
 #include "tres/common/hash.hpp"
 #include "tres/common/verify.hpp"
 
@@ -25,7 +26,7 @@ namespace tres::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::string_view kMagic = "tres model cache 2\n";
+constexpr std::string_view kMagic = "tres model cache 3\n";  // 3: the judged surfaces after the model
 
 /// XXH3-64 of `bytes` (tres::xxh3_hex, as run directories use): the checksum of a copy and the
 /// key of the glTF it was made from. FNV-1a, one byte at a time, cost 4 M instructions per run
@@ -88,61 +89,8 @@ std::optional<std::string> read_whole(const fs::path& p) {
   return bytes;
 }
 
-// Little-endian-of-this-machine raw values; the copy never leaves the machine that wrote it.
-struct Writer {
-  std::string out;
-  template <class T>
-  void raw(const T& v) {
-    out.append(reinterpret_cast<const char*>(static_cast<const void*>(&v)), sizeof(T));
-  }
-  void text(const std::string& s) {
-    raw(static_cast<std::uint64_t>(s.size()));
-    out += s;
-  }
-  template <class T>
-  void array(const std::vector<T>& v) {
-    raw(static_cast<std::uint64_t>(v.size()));
-    out.append(reinterpret_cast<const char*>(static_cast<const void*>(v.data())), v.size() * sizeof(T));
-  }
-};
-
-struct Reader {
-  std::string_view in;
-  bool ok = true;
-  template <class T>
-  void raw(T& v) {
-    if (in.size() < sizeof(T)) {
-      ok = false;
-      return;
-    }
-    std::memcpy(static_cast<void*>(&v), in.data(), sizeof(T));
-    in.remove_prefix(sizeof(T));
-  }
-  std::uint64_t count(std::size_t element_size) {
-    std::uint64_t n = 0;
-    raw(n);
-    if (!ok || n > in.size() / element_size) {
-      ok = false;
-      return 0;
-    }
-    return n;
-  }
-  void text(std::string& s) {
-    const std::uint64_t n = count(1);
-    s.assign(in.data(), n);
-    in.remove_prefix(n);
-  }
-  template <class T>
-  void array(std::vector<T>& v) {
-    const std::uint64_t n = count(sizeof(T));
-    v.resize(n);
-    std::memcpy(static_cast<void*>(v.data()), in.data(), n * sizeof(T));
-    in.remove_prefix(n * sizeof(T));
-  }
-};
-
-std::string serialise(const assets::Model& m) {
-  Writer w;
+std::string serialise(const assets::Model& m, const judge::AircraftSurfaces& surfaces) {
+  ByteWriter w;
   w.out = kMagic;
   w.text(m.name);
   w.raw(static_cast<std::uint64_t>(m.parts.size()));
@@ -161,18 +109,22 @@ std::string serialise(const assets::Model& m) {
     w.text(k.parent);
     w.raw(k.position_ft);
   }
+  surfaces.write(w);
   w.raw(checksum(w.out));
   return w.out;
 }
 
-std::optional<assets::Model> deserialise(std::string_view bytes) {
+/// The model, and the judged surfaces when `with_surfaces`; none when the bytes are not a
+/// whole copy of this format.
+std::optional<JudgedAircraft> deserialise(std::string_view bytes, bool with_surfaces) {
   if (bytes.size() < kMagic.size() + sizeof(std::uint64_t) || !bytes.starts_with(kMagic)) return std::nullopt;
   std::uint64_t sum = 0;
   std::memcpy(&sum, bytes.data() + bytes.size() - sizeof(sum), sizeof(sum));
   bytes.remove_suffix(sizeof(sum));
   if (checksum(bytes) != sum) return std::nullopt;
-  Reader r{bytes.substr(kMagic.size())};
-  assets::Model m;
+  ByteReader r{bytes.substr(kMagic.size())};
+  JudgedAircraft a;
+  assets::Model& m = a.model;
   r.text(m.name);
   const std::uint64_t parts = r.count(1);
   for (std::uint64_t i = 0; r.ok && i < parts; ++i) {
@@ -194,24 +146,35 @@ std::optional<assets::Model> deserialise(std::string_view bytes) {
     r.raw(k.position_ft);
     m.markers.push_back(std::move(k));
   }
-  if (!r.ok || !r.in.empty()) return std::nullopt;
-  return m;
+  if (!r.ok) return std::nullopt;
+  if (!with_surfaces) return a;  // the surfaces' bytes are left unread (the checksum covered them)
+  a.surfaces = judge::AircraftSurfaces::read(r);
+  if (!a.surfaces || !r.in.empty()) return std::nullopt;
+  return a;
 }
 
-}  // namespace
-
-assets::Model aircraft_model() {
+/// From the copy when there is a good one; else from the glTF, writing the copy for next time.
+JudgedAircraft load(bool with_surfaces) {
   const fs::path gltf = assets::assets_dir() / "models" / "aircraft.gltf";
   const auto dir = cache_dir();
   const std::string id = build_id();
   const auto gltf_bytes = dir && !id.empty() ? read_whole(gltf) : std::nullopt;
-  if (!gltf_bytes) return assets::load_aircraft();  // no copy possible: the usual way
+  const auto from_gltf = [&] {  // the usual way
+    JudgedAircraft a{assets::load_aircraft(), std::nullopt};
+    if (with_surfaces) a.surfaces.emplace(a.model);
+    return a;
+  };
+  if (!gltf_bytes) return from_gltf();  // no copy possible
   const fs::path copy = *dir / fmt::format("aircraft-{}-{:016x}.bin", id.substr(0, 16), checksum(*gltf_bytes));
   if (const auto bytes = read_whole(copy)) {
-    if (auto m = deserialise(*bytes)) return std::move(*m);
+    if (auto a = deserialise(*bytes, with_surfaces)) return std::move(*a);
   }
-  assets::Model m = assets::load_aircraft();
+  JudgedAircraft a = from_gltf();
   try {
+    // The copy holds the surfaces whoever writes it (the glTF's load is the slow part).
+    if (!a.surfaces) a.surfaces.emplace(a.model);
+    const std::string bytes = serialise(a.model, *a.surfaces);
+    if (!with_surfaces) a.surfaces.reset();
     fs::create_directories(*dir);
     // One copy at a time: those of other builds or model files go (disk use stays bounded;
     // two builds sharing the folder only cost each other a reload).
@@ -219,11 +182,17 @@ assets::Model aircraft_model() {
       const std::string name = e.path().filename().string();
       if (name.starts_with("aircraft-") && name.ends_with(".bin") && e.path() != copy) fs::remove(e.path());
     }
-    write_file_atomic(copy, serialise(m));
+    write_file_atomic(copy, bytes);
   } catch (const std::exception&) {
     // A read-only or full cache folder: the next run loads the glTF again, nothing else.
   }
-  return m;
+  return a;
 }
+
+}  // namespace
+
+assets::Model aircraft_model() { return load(false).model; }
+
+JudgedAircraft judged_aircraft() { return load(true); }
 
 }  // namespace tres::cli

@@ -6,17 +6,28 @@
 //
 // The copy is used only when it was written by this very tres executable (its GNU build ID:
 // any change to the loader's code changes it) from these very glTF bytes; its name carries
-// both, and its contents end with their FNV-1a checksum. Positions, normals and transforms
+// both, and its contents end with their XXH3 checksum. Positions, normals and transforms
 // are stored as their bit patterns, so the Model, the judged surfaces, every result and every
 // silhouette pixel are identical to loading the glTF (tests/cli/test_startup.cpp). Any problem with the copy (none,
 // unreadable, truncated, no build ID) falls back to assimp silently; writing it is best effort.
 //
 // Where: $TRES_CACHE_DIR, else $XDG_CACHE_HOME/tres, else $HOME/.cache/tres;
 // TRES_CACHE_DIR=none turns the copy off.
+#include <optional>
+
 #include "tres/assets/model.hpp"
+#include "tres/judge/clearance.hpp"
 
 namespace tres::cli {
 
 [[nodiscard]] assets::Model aircraft_model();
+
+/// The model and its judged surfaces (judge::AircraftSurfaces: the parts' trees and the hull,
+/// 1.5-2 ms to build), both from the copy, which holds them too; `surfaces` is always set.
+struct JudgedAircraft {
+  assets::Model model;
+  std::optional<judge::AircraftSurfaces> surfaces;
+};
+[[nodiscard]] JudgedAircraft judged_aircraft();
 
 }  // namespace tres::cli

@@ -33,7 +33,9 @@ void run(const RunArgs& a) {
     throw InputError("--rtol", "", fmt::format("{} is out of range; expected 0 < rtol < 0.01", a.rtol));
   sim::RunOptions options;
   options.rtol = a.rtol;
-  const pipeline::Judge judge(aircraft_model());
+  // The judged surfaces from the model's copy, which keeps them: building the trees and the
+  // hull was 1.5-2 ms of the command (docs/performance.md, "Whole commands").
+  const pipeline::Judge judge(std::move(*judged_aircraft().surfaces));
   const pipeline::JudgedRun jr = pipeline::run_and_judge(judge, s, options);
   sim::write_run_directory(a.out, s, jr.result, jr.outcome.json);
   if (!a.quiet) {

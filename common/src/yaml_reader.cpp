@@ -1,7 +1,9 @@
 #include "tres/common/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -60,15 +62,21 @@ Json typed_scalar(const YAML::Node& n, const std::string& s) {
   if (s == "true" || s == "True") return true;
   if (s == "false" || s == "False") return false;
   if (s == "null" || s == "~") return nullptr;
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(s, &used);
-    if (used == s.size() && std::isfinite(d)) {
-      // Integers as integers while a double holds them exactly (and JSON readers keep them).
-      if (s.find_first_of(".eE") == std::string::npos && std::abs(d) < 9e15) return static_cast<long long>(d);
-      return d;
-    }
-  } catch (const std::exception&) {}
+  // std::stod's reading without its exceptions: every word of a scenario that is not a number
+  // (a name, a unit) threw one, and the first throw of a process costs it the unwinder's
+  // set-up. Not a number: nothing read, out of range, or not the whole scalar.
+  const char* begin = s.c_str();
+  char* end = nullptr;
+  const int saved_errno = errno;
+  errno = 0;
+  const double d = std::strtod(begin, &end);
+  const bool out_of_range = errno == ERANGE;
+  errno = saved_errno;
+  if (end != begin && !out_of_range && static_cast<std::size_t>(end - begin) == s.size() && std::isfinite(d)) {
+    // Integers as integers while a double holds them exactly (and JSON readers keep them).
+    if (s.find_first_of(".eE") == std::string::npos && std::abs(d) < 9e15) return static_cast<long long>(d);
+    return d;
+  }
   return s;
 }
 

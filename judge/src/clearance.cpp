@@ -13,6 +13,7 @@
 #include <set>
 
 #include "geometry_bvh.hpp"
+#include "tres/common/byte_io.hpp"
 #include "tres/common/error.hpp"
 
 namespace tres::judge {
@@ -279,6 +280,7 @@ AircraftSurfaces::AircraftSurfaces(const assets::Model& aircraft) : impl_(std::m
   impl_->fin_tip = {x_lead, top};
 }
 
+AircraftSurfaces::AircraftSurfaces() : impl_(std::make_unique<Impl>()) {}
 AircraftSurfaces::~AircraftSurfaces() = default;
 AircraftSurfaces::AircraftSurfaces(AircraftSurfaces&&) noexcept = default;
 AircraftSurfaces& AircraftSurfaces::operator=(AircraftSurfaces&&) noexcept = default;
@@ -300,6 +302,42 @@ Eigen::AlignedBox3d AircraftSurfaces::part_bounds_ft(std::size_t part) const {
 const ConvexHull& AircraftSurfaces::hull() const { return *impl_->hull; }
 const Disc& AircraftSurfaces::propeller_disc() const { return impl_->disc; }
 Eigen::Vector2d AircraftSurfaces::fin_tip_leading_edge_A() const { return impl_->fin_tip; }
+
+void AircraftSurfaces::write(ByteWriter& w) const {
+  w.raw(static_cast<std::uint64_t>(impl_->parts.size()));
+  for (const Part& part : impl_->parts) {
+    w.text(part.name);
+    w.raw(part.kind);
+    part.bvh.write(w);
+  }
+  w.raw(impl_->bounds);
+  impl_->hull->write(w);
+  w.raw(impl_->disc);
+  w.raw(impl_->fin_tip);
+}
+
+std::optional<AircraftSurfaces> AircraftSurfaces::read(ByteReader& r) {
+  AircraftSurfaces s;
+  std::uint64_t parts = 0;
+  r.raw(parts);
+  if (!r.ok || parts != kJudgedParts.size()) return std::nullopt;
+  for (std::size_t i = 0; i < kJudgedParts.size(); ++i) {
+    std::string name;
+    Kind kind = Kind::closed;
+    r.text(name);
+    r.raw(kind);
+    auto bvh = TriangleBvh::read(r);
+    const Kind expected = i == kPropeller ? Kind::disc : Kind::closed;
+    if (!r.ok || !bvh || name != kJudgedParts[i] || kind != expected) return std::nullopt;
+    s.impl_->parts.push_back(Part{std::move(name), kind, std::move(*bvh)});
+  }
+  r.raw(s.impl_->bounds);
+  s.impl_->hull = ConvexHull::read(r);
+  r.raw(s.impl_->disc);
+  r.raw(s.impl_->fin_tip);
+  if (!r.ok || !s.impl_->hull) return std::nullopt;
+  return s;
+}
 
 // ---------------------------------------------------------------------------------------------
 // The chimney (docs/model.md §10 "Egress"): docs/aircraft.md's cockpit opening, x from +2.0 to -4.0 and

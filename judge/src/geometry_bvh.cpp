@@ -1,6 +1,8 @@
 // Closest-point primitives and the AABB tree of geometry_bvh.hpp.
 #include "geometry_bvh.hpp"
 
+#include "tres/common/byte_io.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -222,6 +224,30 @@ TriangleBvh::TriangleBvh(std::vector<Triangle> triangles) : tris_(std::move(tria
   scratch.tris.reserve(tris_.size());
   scratch.centroids.reserve(tris_.size());
   build(0, static_cast<std::int32_t>(tris_.size()), centroids, scratch);
+}
+
+void TriangleBvh::write(ByteWriter& w) const {
+  w.array(tris_);
+  w.array(nodes_);
+}
+
+std::optional<TriangleBvh> TriangleBvh::read(ByteReader& r) {
+  TriangleBvh t;
+  r.array(t.tris_);
+  r.array(t.nodes_);
+  if (!r.ok || t.nodes_.empty()) return std::nullopt;
+  // The walks trust the indices: a leaf's triangles within the list, an inner node's right
+  // child after its left one (which follows the node itself).
+  const auto n_nodes = static_cast<std::int64_t>(t.nodes_.size());
+  const auto n_tris = static_cast<std::int64_t>(t.tris_.size());
+  for (std::int64_t i = 0; i < n_nodes; ++i) {
+    const Node& node = t.nodes_[static_cast<std::size_t>(i)];
+    const bool leaf = node.count > 0;
+    const bool fits = leaf ? node.first >= 0 && std::int64_t{node.first} + node.count <= n_tris
+                           : node.count == 0 && node.first > i + 1 && node.first < n_nodes;
+    if (!fits) return std::nullopt;
+  }
+  return t;
 }
 
 std::int32_t TriangleBvh::build(std::int32_t first, std::int32_t count, std::vector<Vector3d>& centroids,

@@ -11,6 +11,11 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+namespace tres {
+struct ByteWriter;
+struct ByteReader;
+}  // namespace tres
+
 namespace tres::judge::geometry {
 
 struct Triangle {
@@ -85,7 +90,13 @@ class TriangleBvh {
   /// Number of crossings of the ray origin + s dir (s > 0) mod 2; none if any was ambiguous.
   [[nodiscard]] std::optional<bool> ray_parity(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
 
+  /// The tree as bytes and back, bit for bit (the model's copy, cli/model_cache.cpp); none from
+  /// bytes whose nodes do not index a tree over their triangles.
+  void write(ByteWriter& w) const;
+  [[nodiscard]] static std::optional<TriangleBvh> read(ByteReader& r);
+
  private:
+  TriangleBvh() = default;
   struct Node {
     Eigen::AlignedBox3d box;
     std::int32_t first = 0;  ///< leaf: first triangle; inner: index of the right child

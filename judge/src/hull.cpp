@@ -4,6 +4,8 @@
 // distance to the nearest facet triangle.
 #include "tres/judge/hull.hpp"
 
+#include "tres/common/byte_io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -73,6 +75,15 @@ ConvexHull::ConvexHull(std::span<const Eigen::Vector3d> points_A) {
     facets_.push_back(f);
   }
   if (facets_.size() < 4) throw InternalError("convex hull: fewer than 4 facets");
+}
+
+void ConvexHull::write(ByteWriter& w) const { w.array(facets_); }
+
+std::optional<ConvexHull> ConvexHull::read(ByteReader& r) {
+  ConvexHull h;
+  r.array(h.facets_);
+  if (!r.ok || h.facets_.size() < 4) return std::nullopt;
+  return h;
 }
 
 double ConvexHull::signed_distance(const Eigen::Vector3d& p_A) const {

@@ -13,6 +13,8 @@ using sim::History;
 
 Judge::Judge() : Judge(assets::load_aircraft()) {}
 Judge::Judge(const assets::Model& aircraft) : surfaces_(std::make_shared<judge::AircraftSurfaces>(aircraft)) {}
+Judge::Judge(judge::AircraftSurfaces surfaces)
+    : surfaces_(std::make_shared<judge::AircraftSurfaces>(std::move(surfaces))) {}
 
 judge::BodySizes body_sizes(const sim::Parameters& p) {
   judge::BodySizes b;

@@ -1,7 +1,10 @@
 #include "tres/sim/run_directory.hpp"
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -22,16 +25,35 @@ std::string history_csv(const History& h) {
     out += kHistoryColumns[c];
   }
   out += '\n';
-  // Each row is laid out in a buffer of its own and appended once.
+  // Each row is laid out in a buffer of its own and appended once. A value with the bits of
+  // the one above it is the same text, copied rather than formatted again: more than half the
+  // cells of the static case (a prescribed motion's columns, the rail's, the line's before it
+  // pays out), each a tenth of the cost of the shortest form.
   std::array<char, kColumnCount*(kShortestMaxChars + 1) + 1> line{};
+  std::array<std::uint64_t, kColumnCount> above_bits{};
+  std::array<std::size_t, kColumnCount> above_at{};  // the text of the cell above, in `out`
+  std::array<std::size_t, kColumnCount> above_len{};
+  bool first = true;
   for (const auto& row : h.rows) {
     char* p = line.data();
+    const std::size_t row_at = out.size();
     for (std::size_t c = 0; c < kColumnCount; ++c) {
       if (c) *p++ = ',';
-      if (!std::isnan(row[c])) p = write_shortest(p, row[c]);  // S is empty once he is free
+      char* const cell = p;
+      const auto bits = std::bit_cast<std::uint64_t>(row[c]);
+      if (!first && bits == above_bits[c]) {
+        std::memcpy(p, out.data() + above_at[c], above_len[c]);
+        p += above_len[c];
+      } else if (!std::isnan(row[c])) {
+        p = write_shortest(p, row[c]);  // S is empty once he is free
+      }
+      above_bits[c] = bits;
+      above_at[c] = row_at + static_cast<std::size_t>(cell - line.data());
+      above_len[c] = static_cast<std::size_t>(p - cell);
     }
     *p++ = '\n';
     out.append(line.data(), p);
+    first = false;
   }
   return out;
 }

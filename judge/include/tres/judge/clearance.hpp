@@ -18,6 +18,11 @@
 #include "tres/judge/hull.hpp"
 #include "tres/judge/track.hpp"
 
+namespace tres {
+struct ByteWriter;
+struct ByteReader;
+}  // namespace tres
+
 namespace tres::judge {
 
 namespace geometry {
@@ -77,7 +82,14 @@ class AircraftSurfaces {
   /// The fin tip's leading edge: the most forward point of the fin at its top (x, y in A).
   [[nodiscard]] Eigen::Vector2d fin_tip_leading_edge_A() const;
 
+  /// The surfaces as bytes and back, bit for bit, so that the model's copy (cli/model_cache.cpp)
+  /// spares `tres run` building the trees and the hull (1.5-2 ms of a 12 ms command); none from
+  /// bytes that do not hold them.
+  void write(ByteWriter& w) const;
+  [[nodiscard]] static std::optional<AircraftSurfaces> read(ByteReader& r);
+
  private:
+  AircraftSurfaces();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -3,10 +3,16 @@
 // the signed distance from the crewman's CG to the hull (negative inside). The hull itself
 // comes from Qhull (its reentrant library, qhull_r): a well-kept implementation rather than
 // one of ours. Facets are triangulated ('Qt'), each with Qhull's outward unit normal.
+#include <optional>
 #include <span>
 #include <vector>
 
 #include <Eigen/Core>
+
+namespace tres {
+struct ByteWriter;
+struct ByteReader;
+}  // namespace tres
 
 namespace tres::judge {
 
@@ -27,7 +33,13 @@ class ConvexHull {
   };
   [[nodiscard]] const std::vector<Facet>& facets() const noexcept { return facets_; }
 
+  /// The facets as bytes and back, bit for bit (the model's copy, cli/model_cache.cpp); none
+  /// from bytes that do not hold a hull.
+  void write(ByteWriter& w) const;
+  [[nodiscard]] static std::optional<ConvexHull> read(ByteReader& r);
+
  private:
+  ConvexHull() = default;
   std::vector<Facet> facets_;
 };
 

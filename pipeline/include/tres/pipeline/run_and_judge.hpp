@@ -21,6 +21,8 @@ class Judge {
   /// Loads the committed aircraft model (assets/models/aircraft.gltf).
   Judge();
   explicit Judge(const assets::Model& aircraft);
+  /// Surfaces built before (or read from the model's copy, cli/model_cache.cpp).
+  explicit Judge(judge::AircraftSurfaces surfaces);
   [[nodiscard]] const judge::AircraftSurfaces& surfaces() const noexcept { return *surfaces_; }
   [[nodiscard]] Eigen::AlignedBox3d box_A() const { return surfaces_->bounds_ft(); }
 
