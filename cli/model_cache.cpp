@@ -89,9 +89,14 @@ std::optional<std::string> read_whole(const fs::path& p) {
   return bytes;
 }
 
+// The copy: the magic, the judged surfaces (their length first, so that a reader of the model
+// alone steps over them), the model, then the checksum of all that.
 std::string serialise(const assets::Model& m, const judge::AircraftSurfaces& surfaces) {
+  ByteWriter s;
+  surfaces.write(s);
   ByteWriter w;
   w.out = kMagic;
+  w.text(s.out);
   w.text(m.name);
   w.raw(static_cast<std::uint64_t>(m.parts.size()));
   for (const auto& p : m.parts) {
@@ -109,22 +114,41 @@ std::string serialise(const assets::Model& m, const judge::AircraftSurfaces& sur
     w.text(k.parent);
     w.raw(k.position_ft);
   }
-  surfaces.write(w);
   w.raw(checksum(w.out));
   return w.out;
 }
 
-/// The model, and the judged surfaces when `with_surfaces`; none when the bytes are not a
-/// whole copy of this format.
-std::optional<JudgedAircraft> deserialise(std::string_view bytes, bool with_surfaces) {
+/// The copy's contents after its magic, once its checksum is right; none otherwise.
+std::optional<std::string_view> checked_contents(std::string_view bytes) {
   if (bytes.size() < kMagic.size() + sizeof(std::uint64_t) || !bytes.starts_with(kMagic)) return std::nullopt;
   std::uint64_t sum = 0;
   std::memcpy(&sum, bytes.data() + bytes.size() - sizeof(sum), sizeof(sum));
   bytes.remove_suffix(sizeof(sum));
   if (checksum(bytes) != sum) return std::nullopt;
-  ByteReader r{bytes.substr(kMagic.size())};
-  JudgedAircraft a;
-  assets::Model& m = a.model;
+  return bytes.substr(kMagic.size());
+}
+
+/// The judged surfaces of a copy (the model after them is left unread).
+std::optional<judge::AircraftSurfaces> read_surfaces(std::string_view bytes) {
+  const auto contents = checked_contents(bytes);
+  if (!contents) return std::nullopt;
+  ByteReader r{*contents};
+  const std::uint64_t n = r.count(1);
+  if (!r.ok) return std::nullopt;
+  ByteReader s{r.in.substr(0, n)};
+  auto surfaces = judge::AircraftSurfaces::read(s);
+  if (!surfaces || !s.in.empty()) return std::nullopt;
+  return surfaces;
+}
+
+/// The model of a copy (the surfaces before it are stepped over).
+std::optional<assets::Model> read_model(std::string_view bytes) {
+  const auto contents = checked_contents(bytes);
+  if (!contents) return std::nullopt;
+  ByteReader r{*contents};
+  const std::uint64_t n = r.count(1);
+  r.in.remove_prefix(n);
+  assets::Model m;
   r.text(m.name);
   const std::uint64_t parts = r.count(1);
   for (std::uint64_t i = 0; r.ok && i < parts; ++i) {
@@ -146,43 +170,42 @@ std::optional<JudgedAircraft> deserialise(std::string_view bytes, bool with_surf
     r.raw(k.position_ft);
     m.markers.push_back(std::move(k));
   }
-  if (!r.ok) return std::nullopt;
-  if (!with_surfaces) return a;  // the surfaces' bytes are left unread (the checksum covered them)
-  a.surfaces = judge::AircraftSurfaces::read(r);
-  if (!a.surfaces || !r.in.empty()) return std::nullopt;
-  return a;
+  if (!r.ok || !r.in.empty()) return std::nullopt;
+  return m;
 }
 
-/// From the copy when there is a good one; else from the glTF, writing the copy for next time.
-JudgedAircraft load(bool with_surfaces) {
-  const fs::path gltf = assets::assets_dir() / "models" / "aircraft.gltf";
+/// Where the copy for this executable and this glTF is; none when there can be no copy (no
+/// cache folder, no build ID, no glTF to key it by).
+std::optional<fs::path> copy_path() {
   const auto dir = cache_dir();
   const std::string id = build_id();
-  const auto gltf_bytes = dir && !id.empty() ? read_whole(gltf) : std::nullopt;
-  const auto from_gltf = [&] {  // the usual way
-    JudgedAircraft a{assets::load_aircraft(), std::nullopt};
-    if (with_surfaces) a.surfaces.emplace(a.model);
-    return a;
-  };
-  if (!gltf_bytes) return from_gltf();  // no copy possible
-  const fs::path copy = *dir / fmt::format("aircraft-{}-{:016x}.bin", id.substr(0, 16), checksum(*gltf_bytes));
-  if (const auto bytes = read_whole(copy)) {
-    if (auto a = deserialise(*bytes, with_surfaces)) return std::move(*a);
-  }
-  JudgedAircraft a = from_gltf();
+  if (!dir || id.empty()) return std::nullopt;
+  const auto gltf_bytes = read_whole(assets::assets_dir() / "models" / "aircraft.gltf");
+  if (!gltf_bytes) return std::nullopt;
+  return *dir / fmt::format("aircraft-{}-{:016x}.bin", id.substr(0, 16), checksum(*gltf_bytes));
+}
+
+struct Loaded {
+  assets::Model model;
+  std::optional<judge::AircraftSurfaces> surfaces;  // always set: optional only to be made after the model
+};
+
+/// Loads the glTF the usual way and writes the copy for next time (best effort).
+Loaded load_and_keep(const std::optional<fs::path>& copy) {
+  Loaded a{assets::load_aircraft(), std::nullopt};
+  a.surfaces.emplace(a.model);  // the copy holds them whoever writes it: the glTF is the slow part
+  if (!copy) return a;
   try {
-    // The copy holds the surfaces whoever writes it (the glTF's load is the slow part).
-    if (!a.surfaces) a.surfaces.emplace(a.model);
     const std::string bytes = serialise(a.model, *a.surfaces);
-    if (!with_surfaces) a.surfaces.reset();
-    fs::create_directories(*dir);
+    const fs::path dir = copy->parent_path();
+    fs::create_directories(dir);
     // One copy at a time: those of other builds or model files go (disk use stays bounded;
     // two builds sharing the folder only cost each other a reload).
-    for (const auto& e : fs::directory_iterator(*dir)) {
+    for (const auto& e : fs::directory_iterator(dir)) {
       const std::string name = e.path().filename().string();
-      if (name.starts_with("aircraft-") && name.ends_with(".bin") && e.path() != copy) fs::remove(e.path());
+      if (name.starts_with("aircraft-") && name.ends_with(".bin") && e.path() != *copy) fs::remove(e.path());
     }
-    write_file_atomic(copy, bytes);
+    write_file_atomic(*copy, bytes);
   } catch (const std::exception&) {
     // A read-only or full cache folder: the next run loads the glTF again, nothing else.
   }
@@ -191,8 +214,24 @@ JudgedAircraft load(bool with_surfaces) {
 
 }  // namespace
 
-assets::Model aircraft_model() { return load(false).model; }
+assets::Model aircraft_model() {
+  const auto copy = copy_path();
+  if (copy) {
+    if (const auto bytes = read_whole(*copy)) {
+      if (auto m = read_model(*bytes)) return std::move(*m);
+    }
+  }
+  return std::move(load_and_keep(copy).model);
+}
 
-JudgedAircraft judged_aircraft() { return load(true); }
+judge::AircraftSurfaces judged_surfaces() {
+  const auto copy = copy_path();
+  if (copy) {
+    if (const auto bytes = read_whole(*copy)) {
+      if (auto s = read_surfaces(*bytes)) return std::move(*s);
+    }
+  }
+  return std::move(*load_and_keep(copy).surfaces);
+}
 
 }  // namespace tres::cli

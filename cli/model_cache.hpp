@@ -1,8 +1,9 @@
 #pragma once
-// The aircraft model for `tres run` (judged) and `tres plot sheet` (silhouettes), kept in a
-// binary copy between processes. Loading aircraft.gltf with assimp (dlopen, parse,
-// post-processing) is 55 M instructions, 40 % of a whole `tres run` of the static case;
-// reading the copy is a few hundred thousand.
+// The aircraft model for `tres plot sheet` (silhouettes) and its judged surfaces for `tres run`,
+// kept in a binary copy between processes. Loading aircraft.gltf with assimp (dlopen, parse,
+// post-processing) is 55 M instructions, 40 % of a whole `tres run` of the static case, and
+// building the surfaces' trees and hull 9.5 M; reading either from the copy a few hundred
+// thousand.
 //
 // The copy is used only when it was written by this very tres executable (its GNU build ID:
 // any change to the loader's code changes it) from these very glTF bytes; its name carries
@@ -13,8 +14,6 @@
 //
 // Where: $TRES_CACHE_DIR, else $XDG_CACHE_HOME/tres, else $HOME/.cache/tres;
 // TRES_CACHE_DIR=none turns the copy off.
-#include <optional>
-
 #include "tres/assets/model.hpp"
 #include "tres/judge/clearance.hpp"
 
@@ -22,12 +21,8 @@ namespace tres::cli {
 
 [[nodiscard]] assets::Model aircraft_model();
 
-/// The model and its judged surfaces (judge::AircraftSurfaces: the parts' trees and the hull,
-/// 1.5-2 ms to build), both from the copy, which holds them too; `surfaces` is always set.
-struct JudgedAircraft {
-  assets::Model model;
-  std::optional<judge::AircraftSurfaces> surfaces;
-};
-[[nodiscard]] JudgedAircraft judged_aircraft();
+/// The aircraft's judged surfaces (judge::AircraftSurfaces: the parts' trees and the hull,
+/// 1.5-2 ms to build), from the copy, which keeps them too.
+[[nodiscard]] judge::AircraftSurfaces judged_surfaces();
 
 }  // namespace tres::cli

@@ -35,7 +35,7 @@ void run(const RunArgs& a) {
   options.rtol = a.rtol;
   // The judged surfaces from the model's copy, which keeps them: building the trees and the
   // hull was 1.5-2 ms of the command (docs/performance.md, "Whole commands").
-  const pipeline::Judge judge(std::move(*judged_aircraft().surfaces));
+  const pipeline::Judge judge(judged_surfaces());
   const pipeline::JudgedRun jr = pipeline::run_and_judge(judge, s, options);
   sim::write_run_directory(a.out, s, jr.result, jr.outcome.json);
   if (!a.quiet) {
