@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -79,12 +80,22 @@ std::optional<fs::path> cache_dir() {
   return std::nullopt;
 }
 
-std::optional<std::string> read_whole(const fs::path& p) {
+/// A whole file's bytes, in a buffer that is not zeroed first (the copy and the glTF are 1 MB
+/// that the read overwrites anyway).
+struct FileBytes {
+  std::unique_ptr<char[]> data;
+  std::size_t size = 0;
+  [[nodiscard]] std::string_view view() const { return {data.get(), size}; }
+};
+
+std::optional<FileBytes> read_whole(const fs::path& p) {
   std::ifstream in(p, std::ios::binary | std::ios::ate);
   if (!in) return std::nullopt;
-  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
+  FileBytes bytes;
+  bytes.size = static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0));
+  bytes.data = std::make_unique_for_overwrite<char[]>(bytes.size);  // not zeroed
   in.seekg(0);
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  in.read(bytes.data.get(), static_cast<std::streamsize>(bytes.size));
   if (!in) return std::nullopt;
   return bytes;
 }
@@ -182,7 +193,7 @@ std::optional<fs::path> copy_path() {
   if (!dir || id.empty()) return std::nullopt;
   const auto gltf_bytes = read_whole(assets::assets_dir() / "models" / "aircraft.gltf");
   if (!gltf_bytes) return std::nullopt;
-  return *dir / fmt::format("aircraft-{}-{:016x}.bin", id.substr(0, 16), checksum(*gltf_bytes));
+  return *dir / fmt::format("aircraft-{}-{:016x}.bin", id.substr(0, 16), checksum(gltf_bytes->view()));
 }
 
 struct Loaded {
@@ -218,7 +229,7 @@ assets::Model aircraft_model() {
   const auto copy = copy_path();
   if (copy) {
     if (const auto bytes = read_whole(*copy)) {
-      if (auto m = read_model(*bytes)) return std::move(*m);
+      if (auto m = read_model(bytes->view())) return std::move(*m);
     }
   }
   return std::move(load_and_keep(copy).model);
@@ -228,7 +239,7 @@ judge::AircraftSurfaces judged_surfaces() {
   const auto copy = copy_path();
   if (copy) {
     if (const auto bytes = read_whole(*copy)) {
-      if (auto s = read_surfaces(*bytes)) return std::move(*s);
+      if (auto s = read_surfaces(bytes->view())) return std::move(*s);
     }
   }
   return std::move(*load_and_keep(copy).surfaces);
