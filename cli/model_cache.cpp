@@ -27,7 +27,7 @@ namespace tres::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::string_view kMagic = "tres model cache 3\n";  // 3: the judged surfaces after the model
+constexpr std::string_view kMagic = "tres model cache 4\n";  // 4: the judged surfaces, then the model
 
 /// XXH3-64 of `bytes` (tres::xxh3_hex, as run directories use): the checksum of a copy and the
 /// key of the glTF it was made from. FNV-1a, one byte at a time, cost 4 M instructions per run

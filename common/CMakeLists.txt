@@ -29,10 +29,11 @@ target_include_directories(tres_common PUBLIC include)
 target_link_libraries(tres_common PRIVATE tres_warnings nlohmann_json::nlohmann_json PUBLIC tres::fmt)
 # XXH3-64 from the system's xxHash (Debian: libxxhash-dev, scripts/setup.sh).
 find_path(TRES_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
-if(TRES_STATIC_DEPS)
-  find_library(TRES_XXHASH_LIBRARY NAMES libxxhash.a xxhash REQUIRED)
+if(tres_xxhash_archive)  # cmake/TresStaticDeps.cmake
+  set(TRES_XXHASH_LIBRARY "${tres_xxhash_archive}")
 else()
-  find_library(TRES_XXHASH_LIBRARY NAMES xxhash REQUIRED)
+  find_library(TRES_XXHASH_SHARED_LIBRARY NAMES xxhash REQUIRED)
+  set(TRES_XXHASH_LIBRARY "${TRES_XXHASH_SHARED_LIBRARY}")
 endif()
 target_include_directories(tres_common PRIVATE ${TRES_XXHASH_INCLUDE_DIR})
 # The installed package names the library, not this machine's file of it (cmake/TresInstall.cmake).

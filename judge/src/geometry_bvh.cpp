@@ -3,6 +3,13 @@
 
 #include "tres/common/byte_io.hpp"
 
+// A triangle is nine doubles and a node six and two integers, without padding (the model's
+// copy keeps them as bytes: tres::ByteWriter).
+template <>
+inline constexpr bool tres::kByteCopyable<tres::judge::geometry::Triangle> = true;
+template <>
+inline constexpr bool tres::kByteCopyable<tres::judge::geometry::TriangleBvh::Node> = true;
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -236,18 +243,25 @@ std::optional<TriangleBvh> TriangleBvh::read(ByteReader& r) {
   r.array(t.tris_);
   r.array(t.nodes_);
   if (!r.ok || t.nodes_.empty()) return std::nullopt;
-  // The walks trust the indices: a leaf's triangles within the list, an inner node's right
-  // child after its left one (which follows the node itself).
-  const auto n_nodes = static_cast<std::int64_t>(t.nodes_.size());
-  const auto n_tris = static_cast<std::int64_t>(t.tris_.size());
-  for (std::int64_t i = 0; i < n_nodes; ++i) {
-    const Node& node = t.nodes_[static_cast<std::size_t>(i)];
-    const bool leaf = node.count > 0;
-    const bool fits = leaf ? node.first >= 0 && std::int64_t{node.first} + node.count <= n_tris
-                           : node.count == 0 && node.first > i + 1 && node.first < n_nodes;
-    if (!fits) return std::nullopt;
-  }
+  if (t.subtree_end(0, 0) != static_cast<std::int64_t>(t.nodes_.size())) return std::nullopt;
   return t;
+}
+
+std::int64_t TriangleBvh::subtree_end(std::int64_t i, int depth) const {
+  // The walks trust the layout build() writes: a leaf's triangles within the list, an inner
+  // node's left child right after it and its right child just past the left subtree, so that
+  // every node is reached once; and no deeper than their stacks hold (kWalkStack).
+  if (depth > kMaxDepth || i < 0 || i >= static_cast<std::int64_t>(nodes_.size())) return -1;
+  const Node& node = nodes_[static_cast<std::size_t>(i)];
+  if (node.count > 0) {
+    const bool fits =
+        node.first >= 0 && std::int64_t{node.first} + node.count <= static_cast<std::int64_t>(tris_.size());
+    return fits ? i + 1 : -1;
+  }
+  if (node.count != 0) return -1;
+  const std::int64_t left_end = subtree_end(i + 1, depth + 1);
+  if (left_end < 0 || node.first != left_end) return -1;
+  return subtree_end(node.first, depth + 1);
 }
 
 std::int32_t TriangleBvh::build(std::int32_t first, std::int32_t count, std::vector<Vector3d>& centroids,
@@ -328,7 +342,7 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
     warm = segment_triangle(p0, p1, tris_[static_cast<std::size_t>(hint.triangle)]).dist;
   const Vector3d lo = p0.cwiseMin(p1);
   const Vector3d hi = p0.cwiseMax(p1);
-  std::array<std::pair<std::int32_t, double>, 64> stack{};
+  std::array<std::pair<std::int32_t, double>, kWalkStack> stack{};
   int top = 0;
   stack[top++] = {0, segment_box_bound(p0, p1, lo, hi, nodes_[0].box)};
   while (top > 0) {
@@ -371,7 +385,7 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
 
 Closest TriangleBvh::nearest_to_point(const Vector3d& p) const {
   Closest best;
-  std::array<std::pair<std::int32_t, double>, 64> stack{};
+  std::array<std::pair<std::int32_t, double>, kWalkStack> stack{};
   int top = 0;
   stack[top++] = {0, point_box_distance(p, nodes_[0].box)};
   while (top > 0) {
@@ -407,7 +421,7 @@ Closest TriangleBvh::nearest_to_point(const Vector3d& p) const {
 
 void TriangleBvh::crossings(const Vector3d& p0, const Vector3d& p1, std::vector<double>& t_out) const {
   const Vector3d dir = p1 - p0;
-  std::array<std::int32_t, 64> stack{};
+  std::array<std::int32_t, kWalkStack> stack{};
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
@@ -429,7 +443,7 @@ void TriangleBvh::crossings(const Vector3d& p0, const Vector3d& p1, std::vector<
 
 std::optional<bool> TriangleBvh::ray_parity(const Vector3d& origin, const Vector3d& dir) const {
   bool odd = false;
-  std::array<std::int32_t, 64> stack{};
+  std::array<std::int32_t, kWalkStack> stack{};
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {

@@ -90,6 +90,16 @@ class TriangleBvh {
   /// Number of crossings of the ray origin + s dir (s > 0) mod 2; none if any was ambiguous.
   [[nodiscard]] std::optional<bool> ray_parity(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
 
+  /// The walks' stacks: a depth-first walk that pushes both children holds at most the depth
+  /// plus one; median splits of the aircraft's parts are about 10 deep.
+  static constexpr int kWalkStack = 64;
+  static constexpr int kMaxDepth = kWalkStack - 2;
+  /// A node of the tree (public only so that the model's copy may name it as plain bytes).
+  struct Node {
+    Eigen::AlignedBox3d box;
+    std::int32_t first = 0;  ///< leaf: first triangle; inner: index of the right child
+    std::int32_t count = 0;  ///< leaf: triangles; inner: 0 (the left child follows the node)
+  };
   /// The tree as bytes and back, bit for bit (the model's copy, cli/model_cache.cpp); none from
   /// bytes whose nodes do not index a tree over their triangles.
   void write(ByteWriter& w) const;
@@ -97,11 +107,6 @@ class TriangleBvh {
 
  private:
   TriangleBvh() = default;
-  struct Node {
-    Eigen::AlignedBox3d box;
-    std::int32_t first = 0;  ///< leaf: first triangle; inner: index of the right child
-    std::int32_t count = 0;  ///< leaf: triangles; inner: 0 (the left child follows the node)
-  };
   /// Scratch space of build(), allocated once for the whole tree.
   struct BuildScratch {
     std::vector<std::int32_t> order;
@@ -110,6 +115,8 @@ class TriangleBvh {
   };
   std::int32_t build(std::int32_t first, std::int32_t count, std::vector<Eigen::Vector3d>& centroids,
                      BuildScratch& scratch);
+  /// One past the subtree at node i when it is laid out as build() lays it out, else -1.
+  [[nodiscard]] std::int64_t subtree_end(std::int64_t i, int depth) const;
 
   std::vector<Triangle> tris_;
   std::vector<Node> nodes_;

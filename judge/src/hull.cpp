@@ -6,6 +6,10 @@
 
 #include "tres/common/byte_io.hpp"
 
+// A facet is thirteen doubles (tres::ByteWriter copies it as bytes into the model's copy).
+template <>
+inline constexpr bool tres::kByteCopyable<tres::judge::ConvexHull::Facet> = true;
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

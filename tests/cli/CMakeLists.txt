@@ -1,8 +1,18 @@
 tres_test_dir(cli LIBS tres::common nlohmann_json::nlohmann_json)
-# What the start-up test may expect of the executable's link (cmake/TresStaticDeps.cmake).
+# What the start-up test may expect of the executable's link (cmake/TresStaticDeps.cmake): the
+# libraries a process must not open, as a comma-separated list. fmt is always built in.
+set(linked_in libfmt)
 if(TRES_STATIC_DEPS AND NOT TRES_SANITIZE)
-  target_compile_definitions(tres_test_cli PRIVATE TRES_TEST_STATIC_RUNTIME=1)
-  if(NOT TRES_LINK_YAML_CPP STREQUAL "yaml-cpp")
-    target_compile_definitions(tres_test_cli PRIVATE TRES_TEST_STATIC_YAML_CPP=1)
-  endif()
+  list(APPEND linked_in libstdc++ libgcc_s)
 endif()
+if(tres_yaml_cpp_archive)
+  list(APPEND linked_in libyaml-cpp)
+endif()
+if(tres_png_archive AND tres_zlib_archive)
+  list(APPEND linked_in libpng16 libz.so)
+endif()
+if(tres_xxhash_archive)
+  list(APPEND linked_in libxxhash)
+endif()
+list(JOIN linked_in "," linked_in_text)
+target_compile_definitions(tres_test_cli PRIVATE TRES_TEST_LINKED_IN="${linked_in_text}")

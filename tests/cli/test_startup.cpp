@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,21 +29,22 @@ TEST(CliStartup, VersionAndValidateOpenNoModelOrGlLibrary) {
   }
 }
 
-#ifdef TRES_TEST_STATIC_RUNTIME
-// libstdc++, libgcc, fmt (and yaml-cpp, where its archive was found) are linked in
-// (cmake/TresStaticDeps.cmake): a process maps and relocates none of them.
-TEST(CliStartup, VersionOpensNoCxxRuntimeLibrary) {
+// The libraries linked in (cmake/TresStaticDeps.cmake; the list comes from the build's choice:
+// fmt always, libstdc++ and libgcc, yaml-cpp, libpng, zlib and xxHash where their archives
+// were taken): a process maps and relocates none of them.
+TEST(CliStartup, VersionOpensNoLibraryThatIsLinkedIn) {
   TempDir tmp("startup_static");
   const auto r = run_tres_with("LD_DEBUG=libs", "--version", tmp);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(opens(r.err, "libc.so")) << "LD_DEBUG=libs printed nothing: the checks below would be vacuous";
-  std::vector<const char*> linked_in = {"libstdc++", "libgcc_s", "libfmt"};
-#ifdef TRES_TEST_STATIC_YAML_CPP
-  linked_in.push_back("libyaml-cpp");
-#endif
-  for (const char* name : linked_in) EXPECT_FALSE(opens(r.err, name)) << "--version opens " << name;
+  std::stringstream names(TRES_TEST_LINKED_IN);
+  int checked = 0;
+  for (std::string name; std::getline(names, name, ',');) {
+    EXPECT_FALSE(opens(r.err, name)) << "--version opens " << name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
 }
-#endif
 
 TEST(CliStartup, RunOpensAssimpForTheJudgedModelButNoGl) {
   TempDir tmp("startup_run");

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -52,11 +53,25 @@ void PrintTo(const Case& c, std::ostream* os) {
 
 class RunCommandSame : public ::testing::TestWithParam<Case> {};
 
+/// A fresh folder, removed however the test ends.
+struct TempFolder {
+  fs::path path = fs::temp_directory_path() / ("tres_run_same_" + std::to_string(::getpid()));
+  TempFolder() {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+};
+
 TEST_P(RunCommandSame, AsTheLibraryWritesItOneStepAfterTheOther) {
   const Case& c = GetParam();
-  const fs::path tmp = fs::temp_directory_path() / ("tres_run_same_" + std::to_string(::getpid()));
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
+  const TempFolder folder;
+  const fs::path& tmp = folder.path;
   const std::string scenario = std::string(TRES_SOURCE_DIR) + "/" + c.scenario;
 
   const sim::Scenario s = sim::load_scenario(scenario, c.sets);
@@ -83,7 +98,6 @@ TEST_P(RunCommandSame, AsTheLibraryWritesItOneStepAfterTheOther) {
       EXPECT_TRUE(got.at(name) == text) << env << ": " << name << " differs from the library's";
     }
   }
-  fs::remove_all(tmp);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -11,20 +11,35 @@
 #include <type_traits>
 #include <vector>
 
+// Eigen's class templates, declared as Eigen itself declares them (Eigen/src/Core/util/
+// ForwardDeclarations.h), so that this header needs no Eigen.
+namespace Eigen {
+template <typename Scalar, int Rows, int Cols, int Options, int MaxRows, int MaxCols>
+class Matrix;
+template <typename Scalar, int Dim>
+class AlignedBox;
+}  // namespace Eigen
+
 namespace tres {
 
-/// What may be copied as bytes: numbers and plain structs of them, fixed-size Eigen vectors,
-/// matrices and boxes (which the standard does not call trivially copyable, having copy
-/// constructors of their own, but which are their coefficients and nothing else).
+/// What may be copied as bytes: what the standard calls trivially copyable, fixed-size Eigen
+/// vectors, matrices and boxes (their coefficients and nothing else, though their copy
+/// constructors keep the standard from saying so), and structs of those that opt in by
+/// specialising this (judge/src: a triangle, a tree node, a hull facet, the disc). A string, a
+/// vector or a pointer is not: `raw` of one does not compile.
 template <class T>
-inline constexpr bool kPlain = std::is_standard_layout_v<T> && !std::is_pointer_v<T>;
+inline constexpr bool kByteCopyable = std::is_trivially_copyable_v<T>;
+template <class S, int R, int C, int O, int MR, int MC>
+inline constexpr bool kByteCopyable<Eigen::Matrix<S, R, C, O, MR, MC>> = R > 0 && C > 0 && kByteCopyable<S>;
+template <class S, int D>
+inline constexpr bool kByteCopyable<Eigen::AlignedBox<S, D>> = D > 0 && kByteCopyable<S>;
 
 struct ByteWriter {
   std::string out;
 
   template <class T>
   void raw(const T& v) {
-    static_assert(kPlain<T>);
+    static_assert(kByteCopyable<T>);
     out.append(reinterpret_cast<const char*>(static_cast<const void*>(&v)), sizeof(T));
   }
   void text(std::string_view s) {
@@ -33,7 +48,7 @@ struct ByteWriter {
   }
   template <class T>
   void array(const std::vector<T>& v) {
-    static_assert(kPlain<T>);
+    static_assert(kByteCopyable<T>);
     raw(static_cast<std::uint64_t>(v.size()));
     out.append(reinterpret_cast<const char*>(static_cast<const void*>(v.data())), v.size() * sizeof(T));
   }
@@ -45,7 +60,7 @@ struct ByteReader {
 
   template <class T>
   void raw(T& v) {
-    static_assert(kPlain<T>);
+    static_assert(kByteCopyable<T>);
     if (!ok || in.size() < sizeof(T)) {
       ok = false;
       return;
@@ -70,7 +85,7 @@ struct ByteReader {
   }
   template <class T>
   void array(std::vector<T>& v) {
-    static_assert(kPlain<T>);
+    static_assert(kByteCopyable<T>);
     const std::uint64_t n = count(sizeof(T));
     v.resize(n);
     if (n > 0) std::memcpy(static_cast<void*>(v.data()), in.data(), n * sizeof(T));
