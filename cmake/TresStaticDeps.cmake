@@ -69,9 +69,6 @@ if(tres_png_archive AND tres_zlib_archive)
   endforeach()
   set(PNG_LIBRARY "${tres_png_archive}")  # FindPNG then adds libm itself
   set(ZLIB_LIBRARY "${tres_zlib_archive}")
-elseif(PNG_LIBRARY MATCHES "\\.a$" OR ZLIB_LIBRARY MATCHES "\\.a$")
-  unset(PNG_LIBRARY CACHE)  # left by a configure of this change's first form
-  unset(ZLIB_LIBRARY CACHE)
 endif()
 
 # xxHash (common/CMakeLists.txt): the archive, else the shared library.

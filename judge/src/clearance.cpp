@@ -14,11 +14,11 @@
 
 #include "geometry_bvh.hpp"
 #include "tres/common/byte_io.hpp"
+#include "tres/common/error.hpp"
 
 // The disc is seven doubles (the model's copy keeps it as bytes: tres::ByteWriter).
 template <>
 inline constexpr bool tres::kByteCopyable<tres::judge::Disc> = true;
-#include "tres/common/error.hpp"
 
 namespace tres::judge {
 namespace {

@@ -1,6 +1,11 @@
 // Closest-point primitives and the AABB tree of geometry_bvh.hpp.
 #include "geometry_bvh.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
 #include "tres/common/byte_io.hpp"
 
 // A triangle is nine doubles and a node six and two integers, without padding (the model's
@@ -9,11 +14,6 @@ template <>
 inline constexpr bool tres::kByteCopyable<tres::judge::geometry::Triangle> = true;
 template <>
 inline constexpr bool tres::kByteCopyable<tres::judge::geometry::TriangleBvh::Node> = true;
-
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <numeric>
 
 namespace tres::judge::geometry {
 namespace {

@@ -4,12 +4,6 @@
 // distance to the nearest facet triangle.
 #include "tres/judge/hull.hpp"
 
-#include "tres/common/byte_io.hpp"
-
-// A facet is thirteen doubles (tres::ByteWriter copies it as bytes into the model's copy).
-template <>
-inline constexpr bool tres::kByteCopyable<tres::judge::ConvexHull::Facet> = true;
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,7 +15,12 @@ extern "C" {
 }
 
 #include "geometry_bvh.hpp"
+#include "tres/common/byte_io.hpp"
 #include "tres/common/error.hpp"
+
+// A facet is thirteen doubles (tres::ByteWriter copies it as bytes into the model's copy).
+template <>
+inline constexpr bool tres::kByteCopyable<tres::judge::ConvexHull::Facet> = true;
 
 namespace tres::judge {
 namespace {
