@@ -33,22 +33,27 @@ constexpr double kBoxPad = 1e-9;
 // keeps rounding from pruning a triangle that ties with the best.
 constexpr double kBoundSlack = 1e-12;
 
-double point_segment_distance(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
-  const Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
+/// Lower bounds on the distance from one segment p0-p1 to anything in a box, for the nearest
+/// walk: gap(), the box-to-box gap, is cheap; full() is the larger of it and the distance to the
+/// box's centre less its half-diagonal, less kBoundSlack, the bound that also orders the walk.
+/// full()'s distance from the centre to the segment is the plain point-to-segment formula with
+/// the segment's share done once per query (the same bits); full() >= gap() - kBoundSlack.
+struct SegmentBounds {
+  SegmentBounds(const Vector3d& p0, const Vector3d& p1)
+      : a(p0), lo(p0.cwiseMin(p1)), hi(p0.cwiseMax(p1)), ab(p1 - p0), len2(ab.squaredNorm()) {}
 
-/// Lower bound on the distance from segment p0-p1 (its box lo..hi) to anything in `box`: the
-/// larger of the box-to-box gap and the distance to the box's centre less its half-diagonal.
-double segment_box_bound(const Vector3d& p0, const Vector3d& p1, const Vector3d& lo, const Vector3d& hi,
-                         const Eigen::AlignedBox3d& box) {
-  const Vector3d gap = (box.min() - hi).cwiseMax(lo - box.max()).cwiseMax(0.0);
-  const double by_box = gap.norm();
-  const double by_sphere = point_segment_distance(box.center(), p0, p1) - 0.5 * box.diagonal().norm();
-  return std::max(by_box, by_sphere) - kBoundSlack;
-}
+  [[nodiscard]] double gap(const Eigen::AlignedBox3d& box) const {
+    return (box.min() - hi).cwiseMax(lo - box.max()).cwiseMax(0.0).norm();
+  }
+  [[nodiscard]] double full(double gap, const Vector3d& centre, double half_diagonal) const {
+    const double t = len2 > 0.0 ? std::clamp((centre - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double by_sphere = (a + t * ab - centre).norm() - half_diagonal;
+    return std::max(gap, by_sphere) - kBoundSlack;
+  }
+
+  Vector3d a, lo, hi, ab;
+  double len2;
+};
 
 double point_box_distance(const Vector3d& p, const Eigen::AlignedBox3d& box) {
   return (box.min() - p).cwiseMax(p - box.max()).cwiseMax(0.0).norm();
@@ -231,6 +236,13 @@ TriangleBvh::TriangleBvh(std::vector<Triangle> triangles) : tris_(std::move(tria
   scratch.tris.reserve(tris_.size());
   scratch.centroids.reserve(tris_.size());
   build(0, static_cast<std::int32_t>(tris_.size()), centroids, scratch);
+  derive_spheres();
+}
+
+void TriangleBvh::derive_spheres() {
+  spheres_.clear();
+  spheres_.reserve(nodes_.size());
+  for (const Node& n : nodes_) spheres_.push_back({n.box.center(), 0.5 * n.box.diagonal().norm()});
 }
 
 void TriangleBvh::write(ByteWriter& w) const {
@@ -244,6 +256,7 @@ std::optional<TriangleBvh> TriangleBvh::read(ByteReader& r) {
   r.array(t.nodes_);
   if (!r.ok || t.nodes_.empty()) return std::nullopt;
   if (t.subtree_end(0, 0) != static_cast<std::int64_t>(t.nodes_.size())) return std::nullopt;
+  t.derive_spheres();
   return t;
 }
 
@@ -340,18 +353,32 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
   double warm = kInf;
   if (hint.tree == this && hint.triangle >= 0 && static_cast<std::size_t>(hint.triangle) < tris_.size())
     warm = segment_triangle(p0, p1, tris_[static_cast<std::size_t>(hint.triangle)]).dist;
-  const Vector3d lo = p0.cwiseMin(p1);
-  const Vector3d hi = p0.cwiseMax(p1);
+  const SegmentBounds seg(p0, p1);
+  // Whether a box whose bound is at least b can hold nothing the walk would take: at push time a
+  // node so bounded is dropped at once (it would be dropped when popped, best.dist only falls),
+  // which leaves the others' order as it was; at a leaf, a triangle so bounded would fail the
+  // strict improvement below anyway. Either way only work is saved, not an answer changed.
+  const auto beyond = [&](double b) { return b >= best.dist || b > warm; };
+  const auto node_bound = [&](std::size_t i, double gap) {
+    return seg.full(gap, spheres_[i].centre, spheres_[i].half_diagonal);
+  };
   std::array<std::pair<std::int32_t, double>, kWalkStack> stack{};
   int top = 0;
-  stack[top++] = {0, segment_box_bound(p0, p1, lo, hi, nodes_[0].box)};
+  stack[top++] = {0, node_bound(0, seg.gap(nodes_[0].box))};
   while (top > 0) {
     const auto [n, bound] = stack[--top];
-    if (bound >= best.dist || bound > warm) continue;
+    if (beyond(bound)) continue;
     const Node& node = nodes_[static_cast<std::size_t>(n)];
     if (node.count > 0) {
       for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
-        const Closest c = segment_triangle(p0, p1, tris_[static_cast<std::size_t>(i)]);
+        const Triangle& t = tris_[static_cast<std::size_t>(i)];
+        // The gap to the triangle's own box first: a leaf's box is loose about any one of its
+        // triangles, and the exact test costs ten times the gap (half of a leaf's triangles
+        // are skipped so; the sphere or the plane of a triangle skip few more).
+        Eigen::AlignedBox3d box(t.a);
+        box.extend(t.b).extend(t.c);
+        if (beyond(seg.gap(box) - kBoundSlack)) continue;
+        const Closest c = segment_triangle(p0, p1, t);
         if (c.dist < best.dist) {
           best = c;
           best_i = i;
@@ -363,17 +390,23 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
       }
       continue;
     }
-    const std::int32_t l = n + 1;
-    const std::int32_t r = node.first;
-    const double bl = segment_box_bound(p0, p1, lo, hi, nodes_[static_cast<std::size_t>(l)].box);
-    const double br = segment_box_bound(p0, p1, lo, hi, nodes_[static_cast<std::size_t>(r)].box);
-    // Nearer child on top of the stack, visited first.
+    const auto l = static_cast<std::size_t>(n + 1);
+    const auto r = static_cast<std::size_t>(node.first);
+    const double gl = seg.gap(nodes_[l].box);
+    const double gr = seg.gap(nodes_[r].box);
+    const bool keep_l = !beyond(gl - kBoundSlack);
+    const bool keep_r = !beyond(gr - kBoundSlack);
+    const double bl = keep_l ? node_bound(l, gl) : kInf;
+    const double br = keep_r ? node_bound(r, gr) : kInf;
+    // Nearer child on top of the stack, visited first (a dropped child is simply not pushed).
+    const std::pair<std::int32_t, double> left{static_cast<std::int32_t>(l), bl};
+    const std::pair<std::int32_t, double> right{static_cast<std::int32_t>(r), br};
     if (bl < br) {
-      stack[top++] = {r, br};
-      stack[top++] = {l, bl};
+      if (keep_r) stack[top++] = right;
+      stack[top++] = left;
     } else {
-      stack[top++] = {l, bl};
-      stack[top++] = {r, br};
+      if (keep_l) stack[top++] = left;
+      if (keep_r) stack[top++] = right;
     }
   }
   if (best_i >= 0)

@@ -118,8 +118,17 @@ class TriangleBvh {
   /// One past the subtree at node i when it is laid out as build() lays it out, else -1.
   [[nodiscard]] std::int64_t subtree_end(std::int64_t i, int depth) const;
 
+  /// Each node box's centre and half-diagonal, for the nearest walk's sphere bound: derived from
+  /// the nodes on building or reading (not part of the bytes).
+  struct Sphere {
+    Eigen::Vector3d centre;
+    double half_diagonal;
+  };
+  void derive_spheres();
+
   std::vector<Triangle> tris_;
   std::vector<Node> nodes_;
+  std::vector<Sphere> spheres_;
 };
 
 /// The per-part primitive queries the clearance logic stands on (clearance.cpp's PartQuery): the

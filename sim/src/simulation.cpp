@@ -219,6 +219,12 @@ class Runner {
     sys_.evaluate(0.0, y_, ph_, s);
     if (s.rail.along_lbf > s.rail.friction_lbf) start_slide(0.0, RailMotion::up);
     if (ph_.burn && ph_.burn->t_ignition_s <= 0.0) res_.events.ignition = 0.0;
+    if (opt_.recording != Recording::none) {
+      // The regular rows and a few event rows, so that the rows are not copied as they grow
+      // (a tenth of recording them); capped, a long TMAX at a fine dt grows as it must.
+      const double regular = std::ceil(p_.TMAX / opt_.output_dt_s);
+      res_.history.rows.reserve((regular >= 0.0 && regular < 4096.0 ? static_cast<std::size_t>(regular) : 4096) + 32);
+    }
     record(0.0, y_);
     restart();
   }

@@ -3,7 +3,9 @@
 // from docs/aircraft.md's layout, the tree against brute force, and whole synthetic tracks.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -218,6 +220,59 @@ TEST(ClearanceBvh, AgreesWithBruteForceOnRandomPoses) {
   std::ostringstream msg;
   msg << std::scientific << worst;
   RecordProperty("worst_difference_ft", msg.str());
+}
+
+TEST(ClearanceBvh, NearestDistanceIsTheBruteForceMinimumToTheBit) {
+  // The walk prunes by lower bounds (node boxes and spheres, each triangle's box, the hinted
+  // triangle of the last query) and never changes a distance: the least of the per-triangle
+  // distances is the same double whichever triangles the bounds let it skip. Short moving
+  // sequences make the hint matter; a cutoff must give the same answer when the answer is below
+  // it and none when it is not.
+  namespace g = tres::judge::geometry;
+  const tres::assets::Model model = tres::assets::load_aircraft();
+  std::mt19937_64 rng(77);
+  std::normal_distribution<double> n01;
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int queries = 0;
+  int cut = 0;
+  for (const std::string_view name : tres::judge::kJudgedParts) {
+    const tres::assets::MeshPart* part = model.find(std::string(name));
+    ASSERT_NE(part, nullptr) << name;
+    std::vector<g::Triangle> tris;
+    for (const auto& t : part->triangles)
+      tris.push_back({part->positions_ft[t[0]], part->positions_ft[t[1]], part->positions_ft[t[2]]});
+    const g::TriangleBvh tree(std::move(tris));
+    Eigen::AlignedBox3d box = tree.bounds();
+    box.min().array() -= 1.5;
+    box.max().array() += 1.5;
+    for (int run = 0; run < 40; ++run) {
+      const Vector3d lo = box.min();
+      const Vector3d size = box.sizes();
+      Vector3d c = lo + Vector3d(u01(rng), u01(rng), u01(rng)).cwiseProduct(size);
+      Vector3d d = Vector3d(n01(rng), n01(rng), n01(rng)).normalized();
+      const double length = std::array{0.0, 2.36, 6.0, 12.0}[static_cast<std::size_t>(run % 4)];
+      const Vector3d drift = 0.05 * Vector3d(n01(rng), n01(rng), n01(rng));
+      for (int step = 0; step < 12; ++step, ++queries) {
+        c += drift;
+        d = (d + 0.02 * Vector3d(n01(rng), n01(rng), n01(rng))).normalized();
+        const Vector3d p0 = c - 0.5 * length * d;
+        const Vector3d p1 = c + 0.5 * length * d;
+        const g::Closest slow = tres::test_support::nearest_to_segment_brute(tree, p0, p1);
+        const g::Closest fast = tree.nearest_to_segment(p0, p1);
+        ASSERT_EQ(fast.dist, slow.dist) << name << " run " << run << " step " << step;
+        // A cutoff just above the answer, and at it (nothing is strictly nearer).
+        const double above = slow.dist + 1e-6;
+        EXPECT_EQ(tree.nearest_to_segment(p0, p1, above).dist, slow.dist) << name << " run " << run;
+        if (slow.dist > 0.0) {
+          ++cut;
+          EXPECT_EQ(tree.nearest_to_segment(p0, p1, slow.dist).dist, std::numeric_limits<double>::infinity())
+              << name << " run " << run;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(queries, 7 * 40 * 12);
+  EXPECT_GT(cut, 1000);  // most segments miss the surface
 }
 
 // ---------------------------------------------------------------------------------------------
