@@ -19,19 +19,35 @@ constexpr char kDigitPairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
+/// Writes the two digits of v < 100 at p.
+void write_pair(char* p, std::uint32_t v) { std::memcpy(p, kDigitPairs + static_cast<std::size_t>(v) * 2, 2); }
+
 /// Writes the decimal digits of `v` (> 0) ending just before `end`; returns where they start.
+/// Eight digits at a time while more than eight are left, in 32-bit arithmetic (a double's
+/// shortest digits are up to 17: two 64-bit steps instead of eight).
 char* write_digits_backwards(char* end, std::uint64_t v) {
-  while (v >= 100) {
-    const auto pair = static_cast<std::size_t>(v % 100) * 2;
-    v /= 100;
-    end -= 2;
-    std::memcpy(end, kDigitPairs + pair, 2);
+  while (v >= 100000000) {
+    const auto chunk = static_cast<std::uint32_t>(v % 100000000);
+    v /= 100000000;
+    const std::uint32_t hi = chunk / 10000;
+    const std::uint32_t lo = chunk % 10000;
+    end -= 8;
+    write_pair(end, hi / 100);
+    write_pair(end + 2, hi % 100);
+    write_pair(end + 4, lo / 100);
+    write_pair(end + 6, lo % 100);
   }
-  if (v >= 10) {
+  auto w = static_cast<std::uint32_t>(v);
+  while (w >= 100) {
     end -= 2;
-    std::memcpy(end, kDigitPairs + static_cast<std::size_t>(v) * 2, 2);
+    write_pair(end, w % 100);
+    w /= 100;
+  }
+  if (w >= 10) {
+    end -= 2;
+    write_pair(end, w);
   } else {
-    *--end = static_cast<char>('0' + v);
+    *--end = static_cast<char>('0' + w);
   }
   return end;
 }

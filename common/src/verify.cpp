@@ -1,6 +1,7 @@
 #include "tres/common/verify.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -23,7 +24,13 @@ FileRecord file_record(std::string_view name, std::string_view content) {
   r.bytes = content.size();
   r.hash = xxh3_hex(content);
   if (name.ends_with(".csv")) {
-    const auto lines = static_cast<std::uint64_t>(std::count(content.begin(), content.end(), '\n'));
+    // memchr from line to line: a CSV's lines are long, and memchr is a vector scan where
+    // std::count goes byte by byte (a sixth of writing history.csv's text).
+    std::uint64_t lines = 0;
+    for (const char *p = content.data(), *end = p + content.size();
+         p != end && (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)))) != nullptr;
+         ++p)
+      ++lines;
     r.rows = lines > 0 ? lines - 1 : 0;  // the header is not a row
   }
   return r;
