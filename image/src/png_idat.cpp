@@ -59,7 +59,12 @@ void deflate_band(const PngRows& r, PngFilter filter, int level, bool last, Band
   band.raw_bytes = row_bytes * band.rows;
   z_stream z{};
   // Raw deflate (negative window bits): the one zlib header and trailer are written by the caller.
-  if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+  // [choice] memLevel 6, not zlib's default 8: its hash table of 8 K entries instead of 32 K is
+  // slid every 32 KiB of input (at level 1 on a sheet, that sliding was the most of deflate's
+  // time) and misses the cache less; the report's 40 figures deflate 14 % faster into 0.1 %
+  // fewer bytes (docs/performance.md, "Report").
+  constexpr int kMemLevel = 6;
+  if (deflateInit2(&z, level, Z_DEFLATED, -15, kMemLevel, Z_DEFAULT_STRATEGY) != Z_OK) {
     band.failed = true;
     return;
   }
