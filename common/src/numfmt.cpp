@@ -107,16 +107,14 @@ char* write_fast(char* p, double x) {
       std::memset(end, '0', static_cast<std::size_t>(e));
       p = end + e;
     } else if (n + e > 0) {
-      // ddd.ddd: the digits, with the point -e places from the right.
-      char tmp[20];
-      char* const tend = tmp + sizeof tmp;
-      const char* const t = write_digits_backwards(tend, digits);
-      const auto whole = static_cast<std::size_t>(n + e);
-      std::memcpy(p, t, whole);
-      p += whole;
-      *p++ = '.';
-      std::memcpy(p, t + whole, static_cast<std::size_t>(-e));
-      p += -e;
+      // ddd.ddd: the digits one place to the right, then the whole part (mostly one to three
+      // digits) moved back over the gap and the point put in it; no copy of a run-time length,
+      // which is a library call.
+      write_digits_backwards(p + n + 1, digits);
+      const int whole = n + e;
+      for (int i = 0; i < whole; ++i) p[i] = p[i + 1];
+      p[whole] = '.';
+      p += n + 1;
     } else {
       // 0.000ddd
       *p++ = '0';
@@ -127,15 +125,14 @@ char* write_fast(char* p, double x) {
       write_digits_backwards(p, digits);
     }
   } else {
-    // d.ddde+XX
-    char tmp[20];
-    char* const tend = tmp + sizeof tmp;
-    const char* const t = write_digits_backwards(tend, digits);
-    *p++ = t[0];
+    // d.ddde+XX: the digits one place to the right, the first moved back and the point after it.
+    write_digits_backwards(p + n + 1, digits);
+    p[0] = p[1];
     if (n > 1) {
-      *p++ = '.';
-      std::memcpy(p, t + 1, static_cast<std::size_t>(n - 1));
-      p += n - 1;
+      p[1] = '.';
+      p += n + 1;
+    } else {
+      p += 1;
     }
     *p++ = 'e';
     *p++ = sci_exp < 0 ? '-' : '+';
