@@ -243,6 +243,13 @@ void TriangleBvh::derive_spheres() {
   spheres_.clear();
   spheres_.reserve(nodes_.size());
   for (const Node& n : nodes_) spheres_.push_back({n.box.center(), 0.5 * n.box.diagonal().norm()});
+  double longest = 0.0;
+  for (const Triangle& t : tris_)
+    longest = std::max({longest, (t.b - t.a).norm(), (t.c - t.b).norm(), (t.a - t.c).norm()});
+  // A piercing is taken up to kBaryEps outside a triangle's edges (segment_hits_triangle), at
+  // distance 0 although the segment may pass that far times an edge's length outside the
+  // triangle, and its box; a bound must be lowered by as much before it may prune.
+  pierce_slack_ = 3.0 * kBaryEps * longest;
 }
 
 void TriangleBvh::write(ByteWriter& w) const {
@@ -347,8 +354,10 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
   // are visited in the same order as without the hint, and a triangle is taken only on the
   // same strict improvement, so the answer (the first nearest triangle in that order, its
   // point and distance) is the one the plain walk finds, bit for bit; the hint only saves
-  // boxes and triangles. The bounds are below every contained triangle's distance by
-  // kBoundSlack, so a node holding a triangle at d* = d_w is never skipped.
+  // boxes and triangles. The bounds are below every contained triangle's true distance by
+  // kBoundSlack, and a computed distance is at most pierce_slack_ below the true one (a
+  // piercing taken just outside an edge is 0), so a node or triangle at d* = d_w is never
+  // skipped when its bound less pierce_slack_ is what is compared.
   NearestHint& hint = nearest_hint(this);
   double warm = kInf;
   if (hint.tree == this && hint.triangle >= 0 && static_cast<std::size_t>(hint.triangle) < tris_.size())
@@ -358,7 +367,10 @@ Closest TriangleBvh::nearest_to_segment(const Vector3d& p0, const Vector3d& p1, 
   // node so bounded is dropped at once (it would be dropped when popped, best.dist only falls),
   // which leaves the others' order as it was; at a leaf, a triangle so bounded would fail the
   // strict improvement below anyway. Either way only work is saved, not an answer changed.
-  const auto beyond = [&](double b) { return b >= best.dist || b > warm; };
+  const auto beyond = [&](double b) {
+    const double lower = b - pierce_slack_;
+    return lower >= best.dist || lower > warm;
+  };
   const auto node_bound = [&](std::size_t i, double gap) {
     return seg.full(gap, spheres_[i].centre, spheres_[i].half_diagonal);
   };

@@ -118,8 +118,9 @@ class TriangleBvh {
   /// One past the subtree at node i when it is laid out as build() lays it out, else -1.
   [[nodiscard]] std::int64_t subtree_end(std::int64_t i, int depth) const;
 
-  /// Each node box's centre and half-diagonal, for the nearest walk's sphere bound: derived from
-  /// the nodes on building or reading (not part of the bytes).
+  /// Each node box's centre and half-diagonal, for the nearest walk's sphere bound, and the
+  /// piercing slack: derived from the nodes and triangles on building or reading (not part of
+  /// the bytes).
   struct Sphere {
     Eigen::Vector3d centre;
     double half_diagonal;
@@ -129,6 +130,7 @@ class TriangleBvh {
   std::vector<Triangle> tris_;
   std::vector<Node> nodes_;
   std::vector<Sphere> spheres_;
+  double pierce_slack_ = 0.0;  ///< how far below a bound a piercing's distance 0 may lie, ft
 };
 
 /// The per-part primitive queries the clearance logic stands on (clearance.cpp's PartQuery): the

@@ -606,6 +606,11 @@ RunResult simulate(const Parameters& params, const AircraftMotion& aircraft, con
   // The caller's mistake, named field by field, rather than a NaN met later and reported as a bug.
   if (std::vector<Problem> problems = validate(params, aircraft); !problems.empty())
     throw InputError("", std::move(problems));
+  // The rows' interval: a scenario file's is checked when read ([1e-4, 1] s); one set in code
+  // that is not a positive number would never reach the next row.
+  if (options.recording != Recording::none && !(options.output_dt_s > 0.0 && std::isfinite(options.output_dt_s)))
+    throw InputError("", "output_dt_s",
+                     fmt::format("must be a positive number of seconds, got {}", options.output_dt_s));
   if (options.integrator == Integrator::bs23) {
     Runner<Bs23<kStateSize>> runner(params, aircraft, options);
     return runner.run();

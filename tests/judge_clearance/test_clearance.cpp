@@ -275,6 +275,20 @@ TEST(ClearanceBvh, NearestDistanceIsTheBruteForceMinimumToTheBit) {
   EXPECT_GT(cut, 1000);  // most segments miss the surface
 }
 
+TEST(ClearanceBvh, APiercingJustOutsideAnEdgeIsFoundAtEveryQuery) {
+  // segment_hits_triangle takes a crossing up to kBaryEps outside the edges as a piercing, at
+  // distance 0, although the segment passes 1e-11 ft outside the triangle and its box. The
+  // second query starts from that triangle as its hint (distance 0): no bound of the box may
+  // then prune it (the walk once returned none). The second triangle makes the leaf's box loose.
+  namespace g = tres::judge::geometry;
+  const g::TriangleBvh tree(
+      {{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}}, {{-1.0, 0.0, 5.0}, {0.0, 0.0, 5.0}, {0.0, 1.0, 5.0}}});
+  const Vector3d p0(-1e-11, 0.5, -1.0);
+  const Vector3d p1(-1e-11, 0.5, 1.0);
+  ASSERT_EQ(tres::test_support::nearest_to_segment_brute(tree, p0, p1).dist, 0.0);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(tree.nearest_to_segment(p0, p1).dist, 0.0) << "query " << k;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Whole tracks
 

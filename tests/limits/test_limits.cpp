@@ -19,6 +19,7 @@
 
 #include "tres/common/error.hpp"
 #include "tres/sim/scenario.hpp"
+#include "tres/sim/simulation.hpp"
 
 namespace fs = std::filesystem;
 using tres::InputError;
@@ -120,6 +121,26 @@ TEST(Limits, OutputIntervalOfANanosecondIsRefused) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "dt");
   }
+}
+
+TEST(Limits, OutputIntervalSetInCodeMustBePositive) {
+  // simulate() called from code, past the scenario reader's range check: an interval that is
+  // not a positive number is refused by name (it would never reach the next row).
+  const tres::sim::Scenario s = parse_scenario(kHead + kTable, "limits.yaml", ".");
+  for (const double dt : {0.0, -0.005, std::nan(""), HUGE_VAL}) {
+    tres::sim::RunOptions options;
+    options.output_dt_s = dt;
+    try {
+      (void)tres::sim::simulate(s.params, s.motion(), options);
+      FAIL() << "output_dt_s " << dt << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "output_dt_s") << dt;
+    }
+  }
+  tres::sim::RunOptions none;
+  none.output_dt_s = 0.0;
+  none.recording = tres::sim::Recording::none;  // no rows, so no interval needed
+  EXPECT_GT(tres::sim::simulate(s.params, s.motion(), none).events.end_s, 0.0);
 }
 
 TEST(Limits, TmaxOfADayIsRefused) {
