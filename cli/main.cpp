@@ -5,6 +5,7 @@
 #include <exception>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include <fmt/core.h>
 
@@ -27,6 +28,14 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) write() then fails with EFBIG, which names the file and
   // exits 4, instead of the signal killing tres without a word.
   std::signal(SIGXFSZ, SIG_IGN);
+  // The first 8 MB of the main heap on huge pages for every command that does work: its memory is
+  // nearly all fresh, and `tres run` of the static case spent 5 of its 29 ms in 900 page faults
+  // (huge_page_heap.hpp). Before the command line's own objects are made, so that they are
+  // on those pages too (a fault costs about 10 us on this VM, and they took 24). Not for
+  // --version, --help, validate and params: a few hundred KB, where the first huge page's
+  // zeroing would cost more than it saves.
+  if (argc > 1 && argv[1][0] != '-' && std::string_view(argv[1]) != "validate" && std::string_view(argv[1]) != "params")
+    tres::prepare_heap_for(std::size_t{8} << 20);
   CLI::App app{
       "tres: six-degree-of-freedom simulation of a tractor-rocket escape system,\n"
       "its judgement, and the report's figures.",
@@ -44,14 +53,6 @@ int main(int argc, char** argv) {
   tres::cli::add_compare_command(app, exit_code);
   tres::cli::add_sweep_commands(app, exit_code);
   add_exit_code_footers(app);
-  // The first 8 MB of the main heap on huge pages for every command that does work: its memory is
-  // nearly all fresh, and `tres run` of the static case spent 5 of its 29 ms in 900 page faults
-  // (huge_page_heap.hpp). Not for --version, validate and params: a few hundred KB, where the
-  // first huge page's zeroing would cost more than it saves.
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
-    if (sub->get_name() == "validate" || sub->get_name() == "params") continue;
-    sub->preparse_callback([](std::size_t) { tres::prepare_heap_for(std::size_t{8} << 20); });
-  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
