@@ -124,6 +124,26 @@ double draw_caption(DrawList& list, TextEngine& text, const Page& page, const st
   return caption_top;
 }
 
+/// A curve lying on the panel's frame is hidden by it (Fig. 2: conditions 1 and 22 hold
+/// 10,000 ft, a whole tick, on the altitude panel's top edge): a quantity that varies and
+/// reaches the range's end gets one step more on that side. A constant one is already opened
+/// around its value by the ticks.
+Ticks clear_of_frame(Ticks t, double lo, double hi) {
+  if (!(hi > lo)) return t;
+  const double tol = 1e-9 * t.step;
+  if (hi >= t.hi - tol) {
+    t.hi += t.step;
+    t.values.push_back(t.hi);
+  }
+  if (lo <= t.lo + tol) {
+    t.lo -= t.step;
+    std::vector<double> values{t.lo};
+    for (const double v : t.values) values.push_back(v);
+    t.values = std::move(values);
+  }
+  return t;
+}
+
 /// The 2 x 4 panels between `top` and `bottom`, every run's series of each quantity, the first
 /// run drawn last (on top).
 void draw_panels(DrawList& list, TextEngine& text, const Page& page, std::span<const RunData> runs,
@@ -148,7 +168,7 @@ void draw_panels(DrawList& list, TextEngine& text, const Page& page, std::span<c
       }
     }
     if (!std::isfinite(lo)) lo = hi = 0.0;
-    const Ticks yt = loose_ticks(lo, hi, 5);
+    const Ticks yt = clear_of_frame(loose_ticks(lo, hi, 5), lo, hi);
     const Axes axes(frame, xt.lo, xt.hi, yt.lo, yt.hi);
     const AxisDecor decor{.title = quantities[q].title,
                           .x_label = row == 3 ? "T (s)" : "",
