@@ -179,16 +179,79 @@ void plot_series(DrawList& list, const Axes& axes, std::span<const double> x, st
   list.clear_clip();
 }
 
+namespace {
+/// draw_legend's proportions, in its font's size.
+struct LegendMetrics {
+  explicit LegendMetrics(const PlotStyle& style)
+      : size(style.tick_font_px), sample(2.6 * size), pad(0.45 * size), row(1.3 * size) {}
+  int size;
+  double sample, pad, row;
+};
+}  // namespace
+
+Point legend_size(TextEngine& text, std::span<const LegendEntry> entries, const PlotStyle& style) {
+  const LegendMetrics m(style);
+  double widest = 0.0;
+  for (const auto& e : entries) widest = std::max(widest, static_cast<double>(text.measure(e.label, m.size)));
+  return {m.pad * 3 + m.sample + widest, m.pad * 2 + m.row * static_cast<double>(entries.size())};
+}
+
+namespace {
+/// The length of segment a-b inside `box` (Liang-Barsky clipping), px.
+double length_inside(Point a, Point b, const Rect& box) {
+  double t0 = 0.0;
+  double t1 = 1.0;
+  const double d[2] = {b.x - a.x, b.y - a.y};
+  const double p0[2] = {a.x, a.y};
+  const double lo[2] = {box.x0, box.y0};
+  const double hi[2] = {box.x1, box.y1};
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0.0) {
+      if (p0[k] < lo[k] || p0[k] > hi[k]) return 0.0;
+      continue;
+    }
+    double e0 = (lo[k] - p0[k]) / d[k];
+    double e1 = (hi[k] - p0[k]) / d[k];
+    if (e0 > e1) std::swap(e0, e1);
+    t0 = std::max(t0, e0);
+    t1 = std::min(t1, e1);
+    if (t0 >= t1) return 0.0;
+  }
+  return (t1 - t0) * std::hypot(d[0], d[1]);
+}
+}  // namespace
+
+Point legend_place(const Axes& axes, Point size, double inset, std::span<const double> x,
+                   std::span<const LegendAvoid> series) {
+  const Rect& f = axes.frame();
+  const Point top{f.x1 - inset, f.y0 + inset};
+  const Point bottom{f.x1 - inset, f.y1 - inset - size.y};
+  const auto hidden = [&](Point top_right) {
+    const Rect box{top_right.x - size.x, top_right.y, top_right.x, top_right.y + size.y};
+    double length = 0.0;
+    for (const LegendAvoid& s : series) {
+      for (std::size_t i = 1; i < std::min(x.size(), s.y.size()); ++i) {
+        const double x0 = x[i - 1], y0 = s.y[i - 1], x1 = x[i], y1 = s.y[i];
+        if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) continue;
+        if (std::abs(y1 - y0) > s.break_jump) continue;
+        length += length_inside(axes.to_px(x0, y0), axes.to_px(x1, y1), box);
+      }
+    }
+    return length;
+  };
+  return hidden(bottom) < hidden(top) ? bottom : top;
+}
+
 Rect draw_legend(DrawList& list, TextEngine& text, Point top_right, std::span<const LegendEntry> entries,
                  const PlotStyle& style) {
-  const int size = style.tick_font_px;
-  const double sample = 2.6 * size;
-  const double pad = 0.45 * size;
-  const double row = 1.3 * size;
-  double widest = 0.0;
-  for (const auto& e : entries) widest = std::max(widest, static_cast<double>(text.measure(e.label, size)));
-  const double w = pad * 3 + sample + widest;
-  const double h = pad * 2 + row * static_cast<double>(entries.size());
+  const LegendMetrics m(style);
+  const int size = m.size;
+  const double sample = m.sample;
+  const double pad = m.pad;
+  const double row = m.row;
+  const Point wh = legend_size(text, entries, style);
+  const double w = wh.x;
+  const double h = wh.y;
   const Rect box{top_right.x - w, top_right.y, top_right.x, top_right.y + h};
   list.fill_rect(box, rgb(0xFFFFFF, 235));
   list.rect_outline(box, style.grid_width_px, rgb(0xA0A0A0));

@@ -600,7 +600,9 @@ class SheetPainter {
       const char* cols[4] = {"GEES", "GMM1", "GMM2", "GMM3"};
       for (int i = 3; i >= 0; --i)
         plot_series(list_, axes, t, run_.history.column(cols[i]), series[static_cast<std::size_t>(i)].stroke);
-      draw_legend(list_, text_, {force.x1 - px(10), force.y0 + px(10)}, series, style_);
+      std::array<LegendAvoid, 4> ys{};
+      for (std::size_t i = 0; i < ys.size(); ++i) ys[i].y = run_.history.column(cols[i]);
+      draw_legend(list_, text_, legend_place(axes, legend_size(text_, series, style_), px(10), t, ys), series, style_);
       draw_frame(list_, text_, axes, decor, style_);
     }
     // Direction.
@@ -639,7 +641,9 @@ class SheetPainter {
       };
       plot_series(list_, axes, t, run_.history.column(model::Column::GMMB), series[1].stroke, 180.0);
       plot_series(list_, axes, t, run_.history.column(model::Column::GMMV), series[0].stroke);
-      draw_legend(list_, text_, {direction.x1 - px(10), direction.y0 + px(10)}, series, style_);
+      const std::array<LegendAvoid, 2> ys = {LegendAvoid{run_.history.column(model::Column::GMMV)},
+                                             LegendAvoid{run_.history.column(model::Column::GMMB), 180.0}};
+      draw_legend(list_, text_, legend_place(axes, legend_size(text_, series, style_), px(10), t, ys), series, style_);
       draw_frame(list_, text_, axes, decor, style_);
     }
   }

@@ -2,7 +2,9 @@
 // checked on rendered pixels, unwrapping, dashes.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "tres/render/plot.hpp"
 #include "tres/render/renderer.hpp"
@@ -106,6 +108,33 @@ TEST(Plot, DashesAlternate) {
   EXPECT_EQ(img.at(5, 10)[0], 0);     // first dash
   EXPECT_EQ(img.at(15, 10)[0], 255);  // gap
   EXPECT_EQ(img.at(25, 10)[0], 0);    // second dash
+}
+
+TEST(Plot, LegendGoesWhereItHidesLessOfTheLines) {
+  // Frame [0, 200] x [0, 100] px holding x in [0, 1], y in [-1, 1]; a 60 x 30 px legend 5 px
+  // inside: the top box is x 135-195, y 5-35 px, the bottom one x 135-195, y 65-95 px.
+  const Axes axes({0, 0, 200, 100}, 0.0, 1.0, -1.0, 1.0);
+  const Point size{60.0, 30.0};
+  const Point top{195.0, 5.0};
+  const Point bottom{195.0, 65.0};
+  const auto place = [&](const std::vector<double>& x, const std::vector<double>& y, double jump) {
+    const std::array<LegendAvoid, 1> series = {LegendAvoid{y, jump}};
+    const Point p = legend_place(axes, size, 5.0, x, series);
+    return p.x == top.x && p.y == top.y ? "top" : p.x == bottom.x && p.y == bottom.y ? "bottom" : "elsewhere";
+  };
+  const std::vector<double> x = {0.0, 0.5, 0.7, 1.0};
+  // Nothing in either corner, or a line low on the right: the top-right corner.
+  EXPECT_STREQ(place(x, {0.0, 0.0, 0.0, 0.0}, HUGE_VAL), "top");
+  EXPECT_STREQ(place(x, {0.0, 0.0, -0.8, -0.8}, HUGE_VAL), "top");
+  // A line high on the right: the bottom-right one.
+  EXPECT_STREQ(place(x, {0.0, 0.0, 0.8, 0.8}, HUGE_VAL), "bottom");
+  // A steep line through the top box, from (170, 50) to (180, 2.5) px with no sample inside it,
+  // counts by its length...
+  const std::vector<double> steep_x = {0.0, 0.85, 0.9};
+  const std::vector<double> steep_y = {0.0, 0.0, 0.95};
+  EXPECT_STREQ(place(steep_x, steep_y, HUGE_VAL), "bottom");
+  // ...unless the plot breaks the line there (an angle wrapping at +-180 deg draws none).
+  EXPECT_STREQ(place(steep_x, steep_y, 0.5), "top");
 }
 
 TEST(Plot, UnwrapMakesABankThrough180Continuous) {

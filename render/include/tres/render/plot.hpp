@@ -89,6 +89,20 @@ struct LegendEntry {
 /// A boxed legend whose top-right corner is at `top_right`; returns its box.
 Rect draw_legend(DrawList& list, TextEngine& text, Point top_right, std::span<const LegendEntry> entries,
                  const PlotStyle& style);
+/// The width and height (x, y) of draw_legend's box for these entries.
+[[nodiscard]] Point legend_size(TextEngine& text, std::span<const LegendEntry> entries, const PlotStyle& style);
+/// A series a legend should keep clear of: y(x) as plot_series draws it (no line across a jump
+/// larger than `break_jump`).
+struct LegendAvoid {
+  std::span<const double> y;
+  double break_jump = std::numeric_limits<double>::infinity();
+};
+/// Where a legend of `size` goes, `inset` inside the frame: its top-right corner (the place
+/// the eye looks first) unless the bottom-right one hides less of the series' lines (their
+/// length inside the box, px); the left side is left to the event markers' labels. Returns
+/// the box's top-right point, as draw_legend takes it.
+[[nodiscard]] Point legend_place(const Axes& axes, Point size, double inset, std::span<const double> x,
+                                 std::span<const LegendAvoid> series);
 
 /// Vertical dashed lines at event times with their names stacked so they never overlap;
 /// events closer than a few pixels share one label ("deploy, ignition").
