@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   // The first 8 MB of the main heap on huge pages for every command that does work: its memory is
   // nearly all fresh, and `tres run` of the static case spent 5 of its 29 ms in 900 page faults
   // (huge_page_heap.hpp). Before the command line's own objects are made, so that they are
-  // on those pages too (a fault costs about 10 us on this VM, and they took 24). Not for
+  // on those pages too (a fault costs about 10 us on this VM; 3 to 13 fewer). Not for
   // --version, --help, validate and params: a few hundred KB, where the first huge page's
   // zeroing would cost more than it saves.
   if (argc > 1 && argv[1][0] != '-' && std::string_view(argv[1]) != "validate" && std::string_view(argv[1]) != "params")
