@@ -1,5 +1,7 @@
 #include "run_check.hpp"
 
+#include <system_error>
+
 #include <fmt/format.h>
 
 #include "tres/common/error.hpp"
@@ -8,6 +10,14 @@
 namespace tres::cli {
 
 std::vector<std::string> check_run_for_use(const std::filesystem::path& dir, bool accept_damaged) {
+  // A path that is no run directory at all is a mistyped argument, not a damaged run: said
+  // plainly, without "DIR/not found" and the advice to run it again.
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw InputError(dir.string(), "",
+                     std::filesystem::exists(dir, ec) ? "not a folder; expected a run directory (tres run -o DIR)"
+                                                      : "no such run directory");
+  }
   const RunCheck c = check_run_directory(dir);
   if (c.status == RunCheck::Status::kVerified) return {};
   if (c.status == RunCheck::Status::kUnverified) return {fmt::format("{}: {}", dir.string(), c.text())};

@@ -62,6 +62,25 @@ TEST(CliDamage, EveryHelpFooterListsTheExitCodes) {
   }
 }
 
+TEST(CliDamage, APathThatIsNoRunDirectoryIsNamedAsSuchNotAsDamage) {
+  // A mistyped run directory is bad input said plainly: not "DIR/not found" with the advice to
+  // run it again, which is for a run whose files were damaged.
+  TempDir tmp("damage_no_run");
+  const std::string missing = (tmp / "no-such-run").string();
+  const std::string file = tmp.write("a-file.txt", "x").string();
+  for (const std::string cmd : {"plot sheet", "animate"}) {
+    SCOPED_TRACE(cmd);
+    const auto r = run_tres(cmd + " " + missing + " -o " + (tmp / "out.png").string(), tmp);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(missing + ": no such run directory"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("damaged"), std::string::npos) << r.err;
+  }
+  const auto r = run_tres("plot sheet " + file + " -o " + (tmp / "out.png").string(), tmp);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file + ": not a folder; expected a run directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "out.png"));
+}
+
 TEST(CliDamage, AFailedWriteIsExitFourNamingTheFile) {
   TempDir tmp("damage_write");
   const auto blocker = tmp.write("blocker", "a file\n");
