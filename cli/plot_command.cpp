@@ -106,7 +106,8 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     options.dpi = args->dpi;
     if (args->figure > 0) options.figure = args->figure;
     options.window = render::parse_window(args->window);
-    render::FigureMaker maker;  // first: its GL context starts while the run is read and laid out
+    require_run_directory(args->runs.at(0));  // a wrong path fails before GL starts
+    render::FigureMaker maker;                // first: its GL context starts while the run is read and laid out
     std::vector<std::string> stamped;
     const render::RunData run = read_checked_run(args->runs.at(0), args->accept_damaged, stamped);
     const auto aircraft = try_load_aircraft();
@@ -125,6 +126,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     render::SheetOptions options;
     options.dpi = args->dpi;
     if (args->figure > 0) options.figure = args->figure;
+    for (const auto& dir : args->runs) require_run_directory(dir);  // a wrong path fails before GL starts
     render::FigureMaker maker;  // first: its GL context starts while the runs are read
     std::vector<std::string> stamped;
     std::vector<render::RunData> runs;
@@ -147,7 +149,8 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     check_output(args->out);
     render::SequenceOptions options;
     parse_size(args->size, options.width_px, options.height_px);
-    render::FigureMaker maker;  // first: its GL context starts while the run and the models are read
+    require_run_directory(args->runs.at(0));  // a wrong path fails before GL starts
+    render::FigureMaker maker;                // first: its GL context starts while the run and the models are read
     std::vector<std::string> stamped;
     const render::RunData run = read_checked_run(args->runs.at(0), args->accept_damaged, stamped);
     // The check's warnings go into the title panel (as on the animation's frames), not a band

@@ -9,15 +9,19 @@
 
 namespace tres::cli {
 
-std::vector<std::string> check_run_for_use(const std::filesystem::path& dir, bool accept_damaged) {
-  // A path that is no run directory at all is a mistyped argument, not a damaged run: said
-  // plainly, without "DIR/not found" and the advice to run it again.
+void require_run_directory(const std::filesystem::path& dir) {
+  // Not "DIR/not found" with the advice to run it again, which is for a run whose files were
+  // damaged.
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) {
     throw InputError(dir.string(), "",
                      std::filesystem::exists(dir, ec) ? "not a folder; expected a run directory (tres run -o DIR)"
                                                       : "no such run directory");
   }
+}
+
+std::vector<std::string> check_run_for_use(const std::filesystem::path& dir, bool accept_damaged) {
+  require_run_directory(dir);
   const RunCheck c = check_run_directory(dir);
   if (c.status == RunCheck::Status::kVerified) return {};
   if (c.status == RunCheck::Status::kUnverified) return {fmt::format("{}: {}", dir.string(), c.text())};

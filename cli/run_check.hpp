@@ -8,6 +8,11 @@
 
 namespace tres::cli {
 
+/// Throws InputError unless `dir` is a folder: a mistyped path is said to be one ("no such run
+/// directory"), not reported as a damaged run. Cheap: the drawing commands call it before they
+/// start GL, so that a wrong path fails at once.
+void require_run_directory(const std::filesystem::path& dir);
+
 /// The warnings to show on the figure ("unverified (format 1)", or with `accept_damaged` the
 /// damage found); empty for a verified directory. Throws InputError for a damaged one.
 [[nodiscard]] std::vector<std::string> check_run_for_use(const std::filesystem::path& dir, bool accept_damaged);

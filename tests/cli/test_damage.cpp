@@ -68,7 +68,7 @@ TEST(CliDamage, APathThatIsNoRunDirectoryIsNamedAsSuchNotAsDamage) {
   TempDir tmp("damage_no_run");
   const std::string missing = (tmp / "no-such-run").string();
   const std::string file = tmp.write("a-file.txt", "x").string();
-  for (const std::string cmd : {"plot sheet", "animate"}) {
+  for (const std::string cmd : {"plot sheet", "plot conditions", "plot sequence", "animate"}) {
     SCOPED_TRACE(cmd);
     const auto r = run_tres(cmd + " " + missing + " -o " + (tmp / "out.png").string(), tmp);
     EXPECT_EQ(r.exit_code, 2) << r.err;
